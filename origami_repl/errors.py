@@ -1,0 +1,58 @@
+"""Typed errors that carry the user's words.
+
+The core (paper, display, language) raises these; only the REPL and the command line turn them
+into text for a person. `subject` names what the error is about (a point name, an option word,
+a number as typed) so the interpreter can put a caret under it in the typed line.
+"""
+
+from __future__ import annotations
+
+
+class OrigamiError(Exception):
+    """Base of every error a user can cause. `message` is already in the user's words."""
+
+    def __init__(self, message: str, *, subject: str | None = None):
+        super().__init__(message)
+        self.message = message
+        self.subject = subject
+
+    def __str__(self) -> str:
+        return self.message
+
+
+class UnknownPointError(OrigamiError):
+    """A point name that is not defined."""
+
+
+class FoldError(OrigamiError):
+    """A fold the paper cannot make: a crease missing the paper, a tear, a point onto itself."""
+
+
+class SolveError(OrigamiError):
+    """A compound fold whose solved points have no position that keeps the paper unstretched."""
+
+
+class ParseError(OrigamiError):
+    """A line that is not a command. `column` is 1-based, `width` the length of the bad token."""
+
+    def __init__(self, message: str, *, column: int, width: int = 1, subject: str | None = None):
+        super().__init__(message, subject=subject)
+        self.column = column
+        self.width = max(1, width)
+
+
+class SessionFileError(OrigamiError):
+    """An error at a line of a session file: FILE:LINE:COL: message."""
+
+    def __init__(self, message: str, *, path: str, line: int, column: int):
+        super().__init__(message)
+        self.path = path
+        self.line = line
+        self.column = column
+
+    def __str__(self) -> str:
+        return f"{self.path}:{self.line}:{self.column}: {self.message}"
+
+
+class LimitError(OrigamiError):
+    """A documented limit (frames per step, faces, steps, export size) was passed."""
