@@ -1,0 +1,258 @@
+"""Basic folds (the paper's section 4.2) and the turn-over, as keyframe steps.
+
+Both of the paper's basic folds are one operation: the paper on one side of a crease turns about
+the crease line by an angle that grows uniformly over the step (eq. 9). `diag X Y` creases along
+the perpendicular bisector of X and Y so that X lands on Y (for the square's A and C that is the
+diagonal BD, Fig. 5); `parallel P Q` creases along the line PQ (Fig. 4's EF).
+
+Conventions (the README repeats them):
+- valley means the moving side turns toward the viewer (up, +z) and lands on top; mountain
+  means it turns away and lands underneath.
+- the moving side is the side holding the point given with `move P` (or `flap P`); without one,
+  `diag X Y` moves X's side, and `parallel P Q` moves the side holding less paper, or on a tie
+  the side on the left of P -> Q seen from the viewer.
+- all layers the crease crosses move (every face on the moving side joined to the crease), or
+  with `flap P` only the flap holding P: the faces joined to P's face on the moving side.
+"""
+
+from __future__ import annotations
+
+import math
+from dataclasses import dataclass
+from typing import Mapping
+
+import numpy as np
+
+from ..errors import FoldError
+from .geometry import rotate, unit
+from .layers import settle
+from .motion import Step, Turn
+from .points import PaperPoint, faces_holding, lookup, position
+from .sheet import Sheet, edge_key
+from .split import split_faces
+
+VALLEY_SENSE, MOUNTAIN_SENSE = "valley", "mountain"
+
+
+@dataclass(frozen=True)
+class FoldSpec:
+    """A basic fold as the language states it."""
+
+    kind: str  # "diag" (fold a onto b) or "parallel" (crease through a and b)
+    a: str
+    b: str
+    sense: str = VALLEY_SENSE
+    angle: float = 180.0  # degrees, in (0, 180]
+    move: str | None = None
+    flap: bool = False
+    flap_point: str | None = None
+    unfold: bool = False
+
+    @property
+    def crease_name(self) -> str:
+        return f"{self.a}{self.b}" if len(self.a) == len(self.b) == 1 else f"{self.a} {self.b}"
+
+
+@dataclass(frozen=True, eq=False)
+class Crease:
+    """A crease line in space with the plane of paper it lies in."""
+
+    origin: np.ndarray  # (3,) a point of the crease line
+    direction: np.ndarray  # (3,) unit, along the crease
+    normal: np.ndarray  # (3,) unit normal of the paper's plane there, toward the viewer
+
+    def distance(self, pts: np.ndarray) -> np.ndarray:
+        """(k,) distances of (3, k) points from the crease line."""
+        rel = pts - self.origin[:, None]
+        along = self.direction @ rel
+        return np.linalg.norm(rel - np.outer(self.direction, along), axis=0)
+
+
+def _viewer_facing(n: np.ndarray) -> np.ndarray:
+    """Orient a plane normal toward the viewer (+z), or +y / +x when the plane is edge-on."""
+    for k in (2, 1, 0):
+        if abs(n[k]) > 1e-9:
+            return n if n[k] > 0 else -n
+    return n
+
+
+def _paper_plane_normal(sheet: Sheet, held: PaperPoint, others: list[np.ndarray], what: str) -> np.ndarray:
+    """Normal of a face holding `held` whose plane also contains `others`."""
+    eps = sheet.eps * 10
+    normals = sheet.face_normals
+    candidates = faces_holding(sheet, held.uv)
+    for f in candidates + list(range(sheet.face_count)):
+        x0 = sheet.positions[:, sheet.faces[f][0]]
+        if all(abs(normals[f] @ (o - x0)) <= eps for o in others):
+            return _viewer_facing(normals[f])
+    raise FoldError(f"{what} does not lie in the plane of the paper")
+
+
+def resolve_crease(sheet: Sheet, points: Mapping[str, PaperPoint], spec: FoldSpec) -> tuple[Crease, np.ndarray]:
+    """The crease of a fold, and a point (3,) on the side that moves by default."""
+    pa, pb = lookup(points, spec.a), lookup(points, spec.b)
+    xa, xb = position(sheet, pa), position(sheet, pb)
+    if spec.kind == "diag":
+        if spec.a == spec.b:
+            raise FoldError(f"a point cannot fold onto itself: diag {spec.a} {spec.b}", subject=spec.b)
+        if np.linalg.norm(xb - xa) <= sheet.eps:
+            raise FoldError(f"{spec.a} already lies on {spec.b}; there is nothing to fold", subject=spec.b)
+        n = _paper_plane_normal(sheet, pa, [xa, xb], f"the fold of {spec.a} onto {spec.b}")
+        d = xb - xa
+        if abs(n @ unit(d)) > 1e-6:
+            raise FoldError(f"{spec.a} and {spec.b} are not on one plane of paper; cannot fold one onto the other", subject=spec.b)
+        return Crease((xa + xb) / 2.0, unit(np.cross(n, d)), n), xa
+    if spec.a == spec.b or np.linalg.norm(xb - xa) <= sheet.eps:
+        raise FoldError(
+            f"crease {spec.crease_name} needs two points apart; {spec.a} and {spec.b} lie on each other", subject=spec.b
+        )
+    n = _paper_plane_normal(sheet, pa, [xa, xb], f"crease {spec.crease_name}")
+    u = unit(xb - xa)
+    return Crease(xa, u, n), xa + np.cross(n, u)
+
+
+def _components(sheet: Sheet, allowed: np.ndarray, seeds: list[int]) -> np.ndarray:
+    """bool (f,): faces joined to `seeds` through shared edges, moving only through `allowed`."""
+    neighbours: dict[int, list[int]] = {}
+    for fs in sheet.edge_faces.values():
+        if len(fs) == 2:
+            neighbours.setdefault(fs[0], []).append(fs[1])
+            neighbours.setdefault(fs[1], []).append(fs[0])
+    seen = np.zeros(sheet.face_count, dtype=bool)
+    stack = [s for s in seeds if allowed[s]]
+    while stack:
+        f = stack.pop()
+        if seen[f]:
+            continue
+        seen[f] = True
+        stack.extend(g for g in neighbours.get(f, []) if allowed[g] and not seen[g])
+    return seen
+
+
+def _touching(sheet: Sheet, crease: Crease) -> np.ndarray:
+    """bool (f,): faces with an edge lying on the crease line."""
+    on_line = crease.distance(sheet.positions) <= sheet.eps * 10
+    out = np.zeros(sheet.face_count, dtype=bool)
+    for (i, j), fs in sheet.edge_faces.items():
+        if on_line[i] and on_line[j]:
+            out[list(fs)] = True
+    return out
+
+
+def basic_fold(sheet: Sheet, points: Mapping[str, PaperPoint], spec: FoldSpec, frames: int, text: str = "") -> Step:
+    """The step folding `sheet` as `spec` says; raises FoldError (and changes nothing) if it can't."""
+    if not 0.0 < spec.angle <= 180.0:
+        raise FoldError(f"fold angle {spec.angle:g} is outside (0, 180] degrees", subject=f"{spec.angle:g}")
+    crease, default_side = resolve_crease(sheet, points, spec)
+    cut_normal = unit(np.cross(crease.normal, crease.direction))  # across the crease, in the paper
+    mover = spec.flap_point if spec.flap and spec.flap_point else spec.move
+    if spec.flap and spec.flap_point and spec.move and spec.move != spec.flap_point:
+        side_move = _side(sheet, points, spec.move, crease, cut_normal)
+        side_flap = _side(sheet, points, spec.flap_point, crease, cut_normal)
+        if side_move != side_flap:
+            raise FoldError(f"move {spec.move} and flap {spec.flap_point} are on opposite sides of the crease", subject=spec.flap_point)
+    if mover is not None:
+        side = _side(sheet, points, mover, crease, cut_normal)
+    elif spec.kind == "diag":
+        side = 1.0 if cut_normal @ (default_side - crease.origin) > 0 else -1.0
+    else:
+        side = _lighter_side(sheet, crease, cut_normal)
+    cut_normal = cut_normal * side
+
+    trial = split_faces(sheet, crease.origin, cut_normal)
+    plus = trial.side > 0
+    if not plus.any() or not (trial.side < 0).any():
+        raise FoldError(f"the crease {_crease_words(spec)} does not cross the paper", subject=spec.b)
+    if spec.flap:
+        flap_name = spec.flap_point or mover or spec.a
+        seeds = [f for f in faces_holding(trial.sheet, lookup(points, flap_name).uv) if plus[f]]
+        if not seeds:
+            raise FoldError(f"point {flap_name} is not on the side that moves", subject=flap_name)
+        seeds = [max(seeds, key=lambda f: trial.sheet.layer[f] * trial.sheet.face_normals[f] @ crease.normal)]
+    else:
+        seeds = list(np.flatnonzero(_touching(trial.sheet, crease) & plus))
+    chosen = _components(trial.sheet, plus, seeds)
+    if not chosen.any():
+        raise FoldError(f"the crease {_crease_words(spec)} does not cross the paper", subject=spec.b)
+
+    # Split only the faces whose moving part turns: the layers the crease does not fold stay whole.
+    keys = {(int(o), 1) for o in trial.origin[chosen]}
+    result = split_faces(sheet, crease.origin, cut_normal, only={k[0] for k in keys})
+    start = result.sheet
+    moving = np.array([(int(o), int(s)) in keys for o, s in zip(result.origin, result.side)])
+    _refuse_tears(start, moving, crease, spec)
+
+    still_vertices = {v for f, cyc in enumerate(start.faces) if not moving[f] for v in cyc}
+    turning = np.array(sorted({v for f, cyc in enumerate(start.faces) if moving[f] for v in cyc} - still_vertices), dtype=int)
+    axis = unit(np.cross(cut_normal, crease.normal))  # turns the moving side toward the viewer
+    sense = 1.0 if spec.sense == VALLEY_SENSE else -1.0
+    angle = sense * math.radians(spec.angle)
+    turn = Turn(turning, crease.origin, axis, angle, there_and_back=spec.unfold)
+
+    end_pos = start.positions.copy()
+    if not spec.unfold:
+        end_pos[:, turning] = rotate(start.positions[:, turning], crease.origin, axis, angle)
+        approach = start.positions.copy()
+        approach[:, turning] = rotate(start.positions[:, turning], crease.origin, axis, angle * 0.99)
+        layer = settle(start, end_pos, moving, approach)
+    else:
+        layer = start.layer
+    creases = dict(start.creases)
+    normals = start.face_normals
+    on_line = crease.distance(start.positions) <= start.eps * 10
+    for e, fs in start.edge_faces.items():
+        if len(fs) == 2 and moving[fs[0]] != moving[fs[1]] and on_line[e[0]] and on_line[e[1]]:
+            still = fs[0] if not moving[fs[0]] else fs[1]
+            front_up = normals[still] @ crease.normal > 0
+            creases[e] = "V" if (sense > 0) == front_up else "M"
+    end = Sheet(start.size, start.paper, end_pos, start.faces, layer, creases)
+    info = {"moving_faces": int(moving.sum()), "crease": spec.crease_name}
+    return Step("fold", text, start, end, (turn,), frames, info=info)
+
+
+def _crease_words(spec: FoldSpec) -> str:
+    return f"folding {spec.a} onto {spec.b}" if spec.kind == "diag" else spec.crease_name
+
+
+def _side(sheet: Sheet, points, name: str, crease: Crease, cut_normal: np.ndarray) -> float:
+    x = position(sheet, lookup(points, name))
+    s = cut_normal @ (x - crease.origin)
+    if abs(s) <= sheet.eps * 10:
+        raise FoldError(f"point {name} is on the crease; name a point on the side that should move", subject=name)
+    return 1.0 if s > 0 else -1.0
+
+
+def _lighter_side(sheet: Sheet, crease: Crease, cut_normal: np.ndarray) -> float:
+    """+1 if the left side (along cut_normal) holds no more paper than the right, else -1."""
+    trial = split_faces(sheet, crease.origin, cut_normal)
+    areas = trial.sheet.face_areas
+    left, right = areas[trial.side > 0].sum(), areas[trial.side < 0].sum()
+    return 1.0 if left <= right + sheet.eps * sheet.size else -1.0
+
+
+def _refuse_tears(sheet: Sheet, moving: np.ndarray, crease: Crease, spec: FoldSpec) -> None:
+    on_line = crease.distance(sheet.positions) <= sheet.eps * 10
+    for (i, j), fs in sheet.edge_faces.items():
+        if len(fs) == 2 and moving[fs[0]] != moving[fs[1]] and not (on_line[i] and on_line[j]):
+            hint = " fold one flap with 'flap P'," if not spec.flap else ""
+            raise FoldError(
+                f"the fold {_crease_words(spec)} would tear the paper: the moving layers are joined to the rest "
+                f"away from the crease;{hint} or choose another crease",
+                subject=spec.b,
+            )
+
+
+def turn_over(sheet: Sheet, frames: int, text: str = "flip") -> Step:
+    """The paper's 裏返し: the whole model turns 180 degrees about the screen's vertical axis.
+
+    The turn is about the vertical line through the centre of the model's bounding box, so the
+    model stays where it was on the screen; every face's front and back swap toward the viewer,
+    which reverses the layer order with no bookkeeping (layers.py).
+    """
+    pos = sheet.positions
+    centre = (pos.min(axis=1) + pos.max(axis=1)) / 2.0
+    axis = np.array([0.0, 1.0, 0.0])
+    everyone = np.arange(sheet.vertex_count)
+    end_pos = rotate(pos, centre, axis, math.pi)
+    end = Sheet(sheet.size, sheet.paper, end_pos, sheet.faces, sheet.layer, sheet.creases)
+    return Step("flip", text, sheet, end, (Turn(everyone, centre, axis, math.pi),), frames)

@@ -1,0 +1,187 @@
+"""Named points: places on the paper that move with it and keep their names through every fold.
+
+A named point is stored by its flat-sheet coordinates (u, v). Its position in any state is found
+from the face holding it, as an affine combination of three of that face's vertices: faces are
+rigid, so the same weights hold in every frame of a step (no Python loop per frame).
+"""
+
+from __future__ import annotations
+
+from dataclasses import dataclass
+from fractions import Fraction
+from typing import Mapping
+
+import numpy as np
+
+from ..errors import FoldError, UnknownPointError
+from .geometry import line_intersection_2d, point_in_convex
+from .sheet import Sheet
+
+
+@dataclass(frozen=True)
+class PaperPoint:
+    """A point of the paper, by its place (u, v) on the flat square."""
+
+    u: float
+    v: float
+
+    @property
+    def uv(self) -> np.ndarray:
+        return np.array([self.u, self.v])
+
+
+def faces_holding(sheet: Sheet, uv: np.ndarray) -> list[int]:
+    """Faces (by index) whose flat-sheet polygon contains uv (more than one on a shared edge)."""
+    eps = sheet.eps
+    return [f for f, c in enumerate(sheet.faces) if point_in_convex(sheet.paper[list(c)], uv, eps)]
+
+
+def anchor(sheet: Sheet, uv: np.ndarray) -> tuple[np.ndarray, np.ndarray]:
+    """(vertex ids (3,), weights (3,)) with uv = sum w_i paper[i] for a face holding uv."""
+    fs = faces_holding(sheet, uv)
+    if not fs:
+        raise FoldError("that point is not on the paper")
+    ids = _triple(sheet, sheet.faces[fs[0]])
+    m = np.vstack([sheet.paper[ids].T, np.ones(3)])
+    w = np.linalg.solve(m, np.array([uv[0], uv[1], 1.0]))
+    return ids, w
+
+
+def position(sheet: Sheet, point: PaperPoint, positions: np.ndarray | None = None) -> np.ndarray:
+    """Where `point` is (3,) in this state (or in `positions`, a (3, n) frame of the same mesh)."""
+    ids, w = anchor(sheet, point.uv)
+    pos = sheet.positions if positions is None else positions
+    return pos[:, ids] @ w
+
+
+def lookup(points: Mapping[str, PaperPoint], name: str) -> PaperPoint:
+    """The named point, or an error that lists the known names and the nearest one."""
+    try:
+        return points[name]
+    except KeyError:
+        known = " ".join(sorted(points, key=_name_order))
+        hint = _nearest(name, points)
+        msg = f"unknown point '{name}'; known: {known}" if known else f"unknown point '{name}'"
+        if hint:
+            msg += f" (did you mean '{hint}'?)"
+        raise UnknownPointError(msg, subject=name) from None
+
+
+def _name_order(name: str):
+    return (name[0].lower(), name[0].islower(), len(name), name)
+
+
+def _nearest(name: str, points: Mapping[str, PaperPoint]) -> str | None:
+    if len(points) == 0:
+        return None
+    same_letter = [p for p in points if p.lower() == name.lower() or p[0].lower() == name[0].lower()]
+    return sorted(same_letter, key=_name_order)[0] if same_letter else None
+
+
+# ---- defining points -------------------------------------------------------------------------
+
+
+def _paper_point_at(sheet: Sheet, target3d: np.ndarray, preferred_uv: np.ndarray, name: str) -> PaperPoint:
+    """The paper point at `target3d`: `preferred_uv` if it is there (the same layer as the points
+    it was made from), else the point of the topmost layer lying there."""
+    eps = sheet.eps * 10
+    if faces_holding(sheet, preferred_uv):
+        here = position(sheet, PaperPoint(*preferred_uv))
+        if np.linalg.norm(here - target3d) <= eps:
+            return PaperPoint(float(preferred_uv[0]), float(preferred_uv[1]))
+    best = None
+    for f, cyc in enumerate(sheet.faces):
+        xyz = sheet.positions[:, list(cyc)]
+        n = sheet.face_normals[f]
+        if abs(np.dot(n, target3d - xyz[:, 0])) > eps:
+            continue
+        # Express the target in the face's own frame and map back to the flat sheet.
+        ids = _triple(sheet, cyc)
+        m3 = sheet.positions[:, ids]
+        e1, e2 = m3[:, 1] - m3[:, 0], m3[:, 2] - m3[:, 0]
+        g = np.array([[e1 @ e1, e1 @ e2], [e1 @ e2, e2 @ e2]])
+        rhs = np.array([e1 @ (target3d - m3[:, 0]), e2 @ (target3d - m3[:, 0])])
+        s, t = np.linalg.solve(g, rhs)
+        p = sheet.paper[ids]
+        uv = p[0] + s * (p[1] - p[0]) + t * (p[2] - p[0])
+        if not point_in_convex(sheet.paper[list(cyc)], uv, sheet.eps):
+            continue
+        height = sheet.layer[f] * n[2]
+        if best is None or height > best[0]:
+            best = (height, uv)
+    if best is None:
+        raise FoldError(f"point {name} would not lie on the paper", subject=name)
+    return PaperPoint(float(best[1][0]), float(best[1][1]))
+
+
+def _triple(sheet: Sheet, cyc) -> np.ndarray:
+    """Three vertex ids of a face spanning the largest triangle: the best-conditioned frame."""
+    c = list(cyc)
+    p = sheet.paper[c]
+    best, pair = -1.0, (1, 2)
+    for j in range(1, len(c)):
+        for k in range(j + 1, len(c)):
+            (x1, y1), (x2, y2) = p[j] - p[0], p[k] - p[0]
+            a = abs(x1 * y2 - y1 * x2)
+            if a > best:
+                best, pair = a, (j, k)
+    return np.array([c[0], c[pair[0]], c[pair[1]]])
+
+
+def point_on(sheet: Sheet, points, name: str, a: str, b: str, t: Fraction | float) -> PaperPoint:
+    """The point at fraction t (0 at a, 1 at b) of segment ab as it lies now."""
+    t = float(t)
+    if not 0.0 <= t <= 1.0:
+        raise FoldError(f"fraction {t:g} is outside 0..1", subject=str(t))
+    pa, pb = lookup(points, a), lookup(points, b)
+    if a == b:
+        raise FoldError(f"segment {a}{b} needs two different points", subject=b)
+    xa, xb = position(sheet, pa), position(sheet, pb)
+    target = xa + t * (xb - xa)
+    return _paper_point_at(sheet, target, pa.uv + t * (pb.uv - pa.uv), name)
+
+
+def point_mid(sheet: Sheet, points, name: str, a: str, b: str) -> PaperPoint:
+    """The midpoint of a and b as they lie now."""
+    return point_on(sheet, points, name, a, b, 0.5)
+
+
+def point_cross(sheet: Sheet, points, name: str, a: str, b: str, c: str, d: str) -> PaperPoint:
+    """Where line ab meets line cd, in the plane of the paper that holds them."""
+    ps = [lookup(points, n) for n in (a, b, c, d)]
+    xs = [position(sheet, p) for p in ps]
+    for (n1, n2), (x1, x2) in (((a, b), (xs[0], xs[1])), ((c, d), (xs[2], xs[3]))):
+        if np.linalg.norm(x2 - x1) <= sheet.eps:
+            raise FoldError(f"line {n1}{n2} needs two points apart; {n1} and {n2} lie on each other", subject=n2)
+    d1, d2 = xs[1] - xs[0], xs[3] - xs[2]
+    normal = np.cross(d1, d2)
+    if np.linalg.norm(normal) <= sheet.eps * np.linalg.norm(d1) * np.linalg.norm(d2) / sheet.size:
+        raise FoldError(f"lines {a}{b} and {c}{d} are parallel; they do not cross", subject=c)
+    if abs(np.dot(normal / np.linalg.norm(normal), xs[2] - xs[0])) > sheet.eps * 10:
+        raise FoldError(f"lines {a}{b} and {c}{d} do not meet (they lie in different planes)", subject=c)
+    # Solve x0 + s d1 = x2 + t d2 by least squares in 3-D (the lines are coplanar).
+    m = np.stack([d1, -d2], axis=1)
+    s, _t = np.linalg.lstsq(m, xs[2] - xs[0], rcond=None)[0]
+    target = xs[0] + s * d1
+    flat = line_intersection_2d(ps[0].uv, ps[1].uv, ps[2].uv, ps[3].uv, sheet.eps)
+    preferred = flat if flat is not None else ps[0].uv
+    return _paper_point_at(sheet, target, preferred, name)
+
+
+def corner_points(size: float) -> dict[str, PaperPoint]:
+    """The corners A, B, C, D of a fresh square, counter-clockwise from A at the origin."""
+    s = float(size)
+    return {"A": PaperPoint(0.0, 0.0), "B": PaperPoint(s, 0.0), "C": PaperPoint(s, s), "D": PaperPoint(0.0, s)}
+
+
+__all__ = [
+    "PaperPoint",
+    "anchor",
+    "corner_points",
+    "faces_holding",
+    "lookup",
+    "point_cross",
+    "point_mid",
+    "point_on",
+    "position",
+]

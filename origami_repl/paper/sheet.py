@@ -1,0 +1,168 @@
+"""The sheet: vertices with fixed flat-paper coordinates and current 3-D positions, convex faces,
+edges and their kinds, remembered creases and the layer order of faces that lie on each other.
+
+A `Sheet` is an immutable value. Folding never edits one; it builds the next. Vertex ids are
+indices into `paper` and the columns of `positions` and are never renumbered, so an id given to a
+vertex by a crease stays its id for the rest of the session.
+"""
+
+from __future__ import annotations
+
+from dataclasses import dataclass, field
+from functools import cached_property
+from types import MappingProxyType
+from typing import Mapping
+
+import numpy as np
+
+from .geometry import TOL, newell_normal
+
+# Edge kinds as the FOLD format spells them: Boundary, Mountain, Valley, Flat (a remembered
+# crease lying unfolded) and Unassigned (a split through a face that was never folded).
+BOUNDARY, MOUNTAIN, VALLEY, FLAT, UNCREASED = "B", "M", "V", "F", "U"
+
+CORNER_NAMES = ("A", "B", "C", "D")
+
+
+def _frozen(a: np.ndarray) -> np.ndarray:
+    a = np.ascontiguousarray(a)
+    a.setflags(write=False)
+    return a
+
+
+def edge_key(i: int, j: int) -> tuple[int, int]:
+    return (i, j) if i < j else (j, i)
+
+
+@dataclass(frozen=True, eq=False)
+class Sheet:
+    """One state of the paper.
+
+    size:       side of the square, model units.
+    paper:      (n, 2) float, each vertex's place on the flat square (never changes).
+    positions:  (3, n) float, the paper's position matrix A = [a_1 ... a_n] in this state.
+    faces:      convex vertex cycles, counter-clockwise on the flat sheet seen from the front.
+    layer:      (f,) float, each face's stacking offset along its own front normal; where faces
+                lie on each other the larger world offset is nearer the viewer (see layers.py).
+    creases:    remembered crease edges -> "V" or "M" (sense relative to the paper's front).
+    """
+
+    size: float
+    paper: np.ndarray
+    positions: np.ndarray
+    faces: tuple[tuple[int, ...], ...]
+    layer: np.ndarray
+    creases: Mapping[tuple[int, int], str] = field(default_factory=dict)
+
+    def __post_init__(self):
+        object.__setattr__(self, "paper", _frozen(np.asarray(self.paper, dtype=float)))
+        object.__setattr__(self, "positions", _frozen(np.asarray(self.positions, dtype=float)))
+        object.__setattr__(self, "layer", _frozen(np.asarray(self.layer, dtype=float)))
+        object.__setattr__(self, "creases", MappingProxyType(dict(self.creases)))
+
+    # ---- derived, cached: the sheet never changes after construction ---------------------
+    @property
+    def vertex_count(self) -> int:
+        return int(self.paper.shape[0])
+
+    @property
+    def face_count(self) -> int:
+        return len(self.faces)
+
+    @property
+    def eps(self) -> float:
+        return TOL.length(self.size)
+
+    @cached_property
+    def edge_faces(self) -> dict[tuple[int, int], tuple[int, ...]]:
+        """Each edge (sorted vertex pair) -> the faces that have it (one on the boundary)."""
+        out: dict[tuple[int, int], list[int]] = {}
+        for f, cyc in enumerate(self.faces):
+            for a, b in zip(cyc, cyc[1:] + cyc[:1]):
+                out.setdefault(edge_key(a, b), []).append(f)
+        return {k: tuple(v) for k, v in out.items()}
+
+    @cached_property
+    def interior_edges(self) -> tuple[np.ndarray, np.ndarray]:
+        """(edge_vertices (k, 2), edge_faces (k, 2)) for edges shared by two faces."""
+        ev, ef = [], []
+        for e, fs in self.edge_faces.items():
+            if len(fs) == 2:
+                ev.append(e)
+                ef.append(fs)
+        return (np.array(ev, dtype=int).reshape(-1, 2), np.array(ef, dtype=int).reshape(-1, 2))
+
+    @cached_property
+    def face_normals(self) -> np.ndarray:
+        """(f, 3) unit front normals in this state (the front is +z on the unfolded sheet)."""
+        return face_normals(self.faces, self.positions)
+
+    @cached_property
+    def face_areas(self) -> np.ndarray:
+        """(f,) true areas from the flat sheet (paper section 5.4's S1)."""
+        out = []
+        for c in self.faces:
+            uv = self.paper[list(c)]
+            x, y = uv[:, 0], uv[:, 1]
+            out.append(0.5 * (np.dot(x, np.roll(y, -1)) - np.dot(y, np.roll(x, -1))))
+        return np.array(out)
+
+    def fold_angles(self, positions: np.ndarray | None = None) -> dict[tuple[int, int], float]:
+        """Signed fold angle in degrees of every interior edge, valley positive (FOLD's sign).
+
+        The angle is how far the two faces have turned from lying flat; valley means they have
+        turned toward their front sides.
+        """
+        pos = self.positions if positions is None else positions
+        out = {}
+        for e, fs in self.edge_faces.items():
+            if len(fs) != 2:
+                continue
+            out[e] = signed_fold_angle(pos, self.faces[fs[0]], self.faces[fs[1]], e)
+        return out
+
+    def edge_kind(self, e: tuple[int, int], angle: float | None = None) -> str:
+        """The kind of edge `e` in this state: B, V, M (folded now), F (a flat crease) or U."""
+        fs = self.edge_faces[e]
+        if len(fs) == 1:
+            return BOUNDARY
+        a = self.fold_angles()[e] if angle is None else angle
+        if abs(a) > 1e-6:
+            return VALLEY if a > 0 else MOUNTAIN
+        return FLAT if e in self.creases else UNCREASED
+
+
+def face_normals(faces, positions: np.ndarray) -> np.ndarray:
+    """(f, 3) unit front normals of `faces` at `positions` (3, n)."""
+    return np.array([_unit_normal(positions[:, list(c)]) for c in faces]).reshape(-1, 3)
+
+
+def _unit_normal(xyz: np.ndarray) -> np.ndarray:
+    n = newell_normal(xyz)
+    return n / np.linalg.norm(n)
+
+
+def signed_fold_angle(pos: np.ndarray, face_f, face_g, e) -> float:
+    """Fold angle (degrees, valley positive) across edge e between faces f and g.
+
+    Orient the edge as it runs in face f (counter-clockwise from the front); the front normals
+    n_f and n_g turn about that direction; g lifting toward f's front side (a valley) turns
+    n_g clockwise about it, hence the minus sign.
+    """
+    cf = list(face_f)
+    i = cf.index(e[0])
+    a, b = (e[0], e[1]) if cf[(i + 1) % len(cf)] == e[1] else (e[1], e[0])
+    d = pos[:, b] - pos[:, a]
+    d = d / np.linalg.norm(d)
+    nf = _unit_normal(pos[:, cf])
+    ng = _unit_normal(pos[:, list(face_g)])
+    sin = -float(np.dot(np.cross(nf, ng), d))
+    cos = float(np.dot(nf, ng))
+    return float(np.degrees(np.arctan2(sin, cos)))
+
+
+def new_square(size: float = 200.0) -> Sheet:
+    """A fresh flat square ABCD of side `size`, front up: A=(0,0), B=(s,0), C=(s,s), D=(0,s)."""
+    paper = np.array([[0.0, 0.0], [size, 0.0], [size, size], [0.0, size]])
+    positions = np.vstack([paper.T, np.zeros((1, 4))])
+    return Sheet(size=float(size), paper=paper, positions=positions, faces=((0, 1, 2, 3),), layer=np.zeros(1))

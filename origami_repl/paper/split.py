@@ -1,0 +1,120 @@
+"""Splitting faces where a crease crosses them.
+
+The crease is given as a cutting plane in space (through the crease line, across the paper).
+Every chosen face that the plane crosses becomes two convex faces; a vertex is added where the
+plane crosses an edge, once per edge, so faces sharing that edge share the new vertex. Vertices
+are only appended: existing ids never change.
+"""
+
+from __future__ import annotations
+
+from dataclasses import dataclass
+
+import numpy as np
+
+from .sheet import Sheet, edge_key
+
+
+@dataclass(frozen=True, eq=False)
+class SplitResult:
+    """The split sheet and, for every face of it, the face it came from and its side of the plane.
+
+    side: +1 on the plane's positive side, -1 on the negative side, 0 if the face lies in the plane.
+    """
+
+    sheet: Sheet
+    origin: np.ndarray  # (f,) int, index of the face in the sheet before the split
+    side: np.ndarray  # (f,) int
+
+
+def classify(sheet: Sheet, point: np.ndarray, normal: np.ndarray) -> np.ndarray:
+    """(n,) int: each vertex's side of the plane through `point` with unit `normal` (0 = on it)."""
+    s = normal @ (sheet.positions - point[:, None])
+    out = np.zeros(s.shape, dtype=int)
+    out[s > sheet.eps] = 1
+    out[s < -sheet.eps] = -1
+    return out
+
+
+def split_faces(sheet: Sheet, point: np.ndarray, normal: np.ndarray, only: set[int] | None = None) -> SplitResult:
+    """Split the faces the plane crosses (all of them, or those in `only`)."""
+    vside = classify(sheet, point, normal)
+    dist = normal @ (sheet.positions - point[:, None])
+    paper = [row for row in sheet.paper]
+    pos = [col for col in sheet.positions.T]
+    new_vertex: dict[tuple[int, int], int] = {}
+    faces, origin, side, layer = [], [], [], []
+    creases = dict(sheet.creases)
+
+    def cut(i: int, j: int) -> int:
+        key = edge_key(i, j)
+        if key not in new_vertex:
+            t = dist[i] / (dist[i] - dist[j])
+            paper.append(sheet.paper[i] + t * (sheet.paper[j] - sheet.paper[i]))
+            pos.append(sheet.positions[:, i] + t * (sheet.positions[:, j] - sheet.positions[:, i]))
+            k = len(paper) - 1
+            new_vertex[key] = k
+            # A remembered crease keeps its sense on both halves.
+            if key in creases:
+                sense = creases.pop(key)
+                creases[edge_key(i, k)] = sense
+                creases[edge_key(k, j)] = sense
+        return new_vertex[key]
+
+    for f, cyc in enumerate(sheet.faces):
+        sides = vside[list(cyc)]
+        crossed = (sides > 0).any() and (sides < 0).any()
+        if not crossed or (only is not None and f not in only):
+            s = 1 if (sides > 0).any() else (-1 if (sides < 0).any() else 0)
+            faces.append(tuple(cyc))
+            origin.append(f)
+            side.append(s)
+            layer.append(sheet.layer[f])
+            continue
+        plus, minus = [], []
+        n = len(cyc)
+        for idx in range(n):
+            i, j = cyc[idx], cyc[(idx + 1) % n]
+            si, sj = vside[i], vside[j]
+            if si >= 0:
+                plus.append(i)
+            if si <= 0:
+                minus.append(i)
+            if si * sj < 0:
+                k = cut(i, j)
+                plus.append(k)
+                minus.append(k)
+        for poly, s in ((plus, 1), (minus, -1)):
+            faces.append(tuple(poly))
+            origin.append(f)
+            side.append(s)
+            layer.append(sheet.layer[f])
+
+    faces = _insert_split_vertices(faces, new_vertex)
+    out = Sheet(
+        size=sheet.size,
+        paper=np.array(paper),
+        positions=np.array(pos).T,
+        faces=tuple(faces),
+        layer=np.array(layer),
+        creases=creases,
+    )
+    return SplitResult(out, np.array(origin, dtype=int), np.array(side, dtype=int))
+
+
+def _insert_split_vertices(faces, new_vertex):
+    """Put each new vertex into unsplit faces that share the cut edge, so the mesh stays conforming."""
+    if not new_vertex:
+        return faces
+    out = []
+    for cyc in faces:
+        cyc = list(cyc)
+        res = []
+        for idx in range(len(cyc)):
+            i, j = cyc[idx], cyc[(idx + 1) % len(cyc)]
+            res.append(i)
+            k = new_vertex.get(edge_key(i, j))
+            if k is not None and k not in cyc:
+                res.append(k)
+        out.append(tuple(res))
+    return out
