@@ -36,12 +36,14 @@ def faces_holding(sheet: Sheet, uv: np.ndarray) -> list[int]:
     return [f for f, c in enumerate(sheet.faces) if point_in_convex(sheet.paper[list(c)], uv, eps)]
 
 
-def anchor(sheet: Sheet, uv: np.ndarray) -> tuple[np.ndarray, np.ndarray]:
-    """(vertex ids (3,), weights (3,)) with uv = sum w_i paper[i] for a face holding uv."""
-    fs = faces_holding(sheet, uv)
-    if not fs:
-        raise FoldError("that point is not on the paper")
-    ids = _triple(sheet, sheet.faces[fs[0]])
+def anchor(sheet: Sheet, uv: np.ndarray, face: int | None = None) -> tuple[np.ndarray, np.ndarray]:
+    """(vertex ids (3,), weights (3,)) with uv = sum w_i paper[i], in `face` or a face holding uv."""
+    if face is None:
+        fs = faces_holding(sheet, uv)
+        if not fs:
+            raise FoldError("that point is not on the paper")
+        face = fs[0]
+    ids = _triple(sheet, sheet.faces[face])
     m = np.vstack([sheet.paper[ids].T, np.ones(3)])
     w = np.linalg.solve(m, np.array([uv[0], uv[1], 1.0]))
     return ids, w

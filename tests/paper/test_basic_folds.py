@@ -1,0 +1,152 @@
+"""The paper's basic folds (section 4.2): Fig. 4's parallel fold, Fig. 5's diagonal fold, and
+Fig. 2's counterexample for linear interpolation (eq. 1) against conditional (eq. 9)."""
+
+import numpy as np
+import pytest
+
+from origami_repl.paper.folds import FoldSpec, basic_fold, turn_over
+from origami_repl.paper.isometry import report
+from origami_repl.paper.layers import overlapping_pairs
+from origami_repl.paper.motion import LINEAR
+from origami_repl.paper.points import point_on, position
+
+SIZE = 200.0
+
+
+def _fig4(square, frames=7):
+    sheet, pts = square
+    pts = dict(pts)
+    pts["E"] = point_on(sheet, pts, "E", "A", "B", 0.5)
+    pts["F"] = point_on(sheet, pts, "F", "D", "C", 0.5)
+    step = basic_fold(sheet, pts, FoldSpec("parallel", "E", "F"), frames)
+    return step, pts
+
+
+def _track(step, pts, name, frames):
+    return np.array([position(step.start, pts[name], f) for f in frames])
+
+
+def test_fig4_parallel_fold_keeps_eqs_3_to_6_in_every_frame(square):
+    step, pts = _fig4(square)
+    frames = step.all_frames()
+    a, d, e, f = (_track(step, pts, n, frames) for n in "ADEF")
+    assert np.allclose(np.linalg.norm(a - e, axis=1), SIZE / 2, atol=1e-9)  # eq. 3
+    assert np.allclose(np.linalg.norm(d - f, axis=1), SIZE / 2, atol=1e-9)  # eq. 3
+    assert np.allclose(np.linalg.norm(a - d, axis=1), SIZE, atol=1e-9)  # eq. 4
+    ef = f - e
+    assert np.allclose(np.einsum("ij,ij->i", a - e, ef), 0.0, atol=1e-9)  # eq. 5
+    assert np.allclose(np.einsum("ij,ij->i", d - f, ef), 0.0, atol=1e-9)  # eq. 6
+    # eqs. 7, 8: x_a = x_E - l1 cos(phi), z_a = l1 sin(phi), phi = (i-1)/(n-1) pi (eq. 9)
+    phi = np.linspace(0, np.pi, 7)
+    assert np.allclose(a[:, 0], SIZE / 2 - SIZE / 2 * np.cos(phi), atol=1e-9)
+    assert np.allclose(a[:, 2], SIZE / 2 * np.sin(phi), atol=1e-9)
+    # At the end A and D lie where the fold maps them: onto B and C (rectangle EBCF).
+    assert np.allclose(a[-1], [SIZE, 0, 0], atol=1e-9)
+    assert np.allclose(d[-1], [SIZE, SIZE, 0], atol=1e-9)
+
+
+def test_fig5_diagonal_fold_lands_a_on_c_through_the_height_of_am(square):
+    sheet, pts = square
+    step = basic_fold(sheet, pts, FoldSpec("diag", "A", "C"), 9)
+    frames = step.all_frames()
+    a = _track(step, pts, "A", frames)
+    assert np.allclose(a[-1], position(step.end, pts["C"]), atol=1e-9)
+    m = np.array([SIZE / 2, SIZE / 2, 0.0])
+    # eq. 10 at phi = pi/2: a = M + |a0 - M| z
+    assert np.allclose(a[4], m + np.array([0, 0, np.linalg.norm(a[0] - m)]), atol=1e-9)
+    # The crease is BD: B and D never move.
+    assert np.allclose(_track(step, pts, "B", frames), [SIZE, 0, 0])
+    assert np.allclose(_track(step, pts, "D", frames), [0, SIZE, 0])
+
+
+def test_valley_lands_on_top_and_mountain_underneath(square):
+    sheet, pts = square
+    for sense, above in (("valley", True), ("mountain", False)):
+        step = basic_fold(sheet, pts, FoldSpec("diag", "A", "C", sense=sense), 5)
+        mid = position(step.start, pts["A"], step.frame(3))
+        assert (mid[2] > 0) == above
+        (f, g, s), = overlapping_pairs(step.end)
+        flap = f if 0 in step.end.faces[f] else g
+        z_order = step.end.layer * step.end.face_normals[:, 2]
+        assert (z_order[flap] > z_order[1 - flap]) == above
+        assert set(step.end.creases.values()) == {"V" if above else "M"}
+
+
+def test_fig2_linear_interpolation_shrinks_a_pose_change_conditional_keeps_it(square):
+    step, pts = _fig4(square)
+    lin = step.all_frames(LINEAR)
+    cond = step.all_frames()
+    ae_lin = np.linalg.norm(_track(step, pts, "A", lin) - _track(step, pts, "E", lin), axis=1)
+    ae_cond = np.linalg.norm(_track(step, pts, "A", cond) - _track(step, pts, "E", cond), axis=1)
+    assert ae_lin[3] == pytest.approx(0.0, abs=1e-9)  # A passes straight through E at mid-step
+    assert np.allclose(ae_cond, SIZE / 2)
+    assert report(step.start, lin).max_rel_err == pytest.approx(1.0)
+
+
+def test_linear_diagonal_fold_middle_frame_is_29_percent_short(square):
+    sheet, pts = square
+    step = basic_fold(sheet, pts, FoldSpec("diag", "A", "C"), 9)
+    mid = step.frame(5, LINEAR)
+    ab = np.linalg.norm(position(step.start, pts["A"], mid) - position(step.start, pts["B"], mid))
+    assert ab / SIZE == pytest.approx(1 / np.sqrt(2))
+    rep = report(step.start, step.all_frames(LINEAR))
+    assert rep.max_rel_err == pytest.approx(1 - 1 / np.sqrt(2))
+    assert report(step.start, step.all_frames()).max_rel_err <= 1e-9
+
+
+def test_any_frame_is_computed_directly_and_keys_are_shared(square):
+    sheet, pts = square
+    step = basic_fold(sheet, pts, FoldSpec("diag", "A", "C"), 9)
+    whole = step.all_frames()
+    assert whole.shape == (9, 3, step.start.vertex_count)
+    for j in (1, 4, 9):
+        assert np.array_equal(step.frame(j), whole[j - 1])
+    assert np.array_equal(whole[0], step.start.positions)
+    assert np.array_equal(whole[-1], step.end.positions)
+    nxt = basic_fold(step.end, pts, FoldSpec("diag", "B", "D"), 5)
+    common = step.end.vertex_count
+    assert np.array_equal(nxt.frame(1)[:, :common], step.end.positions)
+
+
+def test_partial_angle_and_fold_and_unfold(square):
+    sheet, pts = square
+    step = basic_fold(sheet, pts, FoldSpec("diag", "A", "C", angle=90), 5)
+    a = position(step.end, pts["A"])
+    assert np.allclose(a, [SIZE / 2, SIZE / 2, SIZE / np.sqrt(2)])
+    back = basic_fold(sheet, pts, FoldSpec("diag", "A", "C", unfold=True), 5)
+    assert np.allclose(back.end.positions, back.start.positions)
+    # Up to the crease at mid-step (A on C), back to flat at the end.
+    assert position(back.start, pts["A"], back.frame(2))[2] == pytest.approx(SIZE / np.sqrt(2))
+    assert np.allclose(position(back.start, pts["A"], back.frame(3)), [SIZE, SIZE, 0])
+    assert list(back.end.creases.values()) == ["V"]
+
+
+def test_turn_over_reverses_layers_and_keeps_the_model_in_place(square):
+    sheet, pts = square
+    folded = basic_fold(sheet, pts, FoldSpec("diag", "A", "C"), 5).end
+    flip = turn_over(folded, 5)
+    z_before = folded.layer * folded.face_normals[:, 2]
+    z_after = flip.end.layer * flip.end.face_normals[:, 2]
+    assert np.array_equal(np.argsort(z_before), np.argsort(-z_after))
+    box = lambda p: (p.min(axis=1), p.max(axis=1))  # noqa: E731
+    assert np.allclose(box(folded.positions)[0], box(flip.end.positions)[0])
+    assert report(flip.start, flip.all_frames()).max_rel_err <= 1e-9
+    # Mid turn the model stands on edge, perpendicular to the screen.
+    assert np.allclose(flip.start.face_normals @ [0, 0, 1], folded.face_normals @ [0, 0, 1])
+    mid_normal = np.cross(*(flip.frame(3)[:, [1, 3]] - flip.frame(3)[:, [2]]).T)
+    assert abs(mid_normal[2]) < 1e-9 * SIZE**2
+
+
+def test_flap_fold_moves_only_the_top_flap(square):
+    sheet, pts = square
+    pts = dict(pts)
+    folded = basic_fold(sheet, pts, FoldSpec("diag", "A", "C"), 5).end  # A now on C, two layers
+    # Fold the top corner (A, lying on C) back down to the middle of BD: only the top layer turns.
+    pts["M"] = point_on(folded, pts, "M", "B", "D", 0.5)
+    step = basic_fold(folded, pts, FoldSpec("diag", "A", "M", flap=True), 5)
+    assert np.allclose(position(step.end, pts["A"]), position(step.end, pts["M"]))
+    assert np.allclose(position(step.end, pts["C"]), [SIZE, SIZE, 0])
+    assert step.info["moving_faces"] == 1
+    # Without `flap`, both layers turn and C comes along.
+    both = basic_fold(folded, pts, FoldSpec("diag", "A", "M"), 5)
+    assert np.allclose(position(both.end, pts["C"]), position(both.end, pts["M"]))
