@@ -182,15 +182,36 @@ def basic_fold(sheet: Sheet, points: Mapping[str, PaperPoint], spec: FoldSpec, f
     moving = np.array([(int(o), int(s)) in keys for o, s in zip(result.origin, result.side)])
     _refuse_tears(start, moving, crease, spec)
 
+    sense = 1.0 if spec.sense == VALLEY_SENSE else -1.0
+    step = turn_faces(start, moving, crease, cut_normal, sense * math.radians(spec.angle), frames, text, spec.unfold)
+    step.info.update(crease=spec.crease_name, moving_region=[start.paper[list(start.faces[f])] for f in np.flatnonzero(moving)])
+    return step
+
+
+def turn_faces(
+    start: Sheet,
+    moving: np.ndarray,
+    crease: Crease,
+    cut_normal: np.ndarray,
+    angle: float,
+    frames: int,
+    text: str,
+    there_and_back: bool = False,
+    kind: str = "fold",
+) -> Step:
+    """The step turning faces `moving` (bool (f,)) about `crease` by `angle` radians.
+
+    `cut_normal` points from the crease into the moving side; a positive angle turns the moving
+    side toward the crease's paper normal (a valley as the viewer sees it). The creases on the line
+    are remembered with their sense relative to the paper's front.
+    """
     still_vertices = {v for f, cyc in enumerate(start.faces) if not moving[f] for v in cyc}
     turning = np.array(sorted({v for f, cyc in enumerate(start.faces) if moving[f] for v in cyc} - still_vertices), dtype=int)
     axis = unit(np.cross(cut_normal, crease.normal))  # turns the moving side toward the viewer
-    sense = 1.0 if spec.sense == VALLEY_SENSE else -1.0
-    angle = sense * math.radians(spec.angle)
-    turn = Turn(turning, crease.origin, axis, angle, there_and_back=spec.unfold)
+    turn = Turn(turning, crease.origin, axis, angle, there_and_back=there_and_back)
 
     end_pos = start.positions.copy()
-    if not spec.unfold:
+    if not there_and_back:
         end_pos[:, turning] = rotate(start.positions[:, turning], crease.origin, axis, angle)
         approach = start.positions.copy()
         approach[:, turning] = rotate(start.positions[:, turning], crease.origin, axis, angle * 0.99)
@@ -200,14 +221,17 @@ def basic_fold(sheet: Sheet, points: Mapping[str, PaperPoint], spec: FoldSpec, f
     creases = dict(start.creases)
     normals = start.face_normals
     on_line = crease.distance(start.positions) <= start.eps * 10
+    crease_edges = []
     for e, fs in start.edge_faces.items():
         if len(fs) == 2 and moving[fs[0]] != moving[fs[1]] and on_line[e[0]] and on_line[e[1]]:
             still = fs[0] if not moving[fs[0]] else fs[1]
             front_up = normals[still] @ crease.normal > 0
-            creases[e] = "V" if (sense > 0) == front_up else "M"
+            if abs(angle) > 1e-12:
+                creases[e] = "V" if (angle > 0) == front_up else "M"
+            crease_edges.append(e)
     end = Sheet(start.size, start.paper, end_pos, start.faces, layer, creases)
-    info = {"moving_faces": int(moving.sum()), "crease": spec.crease_name}
-    return Step("fold", text, start, end, (turn,), frames, info=info)
+    info = {"moving_faces": int(moving.sum()), "crease_edges": crease_edges}
+    return Step(kind, text, start, end, (turn,), frames, info=info)
 
 
 def _crease_words(spec: FoldSpec) -> str:

@@ -1,0 +1,77 @@
+"""The document a session builds: the current sheet, its named points, the steps so far, the
+settings, and the command lines that made them (what `save` writes).
+
+A `Document` is an immutable value: every command that changes anything returns a new one, so a
+failing command cannot leave a half-changed model, and undo is just going back to the previous
+value.
+"""
+
+from __future__ import annotations
+
+from dataclasses import dataclass, field, replace
+from types import MappingProxyType
+from typing import Mapping
+
+from .paper.motion import CONDITIONAL
+from .paper.points import PaperPoint, corner_points
+from .paper.sheet import Sheet, new_square
+from .paper.motion import Step
+
+DEFAULT_SIZE = 200.0
+DEFAULT_FRAMES = 9
+
+# Limits: each is documented in the README and has a clear message when passed.
+MAX_FRAMES_PER_STEP = 10000
+MAX_STEPS = 2000
+MAX_FACES = 4096
+MAX_TOTAL_FRAMES = 200000
+
+
+@dataclass(frozen=True)
+class Settings:
+    """How the animation is timed and drawn. Colours are 3-bit RGB triples (0..7 each)."""
+
+    frames: int = DEFAULT_FRAMES
+    view: float = 0.0
+    interp: str = CONDITIONAL
+    front: tuple[int, int, int] = (7, 1, 2)
+    back: tuple[int, int, int] = (7, 7, 7)
+    background: tuple[int, int, int] = (1, 1, 2)
+    preview: bool = True
+    outlines: bool = True
+    fit: bool = False
+
+
+@dataclass(frozen=True, eq=False)
+class Document:
+    sheet: Sheet
+    points: Mapping[str, PaperPoint]
+    steps: tuple[Step, ...] = ()
+    settings: Settings = field(default_factory=Settings)
+    lines: tuple[str, ...] = ()
+
+    def __post_init__(self):
+        object.__setattr__(self, "points", MappingProxyType(dict(self.points)))
+
+    @classmethod
+    def new(cls, size: float = DEFAULT_SIZE, settings: Settings | None = None, lines: tuple[str, ...] = ()) -> "Document":
+        return cls(new_square(size), corner_points(size), (), settings or Settings(), lines)
+
+    def with_(self, **changes) -> "Document":
+        return replace(self, **changes)
+
+    @property
+    def frame_count(self) -> int:
+        """Images in the whole animation: consecutive steps share their key frame."""
+        if not self.steps:
+            return 1
+        return 1 + sum(s.frames - 1 for s in self.steps)
+
+    def same_state(self, other: "Document") -> bool:
+        """True if the two documents hold the same model, steps, points and settings."""
+        return (
+            self.sheet is other.sheet
+            and dict(self.points) == dict(other.points)
+            and self.steps == other.steps
+            and self.settings == other.settings
+        )

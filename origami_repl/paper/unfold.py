@@ -1,0 +1,90 @@
+"""Unfolding a fold made at an earlier step (undo goes back in time; unfold moves the paper).
+
+The fold of step k is found again in the current state by what the paper remembers: the crease
+edges that step made (vertex ids are stable) and the region of the sheet that turned (in flat-sheet
+coordinates, which never change). That region turns back about the crease's present line by the
+crease's present angle. It can only do so if the crease is still one straight hinge and nothing
+made later joins the flap to the rest away from it; otherwise the fold is trapped and refused.
+"""
+
+from __future__ import annotations
+
+import numpy as np
+
+from ..errors import FoldError
+from .folds import Crease, turn_faces
+from .geometry import point_in_convex, unit
+from .motion import Step
+from .sheet import Sheet, signed_fold_angle
+
+
+def _on_paper_segment(paper: np.ndarray, a: np.ndarray, b: np.ndarray, eps: float) -> np.ndarray:
+    """bool (n,): vertices whose flat-sheet place lies on the line through a and b."""
+    d = unit(np.append(b - a, 0.0))[:2]
+    rel = paper - a[None]
+    return np.abs(rel[:, 0] * d[1] - rel[:, 1] * d[0]) <= eps
+
+
+def unfold_step(sheet: Sheet, fold: Step, number: int, frames: int, text: str) -> Step:
+    """The step that unfolds `fold` (made at step `number`) in the current `sheet`."""
+    edges = fold.info.get("crease_edges")
+    region = fold.info.get("moving_region")
+    if fold.kind != "fold" or not edges or region is None:
+        raise FoldError(f"step {number} is not a fold; only folds can be unfolded", subject=str(number))
+    eps = sheet.eps * 10
+    a, b = sheet.paper[edges[0][0]], sheet.paper[edges[0][1]]
+    on_crease = _on_paper_segment(sheet.paper, a, b, eps)
+    pts = sheet.positions[:, on_crease]
+    ends = sheet.positions[:, list(edges[0])]
+    line = Crease(ends[:, 0], unit(ends[:, 1] - ends[:, 0]), np.zeros(3))
+    if np.any(line.distance(pts) > eps):
+        raise FoldError(
+            f"step {number} cannot be unfolded: its crease has been folded since; unfold the later folds first",
+            subject=str(number),
+        )
+    centroids = [sheet.paper[list(c)].mean(axis=0) for c in sheet.faces]
+    moving = np.array([any(point_in_convex(poly, c, sheet.eps) for poly in region) for c in centroids])
+    # The crease edges now, and the angle across them.
+    hinge = []
+    for (i, j), fs in sheet.edge_faces.items():
+        if len(fs) == 2 and moving[fs[0]] != moving[fs[1]]:
+            if not (on_crease[i] and on_crease[j]):
+                raise FoldError(
+                    f"step {number} cannot be unfolded: a later fold holds its flap to the rest of the paper",
+                    subject=str(number),
+                )
+            hinge.append(((i, j), fs))
+    if not hinge:
+        raise FoldError(f"step {number} has nothing left to unfold", subject=str(number))
+    angles = [signed_fold_angle(sheet.positions, sheet.faces[f], sheet.faces[g], e) for e, (f, g) in hinge]
+    if max(angles) - min(angles) > 1e-6:
+        raise FoldError(
+            f"step {number} cannot be unfolded: its crease has been folded since; unfold the later folds first",
+            subject=str(number),
+        )
+    if abs(angles[0]) < 1e-9:
+        raise FoldError(f"step {number} is already unfolded", subject=str(number))
+    still = hinge[0][1][0] if not moving[hinge[0][1][0]] else hinge[0][1][1]
+    turner = hinge[0][1][1] if still == hinge[0][1][0] else hinge[0][1][0]
+    normal = sheet.face_normals[still]
+    direction = line.direction
+    cut = unit(np.cross(normal, direction))
+    centre = sheet.positions[:, list(sheet.faces[still])].mean(axis=1)
+    if cut @ (centre - line.origin) > 0:
+        cut = -cut  # cut_normal must point away from the still side, into where the flap starts flat
+    crease = Crease(line.origin, direction, normal)
+    # Try both ways; the right one lays the flap back into the still face's plane, beside it.
+    for sign in (1.0, -1.0):
+        angle = sign * np.radians(abs(angles[0]))
+        step = turn_faces(sheet, moving, crease, cut, angle, frames, text, kind="unfold")
+        e, (f, g) = hinge[0]
+        if abs(signed_fold_angle(step.end.positions, sheet.faces[f], sheet.faces[g], e)) < 1e-6:
+            step.info.update(unfolds=number)
+            return _keep_senses(sheet, step)
+    raise FoldError(f"step {number} cannot be unfolded here", subject=str(number))
+
+
+def _keep_senses(before: Sheet, step: Step) -> Step:
+    """The unfold step with the creases' senses as they were (unfolding does not re-crease)."""
+    end = Sheet(step.end.size, step.end.paper, step.end.positions, step.end.faces, step.end.layer, before.creases)
+    return Step(step.kind, step.text, step.start, end, step.turns, step.frames, info=step.info)

@@ -1,0 +1,149 @@
+"""From a document's steps to drawn frames: global frame numbering, the mesh each frame is drawn
+with, and rendering through the emulated frame store.
+
+Frame numbers count the whole animation from 1; consecutive steps share their key frame, so frame
+1 is the flat sheet and the last frame is the end of the last step. `STEP.FRAME` addresses a
+frame inside a step (both 1-based). Every frame is computed from its step's start state.
+"""
+
+from __future__ import annotations
+
+from dataclasses import dataclass
+from typing import Iterator
+
+import numpy as np
+
+from .display.palette import Palette
+from .display.projection import View, fit_view
+from .display.render import render
+from .display.scene import Scene
+from .document import Document
+from .paper.motion import Step
+from .paper.sheet import Sheet
+
+
+@dataclass(frozen=True)
+class FrameRef:
+    """Where a frame is: step index (0-based; -1 for the bare sheet before any step), frame j."""
+
+    step: int
+    j: int
+
+
+def scene_for(sheet: Sheet, layer: np.ndarray | None = None) -> Scene:
+    """The renderer's view of a sheet's mesh (fan-triangulated convex faces)."""
+    tris, owner = [], []
+    for f, cyc in enumerate(sheet.faces):
+        c = list(cyc)
+        for k in range(1, len(c) - 1):
+            tris.append((c[0], c[k], c[k + 1]))
+            owner.append(f)
+    ev, ef = sheet.interior_edges
+    creased = np.array([tuple(e) in sheet.creases for e in ev.tolist()], dtype=bool)
+    return Scene(
+        triangles=np.array(tris, dtype=int).reshape(-1, 3),
+        triangle_face=np.array(owner, dtype=int),
+        face_area=sheet.face_areas,
+        face_layer=sheet.layer if layer is None else layer,
+        edge_faces=ef,
+        edge_vertices=ev,
+        edge_creased=creased,
+    )
+
+
+def frame_refs(doc: Document) -> list[FrameRef]:
+    """Every frame of the animation in order, shared keys once."""
+    if not doc.steps:
+        return [FrameRef(-1, 1)]
+    refs = [FrameRef(0, 1)]
+    for i, step in enumerate(doc.steps):
+        refs.extend(FrameRef(i, j) for j in range(2, step.frames + 1))
+    return refs
+
+
+def resolve(doc: Document, step: int | None, frame: int | None) -> FrameRef:
+    """STEP.FRAME (1-based, as the user types them) -> FrameRef; None means the last."""
+    if not doc.steps:
+        if step not in (None, 0) or frame not in (None, 1):
+            raise IndexError("there are no steps yet; only the flat sheet can be shown")
+        return FrameRef(-1, 1)
+    i = len(doc.steps) if step is None else step
+    if not 1 <= i <= len(doc.steps):
+        raise IndexError(f"step {i} does not exist; there are {len(doc.steps)} steps")
+    n = doc.steps[i - 1].frames
+    j = n if frame is None else frame
+    if not 1 <= j <= n:
+        raise IndexError(f"step {i} has frames 1..{n}; there is no frame {j}")
+    return FrameRef(i - 1, j)
+
+
+def positions_at(doc: Document, ref: FrameRef) -> tuple[Sheet, np.ndarray, np.ndarray]:
+    """(mesh, positions (3, n), layer offsets (f,)) of a frame."""
+    if ref.step < 0:
+        sheet = doc.steps[0].start if doc.steps else doc.sheet
+        return sheet, sheet.positions, sheet.layer
+    step = doc.steps[ref.step]
+    t = (ref.j - 1) / (step.frames - 1)
+    return step.start, step.frame(ref.j, doc.settings.interp), step.layer_at(t)
+
+
+def palette_of(doc: Document) -> Palette:
+    s = doc.settings
+    return Palette(front=s.front, back=s.back, background=s.background)
+
+
+def view_of(doc: Document) -> View:
+    """The view: rotation about the sheet's centre line, or a fit of the whole animation."""
+    size = doc.sheet.size
+    pivot = (size / 2.0, size / 2.0, 0.0)
+    if not doc.settings.fit:
+        return View(theta_deg=doc.settings.view, pivot=pivot)
+    frames = [step.all_frames(doc.settings.interp) for step in doc.steps]
+    if not frames:
+        frames = [doc.sheet.positions[None]]
+    # Meshes differ between steps; fit_view only needs the points, so stack them side by side.
+    cloud = np.concatenate([f.transpose(1, 0, 2).reshape(3, -1) for f in frames], axis=1)[None]
+    return fit_view(cloud, doc.settings.view, pivot)
+
+
+def render_ref(doc: Document, ref: FrameRef, view: View | None = None):
+    """The frame store image of one frame."""
+    mesh, pos, layer = positions_at(doc, ref)
+    return render(scene_for(mesh, layer), pos, view or view_of(doc), palette_of(doc), outlines=doc.settings.outlines)
+
+
+def iter_frames(doc: Document, view: View | None = None) -> Iterator:
+    """Every frame store image of the animation, in order, each step evaluated at once."""
+    view = view or view_of(doc)
+    pal = palette_of(doc)
+    if not doc.steps:
+        yield render(scene_for(doc.sheet), doc.sheet.positions, view, pal, outlines=doc.settings.outlines)
+        return
+    for i, step in enumerate(doc.steps):
+        poses = step.all_frames(doc.settings.interp)
+        start_scene = scene_for(step.start, step.start.layer)
+        end_scene = scene_for(step.start, step.end.layer)
+        first = 0 if i == 0 else 1
+        for j in range(first, step.frames):
+            scene = end_scene if j == step.frames - 1 else start_scene
+            yield render(scene, poses[j], view, pal, outlines=doc.settings.outlines)
+
+
+def step_of_frame(doc: Document, number: int) -> FrameRef:
+    """Global frame number (1-based) -> FrameRef."""
+    refs = frame_refs(doc)
+    if not 1 <= number <= len(refs):
+        raise IndexError(f"frame {number} is outside 1..{len(refs)}")
+    return refs[number - 1]
+
+
+def steps_table(doc: Document) -> list[tuple[int, str, int, int]]:
+    """(step number, command text, frames, first global frame) for each step."""
+    out, first = [], 1
+    for i, step in enumerate(doc.steps, start=1):
+        out.append((i, step.text, step.frames, first))
+        first += step.frames - 1
+    return out
+
+
+__all__ = ["FrameRef", "frame_refs", "iter_frames", "positions_at", "render_ref", "resolve", "scene_for", "view_of", "steps_table", "step_of_frame", "Step"]
