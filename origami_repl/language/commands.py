@@ -1,0 +1,229 @@
+"""The parsed commands: frozen dataclasses holding plain values.
+
+A command is what the person asked for, nothing more: point names are not checked against the
+model and defaults are not filled in (an omitted option is None or False), so a command prints
+back exactly as typed and the interpreter alone decides what the defaults mean. Every command
+keeps the tokens it was parsed from in `spans`, which equality ignores.
+"""
+
+from __future__ import annotations
+
+from dataclasses import dataclass, field
+from fractions import Fraction
+
+from .tokens import Span
+
+# Defaults the language promises; the interpreter applies them to None/False options.
+DEFAULT_SENSE = "valley"
+DEFAULT_ANGLE = Fraction(180)
+DEFAULT_SCOPE = "all"
+DEFAULT_COUNT = 1  # undo / redo
+
+Names = tuple[str, str]  # a PAIR or a SEGMENT: (first point, second point)
+
+
+@dataclass(frozen=True)
+class Command:
+    """Base of every parsed command. `spans` is every token as typed (the command word first)."""
+
+    spans: tuple[Span, ...] = field(default=(), compare=False, repr=False, kw_only=True)
+
+    def to_text(self) -> str:
+        """The canonical line for this command; parse_line(c.to_text()) == c."""
+        from .parser import to_text  # the table that knows the syntax imports this module
+
+        return to_text(self)
+
+
+@dataclass(frozen=True)
+class FoldOptions:
+    """The options shared by diag and parallel; None/False means 'not given, use the default'.
+
+    sense: 'valley' | 'mountain'; angle: degrees; move: the point whose side moves;
+    scope: 'all' | 'flap'; flap_point: the point on the flap (only with scope 'flap');
+    unfold: fold then unfold in the same step.
+    """
+
+    sense: str | None = None
+    angle: Fraction | None = None
+    move: str | None = None
+    scope: str | None = None
+    flap_point: str | None = None
+    unfold: bool = False
+
+    def __post_init__(self):
+        # `flap P` is the only spelling of a flap point; anything else could not print back.
+        if self.flap_point is not None and self.scope != "flap":
+            raise ValueError("flap_point needs scope='flap'")
+
+    @property
+    def resolved_sense(self) -> str:
+        return self.sense or DEFAULT_SENSE
+
+    @property
+    def resolved_angle(self) -> Fraction:
+        return DEFAULT_ANGLE if self.angle is None else self.angle
+
+    @property
+    def resolved_scope(self) -> str:
+        return self.scope or DEFAULT_SCOPE
+
+
+@dataclass(frozen=True)
+class New(Command):
+    size: Fraction | None = None
+
+
+@dataclass(frozen=True)
+class PointOn(Command):
+    name: str
+    segment: Names
+    t: Fraction
+
+
+@dataclass(frozen=True)
+class PointMid(Command):
+    name: str
+    pair: Names
+
+
+@dataclass(frozen=True)
+class PointCross(Command):
+    name: str
+    first: Names
+    second: Names
+
+
+@dataclass(frozen=True)
+class Diag(Command):
+    pair: Names
+    options: FoldOptions = field(default_factory=FoldOptions)
+
+
+@dataclass(frozen=True)
+class Parallel(Command):
+    segment: Names
+    options: FoldOptions = field(default_factory=FoldOptions)
+
+
+@dataclass(frozen=True)
+class Flip(Command):
+    pass
+
+
+@dataclass(frozen=True)
+class Unfold(Command):
+    step: int
+
+
+@dataclass(frozen=True)
+class Frames(Command):
+    count: int
+
+
+@dataclass(frozen=True)
+class View(Command):
+    theta: Fraction
+
+
+@dataclass(frozen=True)
+class Interp(Command):
+    mode: str  # 'conditional' | 'linear'
+
+
+@dataclass(frozen=True)
+class Colors(Command):
+    # Kept as typed ('712', 'white'); the display decides which colours exist.
+    front: str
+    back: str
+    background: str | None = None
+
+
+@dataclass(frozen=True)
+class Preview(Command):
+    enabled: bool
+
+
+@dataclass(frozen=True)
+class Outlines(Command):
+    enabled: bool
+
+
+@dataclass(frozen=True)
+class Fit(Command):
+    enabled: bool
+
+
+@dataclass(frozen=True)
+class Show(Command):
+    step: int | None = None
+    frame: int | None = None  # only with a step
+
+
+@dataclass(frozen=True)
+class Play(Command):
+    step: int | None = None
+
+
+@dataclass(frozen=True)
+class Steps(Command):
+    pass
+
+
+@dataclass(frozen=True)
+class Check(Command):
+    pass
+
+
+@dataclass(frozen=True)
+class Points(Command):
+    pass
+
+
+@dataclass(frozen=True)
+class Export(Command):
+    path: str
+    format: str | None = None  # png gif apng fold text; None: the interpreter guesses from PATH
+    scale: int | None = None
+    delay: int | None = None  # milliseconds per frame
+    loop: int | None = None  # 0 = forever
+    force: bool = False
+
+
+@dataclass(frozen=True)
+class Save(Command):
+    path: str
+    force: bool = False
+
+
+@dataclass(frozen=True)
+class Load(Command):
+    path: str
+
+
+@dataclass(frozen=True)
+class Undo(Command):
+    count: int | None = None
+
+    @property
+    def times(self) -> int:
+        return DEFAULT_COUNT if self.count is None else self.count
+
+
+@dataclass(frozen=True)
+class Redo(Command):
+    count: int | None = None
+
+    @property
+    def times(self) -> int:
+        return DEFAULT_COUNT if self.count is None else self.count
+
+
+@dataclass(frozen=True)
+class Help(Command):
+    topic: str | None = None  # a canonical command name
+
+
+@dataclass(frozen=True)
+class Quit(Command):
+    pass

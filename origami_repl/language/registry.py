@@ -1,0 +1,417 @@
+"""The command table: every command declared once, with everything known about it.
+
+Help, completion, highlighting, parsing, printing and dispatch all read COMMANDS, so a command
+cannot be parseable yet missing from help, or printed differently from how it is parsed. To add
+a command (say `squash`), write its dataclass in commands.py and one `_spec(...)` entry here.
+"""
+
+from __future__ import annotations
+
+from dataclasses import dataclass
+
+from ..errors import ParseError
+from . import commands as c
+from .grammar import (
+    Bare,
+    Branch,
+    Choice,
+    Colour,
+    Element,
+    Flag,
+    Form,
+    Integer,
+    Keyed,
+    Keyword,
+    Number,
+    Optional,
+    Options,
+    Path,
+    Point,
+    Pair,
+    Segment,
+    Seq,
+    StepFrame,
+    Topic,
+)
+from .messages import did_you_mean, quote
+from .tokens import Span
+
+FRAMES_MIN, FRAMES_MAX = 2, 10000
+SCALE_MAX = 16
+DELAY_MAX = 10000
+EXPORT_FORMATS = ("png", "gif", "apng", "fold", "text")
+
+
+@dataclass(frozen=True)
+class CommandSpec:
+    """One command: its names, words for a person, argument grammar and dataclass(es).
+
+    `cls` is the dataclass the line parses to; None when a keyword in the arguments picks it
+    (`point NAME on|mid|cross ...`), in which case `classes` lists them all.
+    """
+
+    name: str
+    summary: str  # one sentence, for a list of commands
+    help: str  # a paragraph with an example, for `help NAME`
+    example: str  # a short complete line, quoted in 'needs' messages
+    cls: type | None
+    arguments: tuple[Element, ...] = ()
+    aliases: tuple[str, ...] = ()
+
+    @property
+    def grammar(self) -> Seq:
+        return Seq(*self.arguments)
+
+    @property
+    def classes(self) -> tuple[type, ...]:
+        return (self.cls,) if self.cls is not None else tuple(self.grammar.classes())
+
+    @property
+    def usages(self) -> tuple[str, ...]:
+        """One usage line per form, generated from the grammar: 'diag PAIR [FOLDOPTS]'."""
+        return tuple(f"{self.name} {text}".strip() for _, text in self.grammar.usages())
+
+    @property
+    def usage(self) -> str:
+        return "\n".join(self.usages)
+
+    def usage_for(self, cls: type | None) -> str:
+        """The usage line of the form that produces `cls` (all of them if unknown)."""
+        lines = [f"{self.name} {t}".strip() for k, t in self.grammar.usages() if k in (None, cls)]
+        return "\n".join(lines) or self.usage
+
+    @property
+    def details(self) -> tuple[tuple[str, str], ...]:
+        """(usage name, meaning) for each argument and option, including documented limits."""
+        return tuple(self.grammar.details())
+
+    @property
+    def takes_arguments(self) -> bool:
+        return bool(self.arguments)
+
+
+def _switch(field: str, doc: str) -> Keyword:
+    return Keyword(field, ("on", "off"), values={"on": True, "off": False}, doc=doc)
+
+
+_FOLD_OPTIONS = Options(
+    Choice("sense", ("valley", "mountain"), doc="the sense of the fold seen from the viewer (default valley)"),
+    Bare(
+        Number(
+            "angle", "ANGLE", noun="the fold angle", lo=0, lo_open=True, hi=180, unit="degrees"
+        ),
+        doc="how far to fold, in degrees, greater than 0 and at most 180 (default 180: flat)",
+    ),
+    Keyed(
+        "move",
+        Point("move", needs="a point name on the side that moves"),
+        example="move A",
+        doc="the side holding point P is the side that moves",
+    ),
+    Choice(
+        "scope",
+        ("all", "flap"),
+        then={"flap": Optional(Point("flap_point", needs="the point on the flap"))},
+        doc="all: every layer the crease crosses moves (default); flap: only the flap holding P "
+        "(default: the moving side's point)",
+    ),
+    Flag("unfold", "unfold", doc="fold, then unfold in the same step, leaving the crease"),
+    noun="fold option",
+    into=c.FoldOptions,
+    field="options",
+    metavar="FOLDOPTS",
+)
+
+_SPECS: tuple[CommandSpec, ...] = (
+    CommandSpec(
+        "new",
+        "Start again with a fresh square sheet ABCD.",
+        "Starts a new model: a flat square sheet with corners A B C D, front side up. SIZE is "
+        "the side length; leave it out for the default.\nExample: new 200",
+        "new 200",
+        c.New,
+        (Optional(Number("size", "SIZE", noun="the sheet size", lo=0, lo_open=True, doc="side length of the square")),),
+    ),
+    CommandSpec(
+        "point",
+        "Name a new point: along a segment, a midpoint, or where two lines cross.",
+        "Defines a point to fold with. `on SEG T` is the point at fraction T of the way from the "
+        "first to the second point of SEG; `mid PAIR` is the midpoint of two points; "
+        "`cross SEG SEG` is where the lines through the two segments meet.\n"
+        "Examples: point E on AB 1/2    point F mid C D    point G cross AC BD",
+        "point E on AB 1/2",
+        None,
+        (
+            Point("name", "NAME", needs="a name for the new point", doc="the new point's name, e.g. E or E1"),
+            Branch(
+                {
+                    "on": Form(
+                        c.PointOn,
+                        (
+                            Segment("segment"),
+                            Number(
+                                "t", "T", noun="the fraction T", lo=0, hi=1,
+                                doc="how far along SEG from its first point",
+                            ),
+                        ),
+                        "point E on AB 1/2",
+                    ),
+                    "mid": Form(c.PointMid, (Pair("pair"),), "point E mid A C"),
+                    "cross": Form(c.PointCross, (Segment("first"), Segment("second")), "point E cross AC BD"),
+                }
+            ),
+        ),
+    ),
+    CommandSpec(
+        "diag",
+        "Fold the first point onto the second (the paper's diagonal fold).",
+        "Folds the paper so the first point lands on the second; the crease is the perpendicular "
+        "bisector between them. Options, in any order: valley|mountain, an ANGLE in degrees, "
+        "move P, all|flap [P], unfold.\nExample: diag A C mountain 90",
+        "diag A C",
+        c.Diag,
+        (Pair("pair", doc="the point to move, then the point it lands on"), _FOLD_OPTIONS),
+    ),
+    CommandSpec(
+        "parallel",
+        "Fold along the crease through two points (the paper's parallel fold).",
+        "Folds the paper along the line through the two points of SEG. Options, in any order: "
+        "valley|mountain, an ANGLE in degrees, move P, all|flap [P], unfold.\n"
+        "Example: parallel EF valley move A",
+        "parallel EF",
+        c.Parallel,
+        (Segment("segment", doc="two points on the crease"), _FOLD_OPTIONS),
+    ),
+    CommandSpec(
+        "flip",
+        "Turn the model over.",
+        "Turns the whole model over as a step of its own (the paper's turn-over).\nExample: flip",
+        "flip",
+        c.Flip,
+    ),
+    CommandSpec(
+        "unfold",
+        "Unfold the fold made at an earlier step.",
+        "Undoes the fold made at step STEP as a new step, leaving its crease.\nExample: unfold 2",
+        "unfold 2",
+        c.Unfold,
+        (Integer("step", "STEP", noun="the step number", lo=1, doc="the step whose fold is unfolded"),),
+    ),
+    CommandSpec(
+        "frames",
+        "Set how many images each step's animation has.",
+        f"Sets the images per step, the two key frames included; at most {FRAMES_MAX} per step."
+        "\nExample: frames 24",
+        "frames 24",
+        c.Frames,
+        (
+            Integer(
+                "count", "N", noun="the number of frames", lo=FRAMES_MIN, hi=FRAMES_MAX,
+                doc="images per step, keys included",
+            ),
+        ),
+    ),
+    CommandSpec(
+        "view",
+        "Tilt the view about the x axis.",
+        "Rotates the view about the screen's x axis by THETA degrees, from -180 to 180.\n"
+        "Example: view -30",
+        "view 30",
+        c.View,
+        (
+            Number(
+                "theta", "THETA", noun="the view angle", lo=-180, hi=180, unit="degrees",
+                doc="rotation about x",
+            ),
+        ),
+    ),
+    CommandSpec(
+        "interp",
+        "Choose how in-between frames are made.",
+        "conditional keeps the paper unstretched between key frames (the paper's conditional "
+        "keyframe animation); linear blends vertex positions straight.\nExample: interp linear",
+        "interp conditional",
+        c.Interp,
+        (Keyword("mode", ("conditional", "linear"), doc="conditional or linear in-betweening"),),
+    ),
+    CommandSpec(
+        "colors",
+        "Set the front, back and background colours.",
+        "Each colour is a 3-digit code of 0-7 levels (red, green, blue), like 712, or a colour "
+        "word.\nExample: colors 712 777 000",
+        "colors 712 777",
+        c.Colors,
+        (
+            Colour("front", "FRONT", needs="a front colour", doc="colour of the paper's front"),
+            Colour("back", "BACK", needs="a back colour", doc="colour of the paper's back"),
+            Optional(Colour("background", "BACKGROUND", needs="a background colour", doc="colour behind the model")),
+        ),
+        aliases=("colours",),
+    ),
+    CommandSpec(
+        "preview",
+        "Show a preview after each fold, or not.",
+        "With preview on, every fold is drawn as soon as it is typed.\nExample: preview off",
+        "preview on",
+        c.Preview,
+        (_switch("enabled", "preview after each fold"),),
+    ),
+    CommandSpec(
+        "outlines",
+        "Draw face outlines, or not.",
+        "With outlines on, the edges of every face are drawn.\nExample: outlines on",
+        "outlines on",
+        c.Outlines,
+        (_switch("enabled", "draw outlines"),),
+    ),
+    CommandSpec(
+        "fit",
+        "Fit the whole animation into the screen, or not.",
+        "With fit on, the view is scaled so every frame of the animation stays on screen.\n"
+        "Example: fit on",
+        "fit on",
+        c.Fit,
+        (_switch("enabled", "fit the whole animation into the screen"),),
+    ),
+    CommandSpec(
+        "show",
+        "Draw the model now, after a step, or at one frame of a step.",
+        "Without arguments draws the current model; `show 3` draws it after step 3; "
+        "`show 3.5` draws frame 5 of step 3's animation.\nExample: show 3.5",
+        "show 3.5",
+        c.Show,
+        (Optional(StepFrame("step", "frame", doc="a step, or a frame of a step (whole numbers from 1)")),),
+    ),
+    CommandSpec(
+        "play",
+        "Play the animation, from the start or of one step.",
+        "Without arguments plays every step; `play 3` plays step 3 only.\nExample: play 3",
+        "play 3",
+        c.Play,
+        (Optional(Integer("step", "STEP", noun="the step number", lo=1, doc="the step to play")),),
+    ),
+    CommandSpec("steps", "List the steps so far.", "Lists every step with its number.\nExample: steps", "steps", c.Steps),
+    CommandSpec(
+        "check",
+        "Check the model for problems.",
+        "Checks the model as it is now and reports anything wrong.\nExample: check",
+        "check",
+        c.Check,
+    ),
+    CommandSpec(
+        "points", "List the named points.", "Lists every named point.\nExample: points", "points", c.Points
+    ),
+    CommandSpec(
+        "export",
+        "Write the animation or the model to a file.",
+        "Writes to PATH; FORMAT is png gif apng fold or text (guessed from PATH when left out). "
+        "scale K enlarges images K times, delay MS sets milliseconds per frame, loop N repeats "
+        "(0 = forever), force overwrites an existing file. Quote paths with spaces.\n"
+        'Example: export "crane steps.gif" gif scale 2 delay 40 loop 0',
+        "export out.gif",
+        c.Export,
+        (
+            Path("path", doc="the file to write"),
+            Options(
+                Choice("format", EXPORT_FORMATS, metavar="FORMAT", doc="the file format: png, gif, apng, fold or text"),
+                Keyed(
+                    "scale", Integer("scale", "K", noun="the scale", lo=1, hi=SCALE_MAX),
+                    example="scale 2", doc=f"enlarge images K times, 1 to {SCALE_MAX}",
+                ),
+                Keyed(
+                    "delay", Integer("delay", "MS", noun="the delay", lo=1, hi=DELAY_MAX, unit="milliseconds"),
+                    example="delay 40", doc=f"milliseconds per frame, 1 to {DELAY_MAX}",
+                ),
+                Keyed(
+                    "loop", Integer("loop", "N", noun="the loop count", lo=0),
+                    example="loop 0", doc="times to repeat, 0 = forever",
+                ),
+                Flag("force", "force", doc="overwrite an existing file"),
+                noun="export option",
+            ),
+        ),
+    ),
+    CommandSpec(
+        "save",
+        "Save the session as a text file of commands.",
+        "Writes every command typed so far, comments included, to PATH; force overwrites an "
+        "existing file.\nExample: save crane.ori",
+        "save crane.ori",
+        c.Save,
+        (Path("path", doc="the session file"), Options(Flag("force", "force", doc="overwrite an existing file"), noun="save option")),
+    ),
+    CommandSpec(
+        "load",
+        "Replay a saved session.",
+        "Reads a session file saved by `save` and runs its commands.\nExample: load crane.ori",
+        "load crane.ori",
+        c.Load,
+        (Path("path", doc="the session file"),),
+    ),
+    CommandSpec(
+        "undo",
+        "Take back the last steps.",
+        "Takes back the last N steps (default 1); redo brings them back.\nExample: undo 2",
+        "undo 2",
+        c.Undo,
+        (Optional(Integer("count", "N", noun="the number of steps to undo", lo=1, doc="how many steps (default 1)")),),
+    ),
+    CommandSpec(
+        "redo",
+        "Bring back steps taken back by undo.",
+        "Brings back the last N undone steps (default 1).\nExample: redo",
+        "redo 1",
+        c.Redo,
+        (Optional(Integer("count", "N", noun="the number of steps to redo", lo=1, doc="how many steps (default 1)")),),
+    ),
+    CommandSpec(
+        "help",
+        "List the commands, or explain one.",
+        "Without arguments lists every command; `help diag` explains diag.\nExample: help diag",
+        "help diag",
+        c.Help,
+        (Optional(Topic("topic", doc="a command name")),),
+    ),
+    CommandSpec("quit", "Leave origami-repl.", "Leaves the program.\nExample: quit", "quit", c.Quit, aliases=("exit",)),
+)
+
+# name -> spec, in the order help lists them.
+COMMANDS: dict[str, CommandSpec] = {s.name: s for s in _SPECS}
+_BY_WORD: dict[str, CommandSpec] = {w: s for s in _SPECS for w in (s.name, *s.aliases)}
+_BY_CLASS: dict[type, CommandSpec] = {k: s for s in _SPECS for k in s.classes}
+
+# Every word the language uses. A token spelled like one is never read as points: `on` is the
+# keyword, not the points o and n, so such a segment prints as `o n`.
+RESERVED_WORDS: frozenset[str] = frozenset(_BY_WORD).union(*(s.grammar.words() for s in _SPECS))
+
+
+def command_names(*, aliases: bool = False) -> list[str]:
+    """Canonical command names in table order (with aliases after them if asked)."""
+    names = list(COMMANDS)
+    if aliases:
+        names += [a for s in _SPECS for a in s.aliases]
+    return names
+
+
+def lookup(word: str) -> CommandSpec | None:
+    """The spec for a command name or alias (case-sensitive: commands are lower-case)."""
+    return _BY_WORD.get(word)
+
+
+def spec_of(command) -> CommandSpec:
+    """The spec a command (dataclass instance or class) belongs to."""
+    cls = command if isinstance(command, type) else type(command)
+    try:
+        return _BY_CLASS[cls]
+    except KeyError:
+        raise TypeError(f"{cls.__name__} is not a command of the language") from None
+
+
+def unknown_command(tok: Span) -> ParseError:
+    """"unknown command 'daig'; did you mean 'diag'?" at the token."""
+    hint = did_you_mean(tok.text, _BY_WORD)
+    if not hint:
+        hint = "; type 'help' for the list of commands"
+    return ParseError(
+        f"unknown command {quote(tok.text)}{hint}", column=tok.column, width=tok.width, subject=tok.text
+    )
