@@ -1,0 +1,66 @@
+"""One frame of the model drawn into a FrameStore: project, shade, hide, outline (section 5).
+
+Hidden surfaces use a z-buffer over the faces. Faces that lie in one plane (paper folded flat)
+tie in depth; the tie is broken by each face's layer along its own front normal:
+
+    effective depth = depth + LAYER_EPS * face_layer[f] * n_z(f)
+
+with n_z the z component of the face's current unit front normal (+z points at the viewer), so
+turning the whole stack over reverses the order, as it does with real paper. Each pixel shows
+its face's visible side (front if front-facing, section 5.3) at the face's brightness (5.4).
+"""
+
+from __future__ import annotations
+
+import numpy as np
+
+from origami_repl.display.framestore import FrameStore
+from origami_repl.display.outline import outline_masks
+from origami_repl.display.palette import Palette, shade_array
+from origami_repl.display.projection import ProjectedFaces, View, project_faces
+from origami_repl.display.raster import rasterise
+from origami_repl.display.scene import Scene
+
+# Screen units per layer step: far below a pixel, far above the rounding of coplanar depths.
+LAYER_EPS = 1e-6
+# A crease drawn in the face's own colour is this many brightness levels darker.
+CREASE_DARKER = 2
+
+
+def _visible_faces(scene: Scene, positions: np.ndarray,
+                   view: View) -> tuple[ProjectedFaces, np.ndarray, np.ndarray]:
+    faces = project_faces(scene, positions, view)
+    layer = np.asarray(scene.face_layer, dtype=float)
+    face_offset = LAYER_EPS * layer * faces.normals[:, 2]
+    tri_face = np.asarray(scene.triangle_face, dtype=np.int64)
+    ids, zbuf = rasterise(faces.X, faces.Y, faces.depth, scene.triangles, tri_face,
+                          face_offset[tri_face])
+    return faces, ids, zbuf
+
+
+def render_ids(scene: Scene, positions: np.ndarray, view: View) -> np.ndarray:
+    """(256, 256) int face id visible at each pixel, -1 for background, indexed [Y-1, X-1]."""
+    return _visible_faces(scene, positions, view)[1]
+
+
+def render(scene: Scene, positions: np.ndarray, view: View, palette: Palette = Palette(),
+           outlines: bool = True) -> FrameStore:
+    """Draw one frame: positions (3, n) of the scene's vertices, seen through `view`."""
+    faces, ids, zbuf = _visible_faces(scene, positions, view)
+    side = np.where(faces.front_facing[:, None], palette.front, palette.back)  # (f, 3)
+    # One colour table, indexed per pixel: each face's shade, then its crease shade, then the
+    # background and the outline colour. Pixels only ever hold an index into it.
+    count = scene.face_count
+    if palette.crease is not None:
+        crease_shades = np.broadcast_to(palette.crease, (count, 3))
+    else:
+        crease_shades = shade_array(side, np.maximum(faces.brightness - CREASE_DARKER, 0))
+    table = np.vstack([shade_array(side, faces.brightness), crease_shades,
+                       palette.background, palette.outline])
+    background, outline_colour = 2 * count, 2 * count + 1
+    code = np.where(ids >= 0, ids, background)
+    if outlines:
+        outline, crease = outline_masks(scene, faces, ids, zbuf)
+        code[crease] += count
+        code[outline] = outline_colour
+    return FrameStore.from_indexed(table, code)
