@@ -606,7 +606,8 @@ class Optional(Element):
             self.element.parse(cur)
 
     def render(self, obj, reserved):
-        if all(getattr(obj, f) in (None, False) for f in self.element.fields()):
+        # `is`, not `in (None, False)`: a value of 0 equals False but is given.
+        if all(getattr(obj, f) is None or getattr(obj, f) is False for f in self.element.fields()):
             return []
         return self.element.render(obj, reserved)
 

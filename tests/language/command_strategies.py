@@ -1,0 +1,145 @@
+"""Hypothesis strategies for commands, built by walking the registry's grammar.
+
+Walking the table (rather than listing commands by hand) means a command added later is covered
+by the round-trip and completion properties the day it is added; an element type this walker
+does not know fails loudly instead of being skipped.
+"""
+
+from decimal import Decimal
+from fractions import Fraction
+
+from hypothesis import strategies as st
+
+from origami_repl.language import COMMANDS, TypedNumber
+from origami_repl.language.grammar import (
+    Bare,
+    Branch,
+    Choice,
+    Colour,
+    Flag,
+    Integer,
+    Keyed,
+    Keyword,
+    Number,
+    Optional,
+    Options,
+    Pair,
+    Path,
+    Point,
+    Seq,
+    StepFrame,
+    Topic,
+)
+from origami_repl.language.numeric import in_range
+
+point_names = st.from_regex(r"[A-Za-z][0-9]{0,3}", fullmatch=True)
+
+# Paths: anything a person could type in quotes; no quote character, no line breaks.
+path_text = st.text(
+    alphabet=st.characters(blacklist_categories=("Cc", "Cs"), blacklist_characters='"'),
+    min_size=1,
+    max_size=30,
+)
+colour_text = st.one_of(
+    st.sampled_from(["712", "000", "777", "white", "navy", "grey"]),
+    st.from_regex(r"[A-Za-z0-9_-]{1,12}", fullmatch=True),
+)
+
+
+def _number_text(value: Fraction) -> st.SearchStrategy:
+    """Ways to type `value` exactly: as a plain Fraction (canonical text) or typed spellings."""
+    options = [st.just(value), st.just(TypedNumber(f"{value.numerator}/{value.denominator}"))]
+    if value.denominator == 1:
+        options += [st.just(TypedNumber(str(value.numerator))), st.just(TypedNumber(f"{value.numerator}.0"))]
+    d = value.denominator
+    while d % 2 == 0:
+        d //= 2
+    while d % 5 == 0:
+        d //= 5
+    if d == 1:  # a finite decimal: also type it as one, and in exponent form
+        dec = Decimal(value.numerator) / Decimal(value.denominator)
+        options += [st.just(TypedNumber(format(dec, "f"))), st.just(TypedNumber(format(dec, "e")))]
+    return st.one_of(options).filter(lambda n: len(str(n)) <= 40)
+
+
+def _numbers(el: Number) -> st.SearchStrategy:
+    lo = Fraction(-10**6) if el.lo is None else Fraction(el.lo)
+    hi = Fraction(10**6) if el.hi is None else Fraction(el.hi)
+    if isinstance(el, Integer):
+        return st.integers(int(lo), int(hi)).filter(lambda v: in_range(v, el.lo, el.hi, el.lo_open, el.hi_open))
+    values = st.one_of(
+        st.fractions(min_value=lo, max_value=hi, max_denominator=1000),
+        st.sampled_from([lo, hi, (lo + hi) / 2]),
+    ).filter(lambda v: in_range(v, el.lo, el.hi, el.lo_open, el.hi_open))
+    return values.flatmap(_number_text)
+
+
+def _none_for(fields):
+    return {f: None for f in fields}
+
+
+def values_for(el) -> st.SearchStrategy:
+    """A strategy of {field: value} dicts for one element (and '__class__' for a Branch)."""
+    if isinstance(el, Seq):
+        return st.tuples(*(values_for(e) for e in el.elements)).map(lambda ds: {k: v for d in ds for k, v in d.items()})
+    if isinstance(el, Pair):  # Segment too
+        return st.tuples(point_names, point_names).map(lambda p: {el.field: p})
+    if isinstance(el, Point):
+        return point_names.map(lambda n: {el.field: n})
+    if isinstance(el, Number):  # Integer too
+        return _numbers(el).map(lambda v: {el.field: v})
+    if isinstance(el, Keyword):
+        return st.sampled_from(list(el.values.values())).map(lambda v: {el.field: v})
+    if isinstance(el, Colour):
+        return colour_text.map(lambda v: {el.field: v})
+    if isinstance(el, Path):
+        return path_text.map(lambda v: {el.field: v})
+    if isinstance(el, StepFrame):
+        return st.tuples(st.integers(1, 500), st.none() | st.integers(1, 10000)).map(
+            lambda sf: {el.step_field: sf[0], el.frame_field: sf[1]}
+        )
+    if isinstance(el, Topic):
+        return st.sampled_from(list(COMMANDS)).map(lambda v: {el.field: v})
+    if isinstance(el, Optional):
+        return st.one_of(st.just(_none_for(el.fields())), values_for(el.element))
+    if isinstance(el, Options):
+        parts = st.tuples(*(_option_values(o) for o in el.options)).map(
+            lambda ds: {k: v for d in ds for k, v in d.items()}
+        )
+        if el.into is not None:
+            return parts.map(lambda d: {el.field: el.into(**d)})
+        return parts
+    if isinstance(el, Branch):
+        return st.one_of(
+            [values_for(form.seq).map(lambda d, c=form.cls: {**d, "__class__": c}) for form in el.forms.values()]
+        )
+    raise TypeError(f"no strategy for grammar element {type(el).__name__}")
+
+
+def _option_values(opt) -> st.SearchStrategy:
+    if isinstance(opt, Choice):
+        def with_then(word):
+            base = {opt.field: word}
+            follow = {f: None for e in opt.then.values() for f in e.fields()}
+            if word in opt.then:
+                return values_for(opt.then[word]).map(lambda d: {**base, **follow, **d})
+            return st.just({**base, **follow})
+        return st.sampled_from([None, *opt.choices]).flatmap(with_then)
+    if isinstance(opt, Flag):
+        return st.booleans().map(lambda b: {opt.field: b})
+    if isinstance(opt, (Keyed, Bare)):
+        return st.one_of(st.just(_none_for(opt.fields())), values_for(opt.element))
+    raise TypeError(f"no strategy for option {type(opt).__name__}")
+
+
+def _build(spec, values):
+    values = dict(values)
+    cls = values.pop("__class__", spec.cls)
+    return cls(**values)
+
+
+def commands_of(spec) -> st.SearchStrategy:
+    return values_for(spec.grammar).map(lambda v: _build(spec, v))
+
+
+commands = st.one_of([commands_of(spec) for spec in COMMANDS.values()])
