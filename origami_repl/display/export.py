@@ -1,0 +1,235 @@
+"""Frame stores written out as PNG, numbered PNG sequences, GIF and APNG, each write atomic.
+
+Every file is written to a temporary name in its own folder and moved onto its final name with
+os.replace only once complete, so no half-written file ever sits under a final name, whatever
+goes wrong (an error, a full disk, Ctrl-C). Existing files are kept unless overwrite=True.
+
+A frame store holds at most 512 colours, each exactly representable in 24 bits, so PNG and APNG
+are exact. GIF gets a palette built from the colours the frames actually use, never dithered or
+approximated; more than 256 distinct colours cannot be a GIF and fail with a LimitError.
+
+Animations: `delay_ms` per frame; `loop` is how many times the animation plays, 0 = forever.
+GIF stores delays in hundredths of a second, so its delay is rounded to the nearest 10 ms.
+Pillow merges a frame identical to the one before it into that frame, adding their delays:
+the file has fewer frames but plays exactly the same.
+"""
+
+from __future__ import annotations
+
+import contextlib
+import os
+import tempfile
+from collections.abc import Callable, Iterable, Iterator, Sequence
+from pathlib import Path
+
+import numpy as np
+from PIL import Image
+
+from origami_repl.display.framestore import LEVEL_TO_BYTE, LEVELS, FrameStore
+from origami_repl.errors import LimitError, OrigamiError
+
+MAX_SCALE = 16
+GIF_COLOURS = 256
+
+Progress = Callable[[int, int], None]
+
+
+class ExportInterrupted(OrigamiError):
+    """Ctrl-C during a PNG sequence. `written` lists the files completed before it (each whole)."""
+
+    def __init__(self, message: str, *, written: list[Path]):
+        super().__init__(message)
+        self.written = written
+
+
+def _check_scale(scale: int) -> int:
+    if isinstance(scale, bool) or not isinstance(scale, (int, np.integer)) or \
+            not 1 <= scale <= MAX_SCALE:
+        raise ValueError(f"scale must be a whole number 1..{MAX_SCALE}, got {scale!r}")
+    return int(scale)
+
+
+def _scaled(pixels: np.ndarray, scale: int) -> np.ndarray:
+    """Nearest-neighbour upscale of an (h, w, ...) array by an integer factor."""
+    if scale == 1:
+        return pixels
+    return np.repeat(np.repeat(pixels, scale, axis=0), scale, axis=1)
+
+
+def to_image(store: FrameStore, scale: int = 1) -> Image.Image:
+    """The frame as a Pillow RGB image, top row first, each pixel a scale x scale block."""
+    return Image.fromarray(_scaled(store.to_rgb24(), _check_scale(scale)))
+
+
+def _refuse_existing(path: Path, overwrite: bool) -> None:
+    if not overwrite and os.path.lexists(path):
+        raise OrigamiError(
+            f"{path} already exists; not overwriting it (force with overwrite=True)",
+            subject=str(path),
+        )
+
+
+@contextlib.contextmanager
+def _atomic(path: Path, overwrite: bool) -> Iterator[Path]:
+    """Yield a temporary path beside `path`; move it onto `path` only if the block finishes."""
+    path = Path(path)
+    _refuse_existing(path, overwrite)
+    folder = path.parent
+    if not folder.is_dir():
+        raise OrigamiError(f"cannot write {path}: folder {folder} does not exist",
+                           subject=str(path))
+    handle, temporary = tempfile.mkstemp(prefix=f".{path.name}.", suffix=".part", dir=folder)
+    os.close(handle)
+    try:
+        yield Path(temporary)
+        os.replace(temporary, path)
+    except BaseException:
+        # BaseException on purpose: Ctrl-C must not leave the temporary file behind either.
+        with contextlib.suppress(FileNotFoundError):
+            os.unlink(temporary)
+        raise
+
+
+def _frames_list(frames: Iterable[FrameStore]) -> list[FrameStore]:
+    frames = list(frames) if not isinstance(frames, Sequence) else frames
+    if len(frames) == 0:
+        raise ValueError("no frames to write")
+    for frame in frames:
+        if not isinstance(frame, FrameStore):
+            raise TypeError(f"frames must be FrameStore objects, got {type(frame).__name__}")
+    return list(frames)
+
+
+def _check_timing(delay_ms: int, loop: int) -> None:
+    if isinstance(delay_ms, bool) or not isinstance(delay_ms, (int, np.integer)) or delay_ms < 1:
+        raise ValueError(f"delay_ms must be a whole number of milliseconds >= 1, got {delay_ms!r}")
+    if isinstance(loop, bool) or not isinstance(loop, (int, np.integer)) or loop < 0:
+        raise ValueError(f"loop must be a whole number >= 0 (0 = forever), got {loop!r}")
+
+
+def _report(progress: Progress | None, done: int, total: int) -> None:
+    if progress is not None:
+        progress(done, total)
+
+
+def write_png(store: FrameStore, path, scale: int = 1, *, overwrite: bool = False) -> Path:
+    """Write one frame as a PNG; returns the path written."""
+    image = to_image(store, scale)
+    path = Path(path)
+    with _atomic(path, overwrite) as temporary:
+        image.save(temporary, format="PNG")
+    return path
+
+
+def sequence_names(count: int, prefix: str = "frame") -> list[str]:
+    """prefix_0001.png ... : at least 4 digits, more if needed, so names sort in frame order."""
+    digits = max(4, len(str(count)))
+    return [f"{prefix}_{i:0{digits}d}.png" for i in range(1, count + 1)]
+
+
+def write_png_sequence(frames: Iterable[FrameStore], directory, prefix: str = "frame",
+                       scale: int = 1, progress: Progress | None = None, *,
+                       overwrite: bool = False) -> list[Path]:
+    """Write frames as numbered PNGs in `directory` (created if missing); returns their paths.
+
+    Every name is checked before anything is written, so a refusal leaves nothing half-done.
+    On Ctrl-C the frame in progress is discarded and ExportInterrupted carries the finished
+    files; any other error propagates as it is, the files written before it complete.
+    """
+    frames = _frames_list(frames)
+    scale = _check_scale(scale)
+    folder = Path(directory)
+    paths = [folder / name for name in sequence_names(len(frames), prefix)]
+    for path in paths:
+        _refuse_existing(path, overwrite)
+    folder.mkdir(parents=True, exist_ok=True)
+    written: list[Path] = []
+    try:
+        for frame, path in zip(frames, paths):
+            write_png(frame, path, scale, overwrite=overwrite)
+            written.append(path)
+            _report(progress, len(written), len(paths))
+    except KeyboardInterrupt as interrupt:
+        raise ExportInterrupted(
+            f"export interrupted: {len(written)} of {len(paths)} frames written to {folder}",
+            written=written,
+        ) from interrupt
+    return written
+
+
+def _colour_codes(store: FrameStore) -> np.ndarray:
+    """(256, 256) 9-bit colour code R*64 + G*8 + B per pixel, top row first."""
+    levels = store.levels()[::-1].astype(np.int64)
+    return levels[..., 0] * LEVELS * LEVELS + levels[..., 1] * LEVELS + levels[..., 2]
+
+
+def _gif_palette(codes: list[np.ndarray]) -> tuple[np.ndarray, np.ndarray]:
+    """The exact palette of all frames: (colours (m,) codes used, lookup code -> index)."""
+    used = np.flatnonzero(np.bincount(np.concatenate([c.ravel() for c in codes]),
+                                      minlength=LEVELS**3))
+    if used.size > GIF_COLOURS:
+        raise LimitError(
+            f"these frames use {used.size} colours and a GIF holds at most {GIF_COLOURS}; "
+            "export PNG or APNG instead"
+        )
+    lookup = np.zeros(LEVELS**3, dtype=np.uint8)
+    lookup[used] = np.arange(used.size)
+    return used, lookup
+
+
+def write_gif(frames: Iterable[FrameStore], path, delay_ms: int = 80, loop: int = 0,
+              scale: int = 1, progress: Progress | None = None, *,
+              overwrite: bool = False) -> Path:
+    """Write frames as an animated GIF with an exact palette; returns the path written.
+
+    `progress(done, total)` is called as each frame has been converted for the encoder.
+    """
+    frames = _frames_list(frames)
+    scale = _check_scale(scale)
+    _check_timing(delay_ms, loop)
+    hundredths = max(1, (delay_ms + 5) // 10)  # nearest hundredth, halves rounded up
+    codes = [_colour_codes(frame) for frame in frames]
+    used, lookup = _gif_palette(codes)
+    rgb = np.stack([LEVEL_TO_BYTE[(used >> 6) & 7], LEVEL_TO_BYTE[(used >> 3) & 7],
+                    LEVEL_TO_BYTE[used & 7]], axis=1)
+    flat_palette = rgb.astype(np.uint8).ravel().tolist()
+    images = []
+    for done, code in enumerate(codes, start=1):
+        pixels = _scaled(lookup[code], scale)
+        image = Image.frombytes("P", (pixels.shape[1], pixels.shape[0]), pixels.tobytes())
+        image.putpalette(flat_palette)
+        images.append(image)
+        _report(progress, done, len(codes))
+    # optimize=False: write the palette exactly as built here rather than let Pillow remap it.
+    options = {"save_all": True, "append_images": images[1:], "duration": hundredths * 10,
+               "optimize": False}
+    # GIF's loop count is extra plays after the first; no count at all means play once.
+    if loop == 0:
+        options["loop"] = 0
+    elif loop > 1:
+        options["loop"] = loop - 1
+    path = Path(path)
+    with _atomic(path, overwrite) as temporary:
+        images[0].save(temporary, format="GIF", **options)
+    return path
+
+
+def write_apng(frames: Iterable[FrameStore], path, delay_ms: int = 80, loop: int = 0,
+               scale: int = 1, progress: Progress | None = None, *,
+               overwrite: bool = False) -> Path:
+    """Write frames as an animated PNG (exact colours) via Pillow; returns the path written.
+
+    `progress(done, total)` is called as each frame has been converted for the encoder.
+    """
+    frames = _frames_list(frames)
+    scale = _check_scale(scale)
+    _check_timing(delay_ms, loop)
+    images = []
+    for done, frame in enumerate(frames, start=1):
+        images.append(to_image(frame, scale))
+        _report(progress, done, len(frames))
+    path = Path(path)
+    with _atomic(path, overwrite) as temporary:
+        images[0].save(temporary, format="PNG", save_all=True, append_images=images[1:],
+                       duration=delay_ms, loop=loop, default_image=False)
+    return path
