@@ -37,7 +37,11 @@ def closest(word: str, choices: Iterable[str]) -> str | None:
     if word.lower() in lowered and lowered[word.lower()] != word:
         return lowered[word.lower()]
     found = difflib.get_close_matches(word.lower(), list(lowered), n=1, cutoff=0.6)
-    return lowered[found[0]] if found else None
+    if found:
+        return lowered[found[0]]
+    # An abbreviation ('cond') is too short for difflib's ratio but unmistakable.
+    starts = [c for low, c in lowered.items() if len(word) >= 2 and low.startswith(word.lower())]
+    return starts[0] if len(starts) == 1 else None
 
 
 def did_you_mean(word: str, choices: Iterable[str]) -> str:
