@@ -204,9 +204,13 @@ def _far_vertex(scene: Scene, positions: np.ndarray, faces: np.ndarray, B: np.nd
     b, c = positions[:, B[owner]], positions[:, C[owner]]
     reach = np.linalg.norm(np.cross((c - b).T, (positions[:, candidates] - b).T), axis=1)
     best = np.lexsort((reach, owner))  # by edge, then by reach: the last of each edge wins
-    last = np.r_[owner[best][1:] != owner[best][:-1], True]
-    far = np.zeros(faces.size, dtype=np.int64)
-    far[owner[best][last]] = candidates[best][last]
+    ranked = owner[best]
+    last = np.ones(ranked.size, dtype=bool)
+    last[:-1] = ranked[1:] != ranked[:-1]
+    # A face without triangles keeps the edge's own end B: a degenerate triangle, so its
+    # orientation reads as 0 (edge-on) rather than as some unrelated vertex's.
+    far = np.array(B, dtype=np.int64)
+    far[ranked[last]] = candidates[best][last]
     return far
 
 

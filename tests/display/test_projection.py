@@ -16,6 +16,7 @@ from origami_repl.display.projection import (
 )
 from scenes import (
     diagonal_fold_positions,
+    make_scene,
     square_folded_on_diagonal,
     square_one_face,
     square_two_faces,
@@ -114,3 +115,10 @@ def test_fit_view_of_a_point_keeps_scale_one():
     assert view.scale == 1.0
     X, Y, _ = project(np.ones((3, 1)), view)
     assert np.allclose([X[0], Y[0]], [128.5, 128.5])
+
+
+def test_adjacent_overlap_of_a_face_without_triangles_is_zero():
+    """Section 5.5 needs a triangle on each side; a face with none reads as edge-on (0)."""
+    scene = make_scene([[0, 1, 2]], [0], [0.5, 0.5], edge_faces=[[0, 1]], edge_vertices=[[0, 2]])
+    _, positions = square_two_faces()
+    assert adjacent_overlap(scene, positions, view_of(0)).tolist() == [0]
