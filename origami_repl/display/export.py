@@ -19,7 +19,7 @@ from __future__ import annotations
 import contextlib
 import os
 import tempfile
-from collections.abc import Callable, Iterable, Iterator, Sequence
+from collections.abc import Callable, Iterable, Iterator
 from pathlib import Path
 
 import numpy as np
@@ -91,13 +91,13 @@ def _atomic(path: Path, overwrite: bool) -> Iterator[Path]:
 
 
 def _frames_list(frames: Iterable[FrameStore]) -> list[FrameStore]:
-    frames = list(frames) if not isinstance(frames, Sequence) else frames
-    if len(frames) == 0:
+    frames = list(frames)
+    if not frames:
         raise ValueError("no frames to write")
     for frame in frames:
         if not isinstance(frame, FrameStore):
             raise TypeError(f"frames must be FrameStore objects, got {type(frame).__name__}")
-    return list(frames)
+    return frames
 
 
 def _check_timing(delay_ms: int, loop: int) -> None:

@@ -38,6 +38,11 @@ def read_frames(path) -> tuple[list[np.ndarray], list[float], dict]:
     return pixels, durations, info
 
 
+def read_rgb(path) -> np.ndarray:
+    with Image.open(path) as image:
+        return np.asarray(image.convert("RGB"))
+
+
 def test_to_image_is_the_24_bit_view_scaled_by_blocks():
     """The exported picture is to_rgb24, each pixel an exact scale x scale block."""
     store = folding_frames(2)[1]
@@ -62,7 +67,7 @@ def test_png_pixels_equal_to_rgb24(tmp_path):
     with Image.open(path) as image:
         assert image.format == "PNG" and image.mode == "RGB" and image.size == (512, 512)
         assert np.array_equal(np.asarray(image)[::2, ::2], store.to_rgb24())
-    assert FrameStore.from_rgb24(np.asarray(Image.open(path))[::2, ::2]) == store
+    assert FrameStore.from_rgb24(read_rgb(path)[::2, ::2]) == store
 
 
 def test_png_refuses_to_overwrite_unless_told(tmp_path):
@@ -73,7 +78,7 @@ def test_png_refuses_to_overwrite_unless_told(tmp_path):
         write_png(FrameStore.blank((0, 0, 0)), path)
     assert path.read_bytes() == b"precious"
     write_png(FrameStore.blank((0, 0, 0)), path, overwrite=True)
-    assert Image.open(path).size == (256, 256)
+    assert read_rgb(path).shape == (256, 256, 3)
 
 
 def test_png_into_a_missing_folder_is_a_user_error(tmp_path):
@@ -130,7 +135,7 @@ def test_png_sequence_names_sort_in_frame_order(tmp_path):
     assert sorted(os.listdir(tmp_path / "seq")) == [p.name for p in paths]
     assert calls == [(1, 3), (2, 3), (3, 3)]
     for frame, path in zip(frames, paths):
-        assert np.array_equal(np.asarray(Image.open(path)), frame.to_rgb24())
+        assert np.array_equal(read_rgb(path), frame.to_rgb24())
     names = sequence_names(12345)
     assert names[0] == "frame_00001.png" and names == sorted(names)
 
@@ -166,7 +171,7 @@ def test_png_sequence_interrupted_reports_the_finished_files(tmp_path, monkeypat
     assert "2 of 5" in str(caught.value)
     assert sorted(os.listdir(tmp_path)) == ["frame_0001.png", "frame_0002.png"]
     for frame, path in zip(frames, caught.value.written):
-        assert np.array_equal(np.asarray(Image.open(path)), frame.to_rgb24())
+        assert np.array_equal(read_rgb(path), frame.to_rgb24())
 
 
 def test_gif_frames_duration_loop_and_exact_colours(tmp_path):
