@@ -78,6 +78,9 @@ def merge(expectations: Iterable[Expectation], *, can_end: bool) -> Expectation:
         hint = hint or e.hint
     if not kinds:
         return Expectation("any", can_end=can_end)
+    # Completable words come first: after `diag A C valley` the options are the main answer
+    # and an angle is also possible, whichever option happens to be declared first.
+    kinds.sort(key=lambda k: k not in ("keyword", "command"))
     return Expectation(kinds[0], tuple(choices), tuple(kinds[1:]), can_end=can_end, hint=hint)
 
 
