@@ -170,10 +170,11 @@ def point_cross(sheet: Sheet, points, name: str, a: str, b: str, c: str, d: str)
     return _paper_point_at(sheet, target, preferred, name)
 
 
-def corner_points(size: float) -> dict[str, PaperPoint]:
-    """The corners A, B, C, D of a fresh square, counter-clockwise from A at the origin."""
+def corner_points(size: float, names: tuple[str, str, str, str] = ("A", "B", "C", "D")) -> dict[str, PaperPoint]:
+    """The corners of a fresh square, counter-clockwise from the first at the origin (A, B, C, D)."""
     s = float(size)
-    return {"A": PaperPoint(0.0, 0.0), "B": PaperPoint(s, 0.0), "C": PaperPoint(s, s), "D": PaperPoint(0.0, s)}
+    places = ((0.0, 0.0), (s, 0.0), (s, s), (0.0, s))
+    return {n: PaperPoint(*uv) for n, uv in zip(names, places)}
 
 
 __all__ = [
