@@ -16,6 +16,7 @@ import numpy as np
 
 from origami_repl.display.framestore import SIZE
 from origami_repl.display.projection import ProjectedFaces
+from origami_repl.display.raster import expand_counts
 from origami_repl.display.scene import Scene
 
 COPLANAR = 1 - 1e-9  # |n_f . n_g| above this: the two faces lie in one plane
@@ -66,8 +67,8 @@ def _flat_edges(scene: Scene, faces: ProjectedFaces, fa, fb, mid_x, mid_y):
     lo = np.searchsorted(keys, wanted, side="left")
     hits = np.searchsorted(keys, wanted, side="right") - lo
     # A face pair may share several collinear mesh edges; test the boundary against each.
-    owner = np.repeat(np.arange(fa.size), hits)
-    edge = edge_index[lo[owner] + np.arange(owner.size) - np.repeat(np.cumsum(hits) - hits, hits)]
+    owner, rank = expand_counts(hits)
+    edge = edge_index[lo[owner] + rank]
     ends = np.asarray(scene.edge_vertices, dtype=np.int64).reshape(-1, 2)[edge]
     X, Y = faces.X, faces.Y
     near = _segment_distance(mid_x[owner], mid_y[owner], X[ends[:, 0]], Y[ends[:, 0]],

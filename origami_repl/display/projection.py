@@ -18,6 +18,7 @@ from dataclasses import dataclass
 import numpy as np
 
 from origami_repl.display.framestore import SIZE
+from origami_repl.display.raster import expand_counts
 from origami_repl.display.scene import Scene
 
 SCREEN_CENTRE = (1 + SIZE) / 2  # 128.5: halfway between the first and last pixel centres
@@ -197,9 +198,8 @@ def _far_vertex(scene: Scene, positions: np.ndarray, faces: np.ndarray, B: np.nd
     order = np.argsort(tri_face, kind="stable")
     start = np.searchsorted(tri_face[order], faces, side="left")
     count = np.searchsorted(tri_face[order], faces, side="right") - start
-    owner = np.repeat(np.arange(faces.size), count)  # which edge each candidate triangle serves
-    offset = np.arange(owner.size) - np.repeat(np.cumsum(count) - count, count)
-    candidates = np.asarray(scene.triangles)[order[start[owner] + offset]].ravel()
+    owner, rank = expand_counts(count)  # owner: the edge each candidate triangle serves
+    candidates = np.asarray(scene.triangles)[order[start[owner] + rank]].ravel()
     owner = np.repeat(owner, 3)
     b, c = positions[:, B[owner]], positions[:, C[owner]]
     reach = np.linalg.norm(np.cross((c - b).T, (positions[:, candidates] - b).T), axis=1)

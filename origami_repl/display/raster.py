@@ -23,8 +23,9 @@ DEGENERATE_AREA2 = 1e-12
 SPAN_EPS = 1e-9
 
 
-def _expand(count: np.ndarray) -> tuple[np.ndarray, np.ndarray]:
-    """For counts (m,): owner (sum,) = which entry each item belongs to, and its rank in it."""
+def expand_counts(count: np.ndarray) -> tuple[np.ndarray, np.ndarray]:
+    """Counts (m,) -> owner, rank (count.sum(),): item i belongs to entry owner[i] and is its
+    rank[i]-th item. The vectorised form of `for entry: for rank in range(count[entry])`."""
     owner = np.repeat(np.arange(count.size), count)
     rank = np.arange(owner.size) - np.repeat(np.cumsum(count) - count, count)
     return owner, rank
@@ -39,7 +40,7 @@ def _samples(x: np.ndarray, y: np.ndarray) -> tuple[np.ndarray, np.ndarray, np.n
     """
     y0 = np.clip(np.ceil(y.min(axis=1)), 1, SIZE + 1).astype(np.int64)
     y1 = np.clip(np.floor(y.max(axis=1)), 0, SIZE).astype(np.int64)
-    tri, rank = _expand(np.maximum(y1 - y0 + 1, 0))
+    tri, rank = expand_counts(np.maximum(y1 - y0 + 1, 0))
     row_index = y0[tri] + rank
     row = row_index.astype(float)
 
@@ -53,13 +54,14 @@ def _samples(x: np.ndarray, y: np.ndarray) -> tuple[np.ndarray, np.ndarray, np.n
     slack = SPAN_EPS * (1 + np.abs(x[tri]).max(axis=1))
     left = np.where(crosses, at, np.inf).min(axis=1) - slack
     right = np.where(crosses, at, -np.inf).max(axis=1) + slack
-    # A row met only at a vertex or along a horizontal edge: fall back to the triangle's box.
+    # Rounding could leave a row through a triangle's tip crossing no edge; use the box then
+    # (only ever too wide, and the barycentric test still decides).
     lonely = ~np.isfinite(left) | ~np.isfinite(right)
     left = np.where(lonely, xa.min(axis=1), left)
     right = np.where(lonely, xa.max(axis=1), right)
     x0 = np.clip(np.ceil(left), 1, SIZE + 1).astype(np.int64)
     x1 = np.clip(np.floor(right), 0, SIZE).astype(np.int64)
-    span, rank = _expand(np.maximum(x1 - x0 + 1, 0))
+    span, rank = expand_counts(np.maximum(x1 - x0 + 1, 0))
     return tri[span], x0[span] + rank, row_index[span]
 
 
@@ -94,11 +96,11 @@ def rasterise(
     tri, ids_in, x, y, z = tri[solid], ids_in[solid], x[solid], y[solid], z[solid]
     ex1, ey1, ex2, ey2, area2 = ex1[solid], ey1[solid], ex2[solid], ey2[solid], area2[solid]
 
-    # Per triangle: origin, the two barycentric gradients and the depth gradient, gathered once.
-    coef = np.stack([x[:, 0], y[:, 0], ey2 / area2, -ex2 / area2, -ey1 / area2, ex1 / area2,
-                     z[:, 0], z[:, 1] - z[:, 0], z[:, 2] - z[:, 0]], axis=1)
+    # Per triangle: origin, the gradients of b1 and b2, and depth at the origin and along the
+    # two edges. One contiguous row per coefficient keeps the per-sample gathers cheap.
+    k = np.stack([x[:, 0], y[:, 0], ey2 / area2, -ex2 / area2, -ey1 / area2, ex1 / area2,
+                  z[:, 0], z[:, 1] - z[:, 0], z[:, 2] - z[:, 0]])
     owner, px, py = _samples(x, y)
-    k = coef.T.copy()  # one contiguous row per coefficient makes the gathers below cheap
     dx, dy = px - k[0][owner], py - k[1][owner]
     b1 = k[2][owner] * dx + k[3][owner] * dy
     b2 = k[4][owner] * dx + k[5][owner] * dy

@@ -1,5 +1,7 @@
 """Drawing a frame: shading, front/back colour, hidden surfaces and clipping (paper section 5)."""
 
+import dataclasses
+
 import numpy as np
 import pytest
 
@@ -62,15 +64,31 @@ def test_square_covers_exactly_its_pixels():
     assert covered.max(axis=0).tolist() == [177, 177]
 
 
-def test_no_cracks_between_triangles_of_a_grid():
-    """Triangles sharing edges leave no uncovered pixel centre, even at an odd angle."""
+@pytest.mark.parametrize("view", [
+    View(theta_deg=0.0, pivot=(0.5, 0.5, 0.0), scale=100.0, centre=(128.0, 128.0)),  # edges on
+    View(theta_deg=17.0, pivot=(0.37, 0.61, 0.0), scale=137.0),                     # centres
+    View(theta_deg=33.3, pivot=(0.37, 0.61, 0.0), scale=137.0),
+])
+def test_no_cracks_between_triangles_of_a_grid(view):
+    """Triangles sharing edges leave no uncovered pixel centre, also where edges run exactly
+    through pixel centres."""
     scene, positions = grid_scene(5)
-    for theta in (0.0, 17.0, 33.3):
-        ids = render_ids(scene, positions, view_of(theta, scale=137.0, pivot=(0.37, 0.61, 0)))
-        rows = np.flatnonzero((ids >= 0).any(axis=1))
-        for row in rows:
-            cols = np.flatnonzero(ids[row] >= 0)
-            assert cols.size == cols[-1] - cols[0] + 1  # a convex shape: no holes in any row
+    ids = render_ids(scene, positions, view)
+    rows = np.flatnonzero((ids >= 0).any(axis=1))
+    assert rows.size == rows[-1] - rows[0] + 1  # no empty row through the middle
+    for row in rows:
+        cols = np.flatnonzero(ids[row] >= 0)
+        assert cols.size == cols[-1] - cols[0] + 1  # a convex shape: no holes in any row
+
+
+def test_triangle_order_does_not_matter():
+    """Exact depth ties go to the larger face id: shuffling the triangles changes nothing."""
+    scene, positions = grid_scene(4)
+    order = np.random.default_rng(5).permutation(scene.triangles.shape[0])
+    shuffled = dataclasses.replace(scene, triangles=scene.triangles[order],
+                                   triangle_face=scene.triangle_face[order])
+    view = View(theta_deg=0.0, pivot=(0.5, 0.5, 0.0), scale=100.0, centre=(128.0, 128.0))
+    assert np.array_equal(render_ids(scene, positions, view), render_ids(shuffled, positions, view))
 
 
 LAYERS = [(0.0, 1.0), (1.0, 0.0), (-3.0, 2.0), (5.0, 5.5), (1000.0, 999.0), (-0.5, -0.25)]
