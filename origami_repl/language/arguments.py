@@ -1,0 +1,404 @@
+"""Argument kinds that read one or two tokens: point names, pairs and segments, numbers,
+keywords, colours, paths, STEP[.FRAME] and command names."""
+
+from __future__ import annotations
+
+import re
+from typing import Any
+
+from .cursor import Cursor, Element, Expectation, error_at
+from .messages import did_you_mean, or_list, quote
+from .numeric import (
+    describe_range,
+    format_number,
+    in_range,
+    looks_numeric,
+    read_integer,
+    read_number,
+    refuse_odd,
+)
+from .tokens import Span, is_point_name, split_names
+
+# Colours are validated by the display; here a colour only has to be one plain word or code.
+_COLOUR = re.compile(r"[A-Za-z0-9_-]+")
+_STEP_FRAME = re.compile(r"([+-]?[0-9]+)(?:\.([0-9]+))?")
+
+
+def _check_point(tok: Span, cur: Cursor, needs: str) -> str:
+    """The point name in `tok`, or the error saying why it is not one."""
+    text = tok.text
+    if text in cur.reserved:
+        raise error_at(tok, f"expected {needs}, got the keyword {quote(text)}")
+    if is_point_name(text):
+        return text
+    names = split_names(text)
+    if names:
+        raise error_at(
+            tok, f"{quote(text)} is {len(names)} points ({' '.join(names)}); expected {needs}"
+        )
+    if looks_numeric(text):
+        raise error_at(tok, f"expected {needs}, got the number {quote(text)}")
+    raise error_at(
+        tok, f"expected {needs} (a letter, then optional digits, like E or E1), got {quote(text)}"
+    )
+
+
+def _need_name(value: Any) -> str:
+    if not isinstance(value, str) or not is_point_name(value):
+        raise ValueError(f"not a point name: {value!r}")
+    return value
+
+
+class Point(Element):
+    """One point name, e.g. the P of `move P` or the NAME of `point NAME ...`."""
+
+    def __init__(self, field: str, metavar: str = "P", *, needs: str = "a point name", doc: str = ""):
+        self.field, self.metavar, self.needs, self.doc = field, metavar, needs, doc
+
+    def fields(self):
+        return (self.field,)
+
+    def accepts(self, tok, cur):
+        return is_point_name(tok.text) and tok.text not in cur.reserved
+
+    def expectation(self):
+        return Expectation("point", hint=self.metavar)
+
+    def parse(self, cur):
+        tok = cur.require(self.expectation(), self.needs)
+        cur.values[self.field] = _check_point(tok, cur, self.needs)
+        cur.take("point")
+
+    def render(self, obj, reserved):
+        return [_need_name(getattr(obj, self.field))]
+
+
+class Pair(Element):
+    """Two point names, typed `AC` (one token that splits into exactly two) or `A C`.
+    Printed apart; a Segment prints joined (`EF`) when both names are single letters."""
+
+    joined = False
+
+    def __init__(self, field: str, metavar: str = "PAIR", *, needs: str = "two points", doc: str = ""):
+        self.field, self.metavar, self.needs, self.doc = field, metavar, needs, doc
+
+    def fields(self):
+        return (self.field,)
+
+    def accepts(self, tok, cur):
+        names = split_names(tok.text)
+        return bool(names) and len(names) <= 2 and tok.text not in cur.reserved
+
+    def expectation(self):
+        return Expectation("point", hint=self.metavar)
+
+    def parse(self, cur):
+        tok = cur.require(self.expectation(), self.needs)
+        if tok.text in cur.reserved:
+            raise error_at(tok, f"expected {self.needs}, got the keyword {quote(tok.text)}")
+        names = split_names(tok.text)
+        if names and len(names) == 2:
+            cur.take("pair")
+            cur.values[self.field] = (names[0], names[1])
+        elif names and len(names) == 1:
+            cur.take("point")
+            second = cur.require(self.expectation(), self.needs)
+            cur.values[self.field] = (names[0], _check_point(second, cur, "a second point"))
+            cur.take("point")
+        elif names:
+            raise error_at(
+                tok,
+                f"{quote(tok.text)} is {len(names)} points ({' '.join(names)}); "
+                f"expected {self.needs}, like 'AB' or 'A B'",
+            )
+        else:
+            _check_point(tok, cur, self.needs)  # always raises: not a point name
+            raise AssertionError("unreachable")
+
+    def render(self, obj, reserved):
+        a, b = getattr(obj, self.field)
+        a, b = _need_name(a), _need_name(b)
+        # `on` would read as the keyword, not the points o and n.
+        if self.joined and len(a) == 1 and len(b) == 1 and a + b not in reserved:
+            return [a + b]
+        return [a, b]
+
+
+class Segment(Pair):
+    """The line (or direction) from a first to a second point."""
+
+    joined = True
+
+    def __init__(self, field: str, metavar: str = "SEG", *, needs: str = "two points", doc: str = ""):
+        super().__init__(field, metavar, needs=needs, doc=doc)
+
+
+class Number(Element):
+    """An exact number (fractions.Fraction that remembers its text) within a range."""
+
+    def __init__(
+        self,
+        field: str,
+        metavar: str,
+        *,
+        noun: str,
+        lo=None,
+        hi=None,
+        lo_open: bool = False,
+        hi_open: bool = False,
+        unit: str = "",
+        doc: str = "",
+    ):
+        self.field, self.metavar, self.noun, self.doc = field, metavar, noun, doc
+        self.lo, self.hi, self.lo_open, self.hi_open, self.unit = lo, hi, lo_open, hi_open, unit
+
+    def fields(self):
+        return (self.field,)
+
+    def accepts(self, tok, cur):
+        return looks_numeric(tok.text)
+
+    def expectation(self):
+        return Expectation("number", hint=self.metavar)
+
+    def range_text(self) -> str:
+        text = describe_range(self.lo, self.hi, self.lo_open, self.hi_open)
+        return f"{text} {self.unit}" if self.unit else text
+
+    def _read(self, tok: Span):
+        return read_number(tok, self.noun)
+
+    def parse(self, cur):
+        tok = cur.require(self.expectation(), f"{self.noun} ({self.range_text()})")
+        value = self._read(tok)
+        if not in_range(value, self.lo, self.hi, self.lo_open, self.hi_open):
+            raise error_at(tok, f"{self.noun} must be {self.range_text()}, got {quote(tok.text)}")
+        cur.values[self.field] = value
+        cur.take("number")
+
+    def render(self, obj, reserved):
+        return [format_number(getattr(obj, self.field))]
+
+    def details(self):
+        if not self.doc:
+            return []
+        return [(self.usage(), f"{self.doc}; {self.range_text()}")]
+
+
+class Integer(Number):
+    """A whole number within a range (counts, step numbers, milliseconds)."""
+
+    def _read(self, tok):
+        return read_integer(tok, self.noun)
+
+    def render(self, obj, reserved):
+        value = getattr(obj, self.field)
+        if not isinstance(value, int) or isinstance(value, bool):
+            raise ValueError(f"{self.field} must be an int, not {value!r}")
+        return [str(value)]
+
+    def details(self):
+        if not self.doc:
+            return []
+        return [(self.usage(), f"{self.doc}; a whole number {self.range_text()}")]
+
+
+class Keyword(Element):
+    """One of a few fixed words, optionally mapped to values (`on` -> True)."""
+
+    def __init__(
+        self,
+        field: str,
+        choices: tuple[str, ...],
+        *,
+        values: dict[str, Any] | None = None,
+        metavar: str = "",
+        doc: str = "",
+    ):
+        self.field, self.choices, self.doc = field, tuple(choices), doc
+        self.values = values or {c: c for c in self.choices}
+        self.metavar = metavar or "|".join(self.choices)
+
+    def fields(self):
+        return (self.field,)
+
+    def accepts(self, tok, cur):
+        return tok.text in self.choices
+
+    def expectation(self):
+        return Expectation("keyword", self.choices, hint=self.metavar)
+
+    def words(self):
+        return set(self.choices)
+
+    def parse(self, cur):
+        tok = cur.require(self.expectation(), or_list(self.choices))
+        if tok.text not in self.choices:
+            raise error_at(
+                tok,
+                f"expected {or_list(self.choices)}, got {quote(tok.text)}"
+                + did_you_mean(tok.text, self.choices),
+            )
+        cur.values[self.field] = self.values[tok.text]
+        cur.take("keyword")
+
+    def render(self, obj, reserved):
+        value = getattr(obj, self.field)
+        for word, v in self.values.items():
+            if v == value and type(v) is type(value):
+                return [word]
+        raise ValueError(f"{self.field} must be one of {self.choices}, not {value!r}")
+
+    def details(self):
+        if not self.doc:
+            return []
+        name = self.usage()
+        if name == "|".join(self.choices):
+            return [(name, self.doc)]
+        return [(name, f"{self.doc}: {or_list(self.choices)}")]
+
+
+class Colour(Element):
+    """A colour as typed: a code like 712 or a word; the display says which exist."""
+
+    def __init__(self, field: str, metavar: str, *, needs: str, doc: str = ""):
+        self.field, self.metavar, self.needs, self.doc = field, metavar, needs, doc
+
+    def fields(self):
+        return (self.field,)
+
+    def accepts(self, tok, cur):
+        return _COLOUR.fullmatch(tok.text) is not None
+
+    def expectation(self):
+        return Expectation("colour", hint=self.metavar)
+
+    def parse(self, cur):
+        tok = cur.require(self.expectation(), self.needs)
+        if not _COLOUR.fullmatch(tok.text):
+            raise error_at(
+                tok, f"expected {self.needs} (a code like 712 or a colour word), got {quote(tok.text)}"
+            )
+        cur.values[self.field] = tok.text
+        cur.take("colour")
+
+    def render(self, obj, reserved):
+        value = getattr(obj, self.field)
+        if not isinstance(value, str) or not _COLOUR.fullmatch(value):
+            raise ValueError(f"not a colour word or code: {value!r}")
+        return [value]
+
+
+def _path_text(path: Any) -> str:
+    """A path as it must be typed: bare unless it holds a space or '#', then in quotes."""
+    if (
+        not isinstance(path, str)
+        or not path
+        or '"' in path
+        or any(c in "\r\n" or (ord(c) < 32 and c != "\t") or ord(c) == 127 for c in path)
+    ):
+        raise ValueError(f"a path that cannot be typed: {path!r}")
+    if any(c.isspace() or c == "#" for c in path):
+        return f'"{path}"'
+    return path
+
+
+class Path(Element):
+    """A file path: one bare token (letters, digits, / . - _ ~ and the like) or "in quotes"."""
+
+    def __init__(self, field: str, metavar: str = "PATH", *, needs: str = "a file path", doc: str = ""):
+        self.field, self.metavar, self.needs, self.doc = field, metavar, needs, doc
+
+    def fields(self):
+        return (self.field,)
+
+    def expectation(self):
+        return Expectation("path", hint=self.metavar)
+
+    def parse(self, cur):
+        tok = cur.require(self.expectation(), self.needs)
+        value = tok.value
+        if tok.quoted and not value:
+            raise error_at(tok, 'the path "" is empty')
+        cur.values[self.field] = value
+        cur.take("path")
+
+    def render(self, obj, reserved):
+        return [_path_text(getattr(obj, self.field))]
+
+
+class StepFrame(Element):
+    """`STEP` or `STEP.FRAME`, both whole numbers from 1 (e.g. `3` or `3.5`)."""
+
+    metavar = "STEP[.FRAME]"
+
+    def __init__(self, step_field: str, frame_field: str, *, doc: str = ""):
+        self.step_field, self.frame_field, self.doc = step_field, frame_field, doc
+
+    def fields(self):
+        return (self.step_field, self.frame_field)
+
+    def accepts(self, tok, cur):
+        return looks_numeric(tok.text)
+
+    def expectation(self):
+        return Expectation("number", hint=self.metavar)
+
+    def parse(self, cur):
+        tok = cur.require(self.expectation(), "a step number")
+        refuse_odd(tok, "the step")
+        m = _STEP_FRAME.fullmatch(tok.text)
+        if not m:
+            raise error_at(
+                tok, f"expected STEP or STEP.FRAME in whole numbers, like 3 or 3.5, got {quote(tok.text)}"
+            )
+        step = int(m[1])
+        frame = None if m[2] is None else int(m[2])
+        if step < 1:
+            raise error_at(tok, f"the step number must be at least 1, got {quote(tok.text)}")
+        if frame is not None and frame < 1:
+            raise error_at(tok, f"the frame number must be at least 1, got {quote(tok.text)}")
+        cur.values[self.step_field] = step
+        cur.values[self.frame_field] = frame
+        cur.take("number")
+
+    def render(self, obj, reserved):
+        step, frame = getattr(obj, self.step_field), getattr(obj, self.frame_field)
+        if not isinstance(step, int) or (frame is not None and not isinstance(frame, int)):
+            raise ValueError(f"not a step/frame: {step!r}.{frame!r}")
+        return [str(step) if frame is None else f"{step}.{frame}"]
+
+
+class Topic(Element):
+    """A command name (for `help`); aliases are accepted and stored as the canonical name."""
+
+    metavar = "COMMAND"
+
+    def __init__(self, field: str, *, doc: str = ""):
+        self.field, self.doc = field, doc
+
+    def fields(self):
+        return (self.field,)
+
+    def expectation(self):
+        from .registry import command_names  # the table is built from these elements
+
+        return Expectation("command", tuple(command_names()), hint=self.metavar)
+
+    def parse(self, cur):
+        from .registry import lookup, unknown_command
+
+        tok = cur.require(self.expectation(), "a command name")
+        spec = lookup(tok.text)
+        if spec is None:
+            raise unknown_command(tok)
+        cur.values[self.field] = spec.name
+        cur.take("keyword")
+
+    def render(self, obj, reserved):
+        from .registry import lookup
+
+        spec = lookup(getattr(obj, self.field))
+        if spec is None:
+            raise ValueError(f"no command {getattr(obj, self.field)!r}")
+        return [spec.name]
