@@ -28,7 +28,7 @@ class Expectation:
     choices: keywords (or command names) valid here, unfiltered; see matching().
     also:    other kinds also valid here, e.g. ('number',) where a fold angle may follow.
     prefix:  the part of the token before the cursor ('' after a space).
-    can_end: the line before the cursor is already a complete command.
+    can_end: the whole tokens before the cursor already make a complete command.
     hint:    the usage name of what is expected ('T', 'PATH', 'P'), for a toolbar.
     command: the canonical name of the command being typed, if known.
     """

@@ -15,7 +15,8 @@ from .tokens import Span
 
 
 class Opt:
-    """One option inside Options. `key` names what a repeat conflicts with."""
+    """One option inside Options: how to recognise its first token, parse, print and offer it.
+    A second use of the same Opt (a repeat, or the other word of a Choice) is an error."""
 
     doc = ""
 
