@@ -54,8 +54,14 @@ class Document:
         object.__setattr__(self, "points", MappingProxyType(dict(self.points)))
 
     @classmethod
-    def new(cls, size: float = DEFAULT_SIZE, settings: Settings | None = None, lines: tuple[str, ...] = ()) -> "Document":
-        return cls(new_square(size), corner_points(size), (), settings or Settings(), lines)
+    def new(
+        cls,
+        size: float = DEFAULT_SIZE,
+        settings: Settings | None = None,
+        lines: tuple[str, ...] = (),
+        corners: tuple[str, str, str, str] = ("A", "B", "C", "D"),
+    ) -> "Document":
+        return cls(new_square(size), corner_points(size, corners), (), settings or Settings(), lines)
 
     def with_(self, **changes) -> "Document":
         return replace(self, **changes)

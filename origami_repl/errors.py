@@ -56,3 +56,17 @@ class SessionFileError(OrigamiError):
 
 class LimitError(OrigamiError):
     """A documented limit (frames per step, faces, steps, export size) was passed."""
+
+
+class CommandError(OrigamiError):
+    """A command that parsed but cannot be carried out, located in its line for a caret."""
+
+    def __init__(self, message: str, *, column: int = 1, width: int = 1, cause: OrigamiError | None = None):
+        super().__init__(message, subject=getattr(cause, "subject", None))
+        self.column = column
+        self.width = max(1, width)
+        self.cause = cause
+
+
+class ExportError(OrigamiError):
+    """An export that cannot be written as asked (format, path)."""

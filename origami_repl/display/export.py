@@ -16,9 +16,7 @@ the file has fewer frames but plays exactly the same.
 
 from __future__ import annotations
 
-import contextlib
 import os
-import tempfile
 from collections.abc import Callable, Iterable, Iterator
 from pathlib import Path
 
@@ -26,6 +24,7 @@ import numpy as np
 from PIL import Image
 
 from origami_repl.display.framestore import LEVEL_TO_BYTE, LEVELS, FrameStore
+from origami_repl.atomic import atomic_path, refuse_existing
 from origami_repl.errors import LimitError, OrigamiError
 
 MAX_SCALE = 16
@@ -61,35 +60,6 @@ def to_image(store: FrameStore, scale: int = 1) -> Image.Image:
     return Image.fromarray(_scaled(store.to_rgb24(), _check_scale(scale)))
 
 
-def _refuse_existing(path: Path, overwrite: bool) -> None:
-    if not overwrite and os.path.lexists(path):
-        raise OrigamiError(
-            f"{path} already exists; not overwriting it (force with overwrite=True)",
-            subject=str(path),
-        )
-
-
-@contextlib.contextmanager
-def _atomic(path: Path, overwrite: bool) -> Iterator[Path]:
-    """Yield a temporary path beside `path`; move it onto `path` only if the block finishes."""
-    path = Path(path)
-    _refuse_existing(path, overwrite)
-    folder = path.parent
-    if not folder.is_dir():
-        raise OrigamiError(f"cannot write {path}: folder {folder} does not exist",
-                           subject=str(path))
-    handle, temporary = tempfile.mkstemp(prefix=f".{path.name}.", suffix=".part", dir=folder)
-    os.close(handle)
-    try:
-        yield Path(temporary)
-        os.replace(temporary, path)
-    except BaseException:
-        # BaseException on purpose: Ctrl-C must not leave the temporary file behind either.
-        with contextlib.suppress(FileNotFoundError):
-            os.unlink(temporary)
-        raise
-
-
 def _frames_list(frames: Iterable[FrameStore]) -> list[FrameStore]:
     frames = list(frames)
     if not frames:
@@ -116,7 +86,7 @@ def write_png(store: FrameStore, path, scale: int = 1, *, overwrite: bool = Fals
     """Write one frame as a PNG; returns the path written."""
     image = to_image(store, scale)
     path = Path(path)
-    with _atomic(path, overwrite) as temporary:
+    with atomic_path(path, overwrite) as temporary:
         image.save(temporary, format="PNG")
     return path
 
@@ -141,7 +111,7 @@ def write_png_sequence(frames: Iterable[FrameStore], directory, prefix: str = "f
     folder = Path(directory)
     paths = [folder / name for name in sequence_names(len(frames), prefix)]
     for path in paths:
-        _refuse_existing(path, overwrite)
+        refuse_existing(path, overwrite)
     folder.mkdir(parents=True, exist_ok=True)
     written: list[Path] = []
     try:
@@ -209,7 +179,7 @@ def write_gif(frames: Iterable[FrameStore], path, delay_ms: int = 80, loop: int 
     elif loop > 1:
         options["loop"] = loop - 1
     path = Path(path)
-    with _atomic(path, overwrite) as temporary:
+    with atomic_path(path, overwrite) as temporary:
         images[0].save(temporary, format="GIF", **options)
     return path
 
@@ -229,7 +199,7 @@ def write_apng(frames: Iterable[FrameStore], path, delay_ms: int = 80, loop: int
         images.append(to_image(frame, scale))
         _report(progress, done, len(frames))
     path = Path(path)
-    with _atomic(path, overwrite) as temporary:
+    with atomic_path(path, overwrite) as temporary:
         images[0].save(temporary, format="PNG", save_all=True, append_images=images[1:],
                        duration=delay_ms, loop=loop, default_image=False)
     return path

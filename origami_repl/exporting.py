@@ -1,0 +1,86 @@
+"""Exporting a document's animation: PNG sequences, GIF, APNG, plain text and FOLD.
+
+The format comes from the command (`export PATH FORMAT`) or from PATH: `.gif`, `.apng` or `.png`
+(an animated PNG), `.fold`, `.txt` (the plain-text preview of every frame); a folder, or a path
+without a suffix, receives a numbered PNG sequence. Every file is written atomically.
+"""
+
+from __future__ import annotations
+
+from pathlib import Path
+from typing import Callable
+
+from .atomic import atomic_write_text
+from .display import export as images
+from .display.preview import preview_text
+from .document import Document
+from .errors import ExportError, LimitError, OrigamiError
+from .timeline import iter_frames
+
+FORMATS = ("png", "gif", "apng", "fold", "text")
+DEFAULT_DELAY_MS = 80
+MAX_EXPORT_FRAMES = 20000  # frames per export: ~12 GB of planes; beyond this refuse early
+MAX_EXPORT_PIXELS = 4096  # scale * 256 at most this wide
+
+
+def format_for(path: Path, fmt: str | None) -> str:
+    """The export format a path asks for."""
+    if fmt is not None:
+        return fmt
+    suffix = path.suffix.lower()
+    by_suffix = {".gif": "gif", ".apng": "apng", ".png": "apng", ".fold": "fold", ".txt": "text"}
+    if suffix in by_suffix:
+        return by_suffix[suffix]
+    if suffix == "" or path.is_dir():
+        return "png"
+    raise ExportError(
+        f"cannot tell the format of '{path.name}'; end it in .gif, .apng, .png, .fold or .txt, "
+        "give a folder for a PNG sequence, or name the format: export PATH gif",
+        subject=str(path),
+    )
+
+
+def export(
+    doc: Document,
+    path: Path,
+    fmt: str | None = None,
+    *,
+    scale: int | None = None,
+    delay: int | None = None,
+    loop: int | None = None,
+    overwrite: bool = False,
+    progress: Callable[[int, int], None] | None = None,
+) -> list[Path]:
+    """Write the whole animation to `path`; returns the files written."""
+    path = Path(path)
+    fmt = format_for(path, fmt)
+    scale = 1 if scale is None else scale
+    if scale * 256 > MAX_EXPORT_PIXELS:
+        raise LimitError(f"scale {scale} would make {scale * 256} px frames; the limit is {MAX_EXPORT_PIXELS // 256}", subject=str(scale))
+    if doc.frame_count > MAX_EXPORT_FRAMES:
+        raise LimitError(f"the animation has {doc.frame_count} frames; an export holds at most {MAX_EXPORT_FRAMES}")
+    delay = DEFAULT_DELAY_MS if delay is None else delay
+    loop = 0 if loop is None else loop
+    if fmt == "fold":
+        from .fold_export import write_fold
+
+        return [write_fold(doc, path, overwrite=overwrite)]
+    frames = iter_frames(doc)
+    if fmt == "text":
+        texts = []
+        for i, store in enumerate(frames, start=1):
+            texts.append(f"# frame {i}\n" + preview_text(store, 64, 32, "plain", background=doc.settings.background))
+            if progress:
+                progress(i, doc.frame_count)
+        return [atomic_write_text(path, "".join(texts), overwrite=overwrite)]
+    try:
+        if fmt == "png":
+            path.mkdir(parents=True, exist_ok=True)
+            return images.write_png_sequence(frames, path, scale=scale, progress=progress, overwrite=overwrite)
+        if fmt == "gif":
+            return [images.write_gif(frames, path, delay_ms=delay, loop=loop, scale=scale, progress=progress, overwrite=overwrite)]
+        if fmt == "apng":
+            return [images.write_apng(frames, path, delay_ms=delay, loop=loop, scale=scale, progress=progress, overwrite=overwrite)]
+    except ValueError as e:  # the writers' own argument checks
+        raise OrigamiError(str(e)) from None
+    raise ExportError(f"unknown export format '{fmt}'; use one of {', '.join(FORMATS)}", subject=fmt)

@@ -1,0 +1,151 @@
+"""What each model-changing command does to a document: pure functions, Document -> Document.
+
+The fold engine raises in the user's words; nothing here prints. A command either returns the
+whole new document or raises, so the document the caller holds is never half changed.
+"""
+
+from __future__ import annotations
+
+from fractions import Fraction
+
+from .. import document as d
+from ..display.palette import parse_colour
+from ..errors import LimitError, OrigamiError
+from ..paper.compound import CompoundSpec, Drive, compound_fold
+from ..paper.folds import FoldSpec, basic_fold, turn_over
+from ..paper.points import point_cross, point_mid, point_on
+from ..paper.unfold import unfold_step
+from . import commands as c
+
+
+def fold_spec(kind: str, a: str, b: str, options: c.FoldOptions) -> FoldSpec:
+    """The engine's FoldSpec for a diag/parallel command's options, with the language defaults."""
+    return FoldSpec(
+        kind=kind,
+        a=a,
+        b=b,
+        sense=options.resolved_sense,
+        angle=float(options.resolved_angle),
+        move=options.move,
+        flap=options.resolved_scope == "flap",
+        flap_point=options.flap_point,
+        unfold=options.unfold,
+    )
+
+
+def _check_limits(doc: d.Document) -> d.Document:
+    if len(doc.steps) > d.MAX_STEPS:
+        raise LimitError(f"a session holds at most {d.MAX_STEPS} steps")
+    if doc.sheet.face_count > d.MAX_FACES:
+        raise LimitError(
+            f"this fold would make {doc.sheet.face_count} faces; a model holds at most {d.MAX_FACES}"
+        )
+    if doc.frame_count > d.MAX_TOTAL_FRAMES:
+        raise LimitError(f"the animation would have {doc.frame_count} frames; the limit is {d.MAX_TOTAL_FRAMES}")
+    return doc
+
+
+def _with_step(doc: d.Document, step, line: str) -> d.Document:
+    return _check_limits(doc.with_(sheet=step.end, steps=doc.steps + (step,), lines=doc.lines + (line,)))
+
+
+def _set(doc: d.Document, line: str, **settings) -> d.Document:
+    from dataclasses import replace
+
+    return doc.with_(settings=replace(doc.settings, **settings), lines=doc.lines + (line,))
+
+
+def apply(doc: d.Document, cmd: c.Command, line: str) -> d.Document:
+    """The document after `cmd` (typed as `line`); raises OrigamiError and changes nothing."""
+    s = doc.settings
+    text = cmd.to_text()
+    if isinstance(cmd, c.New):
+        size = d.DEFAULT_SIZE if cmd.size is None else float(cmd.size)
+        corners = getattr(cmd, "corners", None) or ("A", "B", "C", "D")
+        fresh = d.Document.new(size, s, doc.lines + (line,), corners=tuple(corners))
+        return fresh
+    if isinstance(cmd, c.PointOn):
+        _free_name(doc, cmd.name)
+        p = point_on(doc.sheet, doc.points, cmd.name, cmd.segment[0], cmd.segment[1], Fraction(cmd.t))
+        return doc.with_(points={**doc.points, cmd.name: p}, lines=doc.lines + (line,))
+    if isinstance(cmd, c.PointMid):
+        _free_name(doc, cmd.name)
+        p = point_mid(doc.sheet, doc.points, cmd.name, *cmd.pair)
+        return doc.with_(points={**doc.points, cmd.name: p}, lines=doc.lines + (line,))
+    if isinstance(cmd, c.PointCross):
+        _free_name(doc, cmd.name)
+        p = point_cross(doc.sheet, doc.points, cmd.name, *cmd.first, *cmd.second)
+        return doc.with_(points={**doc.points, cmd.name: p}, lines=doc.lines + (line,))
+    if isinstance(cmd, c.Diag):
+        step = basic_fold(doc.sheet, doc.points, fold_spec("diag", *cmd.pair, cmd.options), s.frames, text)
+        return _with_step(doc, step, line)
+    if isinstance(cmd, c.Parallel):
+        step = basic_fold(doc.sheet, doc.points, fold_spec("parallel", *cmd.segment, cmd.options), s.frames, text)
+        return _with_step(doc, step, line)
+    if isinstance(cmd, c.Flip):
+        return _with_step(doc, turn_over(doc.sheet, s.frames, text), line)
+    if isinstance(cmd, c.Unfold):
+        if not 1 <= cmd.step <= len(doc.steps):
+            raise OrigamiError(f"step {cmd.step} does not exist; there are {len(doc.steps)} steps", subject=str(cmd.step))
+        step = unfold_step(doc.sheet, doc.steps[cmd.step - 1], cmd.step, s.frames, text)
+        return _with_step(doc, step, line)
+    if hasattr(c, "Compound") and isinstance(cmd, c.Compound):
+        spec = CompoundSpec(
+            drives=tuple(
+                Drive(tuple(dr.points), fold_spec(dr.kind, dr.pair[0], dr.pair[1], dr.options)) for dr in cmd.drives
+            ),
+            solve=tuple(cmd.solve),
+            onto=tuple(cmd.onto) if cmd.onto else (),
+        )
+        return _with_step(doc, compound_fold(doc.sheet, doc.points, spec, s.frames, text), line)
+    if isinstance(cmd, c.Frames):
+        return _set(doc, line, frames=cmd.count)
+    if isinstance(cmd, c.View):
+        return _set(doc, line, view=float(cmd.theta))
+    if isinstance(cmd, c.Interp):
+        return _set(doc, line, interp=cmd.mode)
+    if isinstance(cmd, c.Colors):
+        front = _colour(cmd.front)
+        back = _colour(cmd.back)
+        bg = s.background if cmd.background is None else _colour(cmd.background)
+        return _set(doc, line, front=front, back=back, background=bg)
+    if isinstance(cmd, c.Preview):
+        return _set(doc, line, preview=cmd.enabled)
+    if isinstance(cmd, c.Outlines):
+        return _set(doc, line, outlines=cmd.enabled)
+    if isinstance(cmd, c.Fit):
+        return _set(doc, line, fit=cmd.enabled)
+    raise TypeError(f"{type(cmd).__name__} does not change the model")
+
+
+MODEL_COMMANDS = (
+    c.New,
+    c.PointOn,
+    c.PointMid,
+    c.PointCross,
+    c.Diag,
+    c.Parallel,
+    c.Flip,
+    c.Unfold,
+    c.Frames,
+    c.View,
+    c.Interp,
+    c.Colors,
+    c.Preview,
+    c.Outlines,
+    c.Fit,
+) + ((c.Compound,) if hasattr(c, "Compound") else ())
+
+FOLD_COMMANDS = (c.Diag, c.Parallel, c.Flip, c.Unfold) + ((c.Compound,) if hasattr(c, "Compound") else ())
+
+
+def _colour(text: str):
+    try:
+        return parse_colour(text)
+    except ValueError as e:
+        raise OrigamiError(str(e), subject=text) from None
+
+
+def _free_name(doc: d.Document, name: str) -> None:
+    if name in doc.points:
+        raise OrigamiError(f"point {name} already exists; choose another name", subject=name)

@@ -1,0 +1,217 @@
+"""The one execute path shared by the REPL, replay and check: a line in, a new document out.
+
+The interpreter holds the document, the undo and redo stacks and where relative paths start.
+Every line either applies whole or raises a CommandError (or ParseError) carrying the column of
+the word to blame, and the document is then exactly what it was. Nothing here prints: results
+come back as an Outcome for the shell to show.
+"""
+
+from __future__ import annotations
+
+import os
+from dataclasses import dataclass, field
+from pathlib import Path
+from typing import Callable
+
+from ..document import Document
+from ..errors import CommandError, OrigamiError, ParseError, SessionFileError
+from . import commands as c
+from .apply import FOLD_COMMANDS, MODEL_COMMANDS, apply
+from .messages import suggest_name
+from .parser import parse_with_comment, span_of
+from .reports import check_report, check_text, help_text, points_text, steps_text
+from .session_text import parse_session
+from ..timeline import FrameRef, resolve
+
+MAX_LOAD_DEPTH = 8  # a session loading a session loading ... ends here, not in a loop
+
+
+@dataclass
+class Outcome:
+    """What a line did, for the shell to show.
+
+    text: a report to print; show: a frame to preview; play: a step (1-based) or 0 for all;
+    changed: the document changed; quit: the person asked to leave; written: files written.
+    """
+
+    text: str = ""
+    show: FrameRef | None = None
+    play: int | None = None
+    changed: bool = False
+    quit: bool = False
+    written: list[Path] = field(default_factory=list)
+    command: c.Command | None = None
+
+
+class Interpreter:
+    """Runs command lines against a document with undo and redo.
+
+    base_dir: where relative paths in commands start (a session file's folder while it runs).
+    progress: called as progress(done, total) during exports.
+    """
+
+    def __init__(self, document: Document | None = None, base_dir: Path | None = None, progress: Callable | None = None):
+        self.document = document or Document.new()
+        self.base_dir = Path(base_dir) if base_dir is not None else Path.cwd()
+        self.progress = progress
+        self.undo_stack: list[Document] = []
+        self.redo_stack: list[Document] = []
+        self.session_path: Path | None = None
+        self._depth = 0
+
+    # ---- one line -----------------------------------------------------------------------------
+    def run_line(self, line: str) -> Outcome:
+        """Parse and execute one line. Raises ParseError/CommandError; then nothing changed."""
+        command, _comment = parse_with_comment(line)
+        if command is None:
+            if line.strip():
+                self.document = self.document.with_(lines=self.document.lines + (line.rstrip("\n"),))
+            return Outcome()
+        return self.execute(command, line.rstrip("\n"))
+
+    def execute(self, command: c.Command, line: str) -> Outcome:
+        try:
+            return self._execute(command, line)
+        except (ParseError, CommandError):
+            raise
+        except OrigamiError as e:
+            raise self._locate(command, line, e) from None
+
+    def _locate(self, command: c.Command, line: str, e: OrigamiError) -> CommandError:
+        """Put the caret under the word the error is about (a point, a number), else the command."""
+        message = e.message
+        col, width = 1, len(command.spans[0].text) if command.spans else 1
+        if e.subject:
+            where = span_of(command, e.subject)
+            if where is None:
+                for span in command.spans:
+                    if span.value == e.subject or span.text == e.subject:
+                        where = (span.column, span.width)
+                        break
+            if where is not None:
+                col, width = where
+        if type(e).__name__ == "UnknownPointError" and e.subject:
+            message = suggest_name(e.subject, self.document.points)
+        return CommandError(message, column=col, width=width, cause=e)
+
+    def _commit(self, new: Document) -> None:
+        self.undo_stack.append(self.document)
+        self.redo_stack.clear()
+        self.document = new
+
+    def _execute(self, cmd: c.Command, line: str) -> Outcome:
+        doc = self.document
+        if isinstance(cmd, MODEL_COMMANDS):
+            new = apply(doc, cmd, line)
+            self._commit(new)
+            ref = resolve(new, None, None)
+            return Outcome(changed=True, show=ref if isinstance(cmd, FOLD_COMMANDS + (c.New,)) else None, command=cmd)
+        if isinstance(cmd, c.Undo):
+            n = cmd.times
+            if n > len(self.undo_stack):
+                raise OrigamiError(f"nothing to undo" if not self.undo_stack else f"only {len(self.undo_stack)} commands can be undone", subject=str(n))
+            for _ in range(n):
+                self.redo_stack.append(self.document)
+                self.document = self.undo_stack.pop()
+            return Outcome(changed=True, text=f"undid {n} command{'s' if n > 1 else ''}", show=resolve(self.document, None, None), command=cmd)
+        if isinstance(cmd, c.Redo):
+            n = cmd.times
+            if n > len(self.redo_stack):
+                raise OrigamiError("nothing to redo" if not self.redo_stack else f"only {len(self.redo_stack)} commands can be redone", subject=str(n))
+            for _ in range(n):
+                self.undo_stack.append(self.document)
+                self.document = self.redo_stack.pop()
+            return Outcome(changed=True, text=f"redid {n} command{'s' if n > 1 else ''}", show=resolve(self.document, None, None), command=cmd)
+        if isinstance(cmd, c.Show):
+            try:
+                ref = resolve(doc, cmd.step, cmd.frame)
+            except IndexError as e:
+                raise OrigamiError(str(e), subject=str(cmd.step)) from None
+            return Outcome(show=ref, command=cmd)
+        if isinstance(cmd, c.Play):
+            if cmd.step is not None and not 1 <= cmd.step <= len(doc.steps):
+                raise OrigamiError(f"step {cmd.step} does not exist; there are {len(doc.steps)} steps", subject=str(cmd.step))
+            return Outcome(play=cmd.step or 0, command=cmd)
+        if isinstance(cmd, c.Steps):
+            return Outcome(text=steps_text(doc), command=cmd)
+        if isinstance(cmd, c.Check):
+            return Outcome(text=check_text(check_report(doc)), command=cmd)
+        if isinstance(cmd, c.Points):
+            return Outcome(text=points_text(doc), command=cmd)
+        if isinstance(cmd, c.Help):
+            return Outcome(text=help_text(cmd.topic), command=cmd)
+        if isinstance(cmd, c.Quit):
+            return Outcome(quit=True, command=cmd)
+        if isinstance(cmd, c.Export):
+            from ..exporting import export
+
+            path = self._path(cmd.path)
+            written = export(doc, path, cmd.format, scale=cmd.scale, delay=cmd.delay, loop=cmd.loop,
+                             overwrite=cmd.force, progress=self.progress)
+            return Outcome(text=_written_text(written), written=written, command=cmd)
+        if isinstance(cmd, c.Save):
+            path = self._path(cmd.path)
+            own = self.session_path is not None and path.resolve() == self.session_path.resolve()
+            save_session(doc, path, overwrite=cmd.force or own)
+            self.session_path = path
+            return Outcome(text=f"saved {len(doc.lines)} lines to {cmd.path}", written=[path], command=cmd)
+        if isinstance(cmd, c.Load):
+            path = self._path(cmd.path)
+            new = self.load_file(path)
+            self._commit(new)
+            self.session_path = path
+            return Outcome(changed=True, text=f"loaded {cmd.path}: {len(new.steps)} steps, {new.frame_count} frames",
+                           show=resolve(new, None, None), command=cmd)
+        raise OrigamiError(f"'{cmd.spans[0].text if cmd.spans else type(cmd).__name__}' cannot run here")
+
+    def _path(self, text: str) -> Path:
+        p = Path(os.path.expanduser(text))
+        return p if p.is_absolute() else self.base_dir / p
+
+    # ---- whole sessions -----------------------------------------------------------------------
+    def load_file(self, path: Path) -> Document:
+        """The document a session file builds, from a fresh sheet. Raises SessionFileError."""
+        try:
+            data = Path(path).read_bytes()
+        except OSError as e:
+            raise OrigamiError(f"cannot read {path}: {e.strerror or e}") from None
+        return self.load_text(data, path)
+
+    def load_text(self, data: str | bytes, path) -> Document:
+        """Run a session's text in a fresh interpreter; the whole file applies or none of it."""
+        if self._depth >= MAX_LOAD_DEPTH:
+            raise OrigamiError(f"sessions load each other more than {MAX_LOAD_DEPTH} deep")
+        lines = parse_session(data, path)
+        sub = Interpreter(base_dir=Path(path).parent, progress=self.progress)
+        sub._depth = self._depth + 1
+        for sl in lines:
+            if sl.command is None:
+                sub.document = sub.document.with_(lines=sub.document.lines + (sl.text,))
+                continue
+            if isinstance(sl.command, (c.Show, c.Play, c.Steps, c.Check, c.Points, c.Help, c.Export, c.Save)):
+                # Views of the model, and writes: a session file is data and writes nothing when
+                # it is replayed (exports are asked for at the prompt or with replay --out).
+                sub.document = sub.document.with_(lines=sub.document.lines + (sl.text,))
+                continue
+            if isinstance(sl.command, c.Quit):
+                break
+            try:
+                sub.execute(sl.command, sl.text)
+            except (CommandError, ParseError) as e:
+                raise SessionFileError(e.message, path=str(path), line=sl.number, column=e.column) from None
+        return sub.document
+
+
+def _written_text(paths: list[Path]) -> str:
+    if not paths:
+        return "nothing written"
+    if len(paths) == 1:
+        return f"wrote {paths[0]}"
+    return f"wrote {len(paths)} files: {paths[0].name} .. {paths[-1].name} in {paths[0].parent}"
+
+
+def save_session(doc: Document, path: Path, overwrite: bool = False) -> Path:
+    """Write the document's lines as a session file, atomically."""
+    from ..atomic import atomic_write_text
+
+    return atomic_write_text(path, "\n".join(doc.lines) + ("\n" if doc.lines else ""), overwrite=overwrite)
