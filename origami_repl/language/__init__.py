@@ -12,6 +12,8 @@ from .commands import (
     Check,
     Colors,
     Command,
+    Compound,
+    DriveClause,
     Diag,
     Export,
     Fit,

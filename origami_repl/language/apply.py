@@ -61,9 +61,7 @@ def apply(doc: d.Document, cmd: c.Command, line: str) -> d.Document:
     text = cmd.to_text()
     if isinstance(cmd, c.New):
         size = d.DEFAULT_SIZE if cmd.size is None else float(cmd.size)
-        corners = getattr(cmd, "corners", None) or ("A", "B", "C", "D")
-        fresh = d.Document.new(size, s, doc.lines + (line,), corners=tuple(corners))
-        return fresh
+        return d.Document.new(size, s, doc.lines + (line,), corners=cmd.corners or ("A", "B", "C", "D"))
     if isinstance(cmd, c.PointOn):
         _free_name(doc, cmd.name)
         p = point_on(doc.sheet, doc.points, cmd.name, cmd.segment[0], cmd.segment[1], Fraction(cmd.t))
@@ -89,7 +87,7 @@ def apply(doc: d.Document, cmd: c.Command, line: str) -> d.Document:
             raise OrigamiError(f"step {cmd.step} does not exist; there are {len(doc.steps)} steps", subject=str(cmd.step))
         step = unfold_step(doc.sheet, doc.steps[cmd.step - 1], cmd.step, s.frames, text)
         return _with_step(doc, step, line)
-    if hasattr(c, "Compound") and isinstance(cmd, c.Compound):
+    if isinstance(cmd, c.Compound):
         spec = CompoundSpec(
             drives=tuple(
                 Drive(tuple(dr.points), fold_spec(dr.kind, dr.pair[0], dr.pair[1], dr.options)) for dr in cmd.drives
@@ -134,9 +132,10 @@ MODEL_COMMANDS = (
     c.Preview,
     c.Outlines,
     c.Fit,
-) + ((c.Compound,) if hasattr(c, "Compound") else ())
+    c.Compound,
+)
 
-FOLD_COMMANDS = (c.Diag, c.Parallel, c.Flip, c.Unfold) + ((c.Compound,) if hasattr(c, "Compound") else ())
+FOLD_COMMANDS = (c.Diag, c.Parallel, c.Flip, c.Unfold, c.Compound)
 
 
 def _colour(text: str):

@@ -402,3 +402,42 @@ class Topic(Element):
         if spec is None:
             raise ValueError(f"no command {getattr(obj, self.field)!r}")
         return [spec.name]
+
+
+class Corners(Element):
+    """`corners P Q R S`: names for the sheet's corners, counter-clockwise from (0, 0)."""
+
+    metavar = "corners P Q R S"
+    doc = "names for the corners, counter-clockwise from the lower left (default A B C D)"
+
+    def __init__(self, field: str = "corners"):
+        self.field = field
+
+    def fields(self):
+        return (self.field,)
+
+    def accepts(self, tok, cur):
+        return tok.text == "corners"
+
+    def words(self):
+        return {"corners"}
+
+    def expectation(self):
+        return Expectation("keyword", ("corners",), hint=self.metavar)
+
+    def parse(self, cur):
+        cur.take("keyword")
+        names = []
+        while len(names) < 4:
+            tok = cur.require(Expectation("point", hint="P"), "four corner names, e.g. 'corners A I G E'")
+            got = split_names(tok.text) if tok.text not in cur.reserved else None
+            if not got or len(names) + len(got) > 4:
+                raise error_at(tok, f"expected four corner names, e.g. 'corners A I G E', got {quote(tok.text)}")
+            cur.take("pair" if len(got) > 1 else "point")
+            names.extend(got)
+        if len(set(names)) != 4:
+            raise error_at(tok, f"the four corners need four different names, got {' '.join(names)}")
+        cur.values[self.field] = tuple(names)
+
+    def render(self, obj, reserved):
+        return ["corners", *getattr(obj, self.field)]

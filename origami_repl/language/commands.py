@@ -72,6 +72,7 @@ class FoldOptions:
 @dataclass(frozen=True)
 class New(Command):
     size: Fraction | None = None
+    corners: tuple[str, str, str, str] | None = None  # names counter-clockwise from (0, 0)
 
 
 @dataclass(frozen=True)
@@ -104,6 +105,25 @@ class Diag(Command):
 class Parallel(Command):
     segment: Names
     options: FoldOptions = field(default_factory=FoldOptions)
+
+
+@dataclass(frozen=True)
+class DriveClause:
+    """`POINTS by diag|parallel PQ [sense] [ANGLE]`: points that follow one basic fold."""
+
+    points: tuple[str, ...]
+    kind: str  # 'diag' | 'parallel'
+    pair: Names
+    options: FoldOptions = field(default_factory=FoldOptions)
+
+
+@dataclass(frozen=True)
+class Compound(Command):
+    """The paper's compound fold: driven points, solved points, and where the solved ones end."""
+
+    drives: tuple[DriveClause, ...]
+    solve: tuple[str, ...] = ()
+    onto: tuple[str, ...] = ()
 
 
 @dataclass(frozen=True)

@@ -16,6 +16,7 @@ from .grammar import (
     Branch,
     Choice,
     Colour,
+    Corners,
     Element,
     Flag,
     Form,
@@ -33,7 +34,9 @@ from .grammar import (
     StepFrame,
     Topic,
 )
+from .compound_syntax import CompoundBody
 from .messages import did_you_mean, quote
+
 from .tokens import Span
 
 FRAMES_MIN, FRAMES_MAX = 2, 10000
@@ -127,10 +130,14 @@ _SPECS: tuple[CommandSpec, ...] = (
         "new",
         "Start again with a fresh square sheet ABCD.",
         "Starts a new model: a flat square sheet with corners A B C D, front side up. SIZE is "
-        "the side length; leave it out for the default.\nExample: new 200",
+        "the side length; leave it out for the default. `corners P Q R S` names the corners "
+        "counter-clockwise from the lower left instead.\nExamples: new 200    new 200 corners A I G E",
         "new 200",
         c.New,
-        (Optional(Number("size", "SIZE", noun="the sheet size", lo=0, lo_open=True, doc="side length of the square")),),
+        (
+            Optional(Number("size", "SIZE", noun="the sheet size", lo=0, lo_open=True, doc="side length of the square")),
+            Optional(Corners()),
+        ),
     ),
     CommandSpec(
         "point",
@@ -181,6 +188,18 @@ _SPECS: tuple[CommandSpec, ...] = (
         "parallel EF",
         c.Parallel,
         (Segment("segment", doc="two points on the crease"), _FOLD_OPTIONS),
+    ),
+    CommandSpec(
+        "compound",
+        "A compound fold: some points follow basic folds, others are solved (the paper's 4.3).",
+        "Moves the listed points as the named basic folds would and solves the points after "
+        "`solve` in every frame from their distances to their neighbours (Newton's method), so "
+        "the paper never stretches. `onto` says where each solved point ends. Without `solve` "
+        "the points just follow their folds: the paper's naive Fig. 7, which stretches.\n"
+        "Example: compound B by diag B F solve G onto A",
+        "compound B by diag B F solve G onto A",
+        c.Compound,
+        (CompoundBody(),),
     ),
     CommandSpec(
         "flip",

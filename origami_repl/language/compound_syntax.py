@@ -1,0 +1,136 @@
+"""The syntax of the paper's compound fold: points that follow basic folds, points solved.
+
+    compound B by diag B F solve G onto A
+    compound B by diag B F and G by diag G A          (the paper's naive Fig. 7)
+
+Each clause `POINTS by diag PAIR|parallel SEG [valley|mountain] [ANGLE]` makes the listed
+points turn as that basic fold turns its moving side; clauses are joined by `and`. `solve
+POINTS` lists the points found from their distances to their neighbours, and `onto POINTS`
+(one per solved point) says where each ends.
+"""
+
+from __future__ import annotations
+
+from .commands import DriveClause, FoldOptions
+from .cursor import Element, Expectation, error_at
+from .messages import or_list, quote
+from .numeric import looks_numeric, read_number, in_range
+from .tokens import split_names
+
+_KINDS = ("diag", "parallel")
+_SENSES = ("valley", "mountain")
+WORDS = ("by", "and", "solve", "onto", *_KINDS, *_SENSES)
+
+
+def _points(cur, needs: str, stop: tuple[str, ...]) -> tuple[str, ...]:
+    """One or more point names (a token like `AB` counts as two) up to a word in `stop`."""
+    names: list[str] = []
+    while True:
+        if cur.at_end() and names:
+            cur.offer(Expectation("keyword", stop))
+            return tuple(names)
+        tok = cur.require(Expectation("point", stop if names else (), hint="P"), needs)
+        if tok.text in stop and names:
+            return tuple(names)
+        if tok.text in cur.reserved:
+            raise error_at(tok, f"expected {needs}, got the keyword {quote(tok.text)}")
+        got = split_names(tok.text)
+        if not got:
+            raise error_at(tok, f"expected {needs}, got {quote(tok.text)}")
+        cur.take("pair" if len(got) > 1 else "point")
+        names.extend(got)
+
+
+def _word(cur, choices: tuple[str, ...], needs: str) -> str:
+    tok = cur.require(Expectation("keyword", choices), needs)
+    if tok.text not in choices:
+        raise error_at(tok, f"expected {or_list(choices)}, got {quote(tok.text)}")
+    cur.take("keyword")
+    return tok.text
+
+
+class CompoundBody(Element):
+    """Everything after `compound`."""
+
+    metavar = "POINTS by diag|parallel PQ [valley|mountain] [ANGLE] [and ...] [solve POINTS [onto POINTS]]"
+    doc = "which points follow which basic fold, and which are solved"
+
+    def fields(self):
+        return ("drives", "solve", "onto")
+
+    def words(self):
+        return set(WORDS)
+
+    def expectation(self):
+        return Expectation("point", hint="POINTS")
+
+    def parse(self, cur):
+        drives = []
+        while True:
+            pts = _points(cur, "the points that follow a fold", ("by",))
+            _word(cur, ("by",), "'by' and a fold, e.g. 'B by diag B F'")
+            kind = _word(cur, _KINDS, "'diag' or 'parallel'")
+            tok = cur.require(Expectation("point", hint="PQ"), "two points")
+            names = split_names(tok.text) if tok.text not in cur.reserved else None
+            if names and len(names) == 2:
+                cur.take("pair")
+                pair = (names[0], names[1])
+            elif names and len(names) == 1:
+                cur.take("point")
+                second = cur.require(Expectation("point"), "a second point")
+                more = split_names(second.text) if second.text not in cur.reserved else None
+                if not more or len(more) != 1:
+                    raise error_at(second, f"expected a second point, got {quote(second.text)}")
+                cur.take("point")
+                pair = (names[0], more[0])
+            else:
+                raise error_at(tok, f"expected two points after '{kind}', got {quote(tok.text)}")
+            sense, angle = None, None
+            while not cur.at_end():
+                nxt = cur.peek()
+                if nxt.text in _SENSES and sense is None:
+                    sense = nxt.text
+                    cur.take("keyword")
+                elif looks_numeric(nxt.text) and angle is None:
+                    angle = read_number(nxt, "the fold angle")
+                    if not in_range(angle, 0, 180, lo_open=True):
+                        raise error_at(nxt, f"the fold angle must be greater than 0 and at most 180 degrees, got {nxt.text}")
+                    cur.take("number")
+                else:
+                    break
+            if cur.at_end():
+                cur.offer(Expectation("keyword", ("and", "solve", *_SENSES), also=("number",)))
+            drives.append(DriveClause(pts, kind, pair, FoldOptions(sense=sense, angle=angle)))
+            if cur.at_end() or cur.peek().text != "and":
+                break
+            cur.take("keyword")
+        cur.values["drives"] = tuple(drives)
+        solve, onto = (), ()
+        if not cur.at_end() and cur.peek().text == "solve":
+            cur.take("keyword")
+            solve = _points(cur, "the points to solve", ("onto",))
+            if not cur.at_end() and cur.peek().text == "onto":
+                onto_tok = cur.take("keyword")
+                onto = _points(cur, "where each solved point ends", ())
+                if len(onto) != len(solve):
+                    raise error_at(onto_tok, f"'onto' needs one point for each solved point ({len(solve)}), got {len(onto)}")
+        cur.values["solve"] = solve
+        cur.values["onto"] = onto
+
+    def render(self, obj, reserved):
+        out: list[str] = []
+        for i, d in enumerate(obj.drives):
+            if i:
+                out.append("and")
+            a, b = d.pair
+            joined = d.kind == "parallel" and len(a) == len(b) == 1 and a + b not in reserved
+            out += [*d.points, "by", d.kind, *([a + b] if joined else [a, b])]
+            if d.options.sense:
+                out.append(d.options.sense)
+            if d.options.angle is not None:
+                out.append(str(d.options.angle))
+        if obj.solve:
+            out += ["solve", *obj.solve]
+        if obj.onto:
+            out += ["onto", *obj.onto]
+        return out
