@@ -27,7 +27,7 @@ def _points(cur, needs: str, stop: tuple[str, ...]) -> tuple[str, ...]:
     names: list[str] = []
     while True:
         if cur.at_end() and names:
-            cur.offer(Expectation("keyword", stop))
+            cur.offer(Expectation("keyword", stop, also=("point",)))
             return tuple(names)
         tok = cur.require(Expectation("point", stop if names else (), hint="P"), needs)
         if tok.text in stop and names:
@@ -39,6 +39,19 @@ def _points(cur, needs: str, stop: tuple[str, ...]) -> tuple[str, ...]:
             raise error_at(tok, f"expected {needs}, got {quote(tok.text)}")
         cur.take("pair" if len(got) > 1 else "point")
         names.extend(got)
+
+
+def _exactly(cur, count: int, needs: str) -> tuple[str, ...]:
+    """Exactly `count` point names (a token like `AB` counts as two)."""
+    names: list[str] = []
+    while len(names) < count:
+        tok = cur.require(Expectation("point", hint="P"), needs)
+        got = split_names(tok.text) if tok.text not in cur.reserved else None
+        if not got or len(names) + len(got) > count:
+            raise error_at(tok, f"expected {needs} ({count}), got {quote(tok.text)}")
+        cur.take("pair" if len(got) > 1 else "point")
+        names.extend(got)
+    return tuple(names)
 
 
 def _word(cur, choices: tuple[str, ...], needs: str) -> str:
@@ -110,10 +123,8 @@ class CompoundBody(Element):
             cur.take("keyword")
             solve = _points(cur, "the points to solve", ("onto",))
             if not cur.at_end() and cur.peek().text == "onto":
-                onto_tok = cur.take("keyword")
-                onto = _points(cur, "where each solved point ends", ())
-                if len(onto) != len(solve):
-                    raise error_at(onto_tok, f"'onto' needs one point for each solved point ({len(solve)}), got {len(onto)}")
+                cur.take("keyword")
+                onto = _exactly(cur, len(solve), "where each solved point ends, one per solved point")
         cur.values["solve"] = solve
         cur.values["onto"] = onto
 

@@ -10,12 +10,14 @@ from fractions import Fraction
 
 from hypothesis import strategies as st
 
-from origami_repl.language import COMMANDS, TypedNumber
+from origami_repl.language import COMMANDS, DriveClause, FoldOptions, TypedNumber
+from origami_repl.language.compound_syntax import CompoundBody
 from origami_repl.language.grammar import (
     Bare,
     Branch,
     Choice,
     Colour,
+    Corners,
     Flag,
     Integer,
     Keyed,
@@ -109,11 +111,38 @@ def values_for(el) -> st.SearchStrategy:
         if el.into is not None:
             return parts.map(lambda d: {el.field: el.into(**d)})
         return parts
+    if isinstance(el, Corners):
+        return st.lists(point_names, min_size=4, max_size=4, unique=True).map(lambda c: {el.field: tuple(c)})
+    if isinstance(el, CompoundBody):
+        return _compound_values()
     if isinstance(el, Branch):
         return st.one_of(
             [values_for(form.seq).map(lambda d, c=form.cls: {**d, "__class__": c}) for form in el.forms.values()]
         )
     raise TypeError(f"no strategy for grammar element {type(el).__name__}")
+
+
+def _compound_values() -> st.SearchStrategy:
+    angles = st.none() | st.fractions(min_value=Fraction(1, 100), max_value=180, max_denominator=100)
+    clause = st.builds(
+        lambda pts, kind, pair, sense, angle: DriveClause(
+            tuple(pts), kind, pair, FoldOptions(sense=sense, angle=angle)
+        ),
+        st.lists(point_names, min_size=1, max_size=3),
+        st.sampled_from(["diag", "parallel"]),
+        st.tuples(point_names, point_names),
+        st.sampled_from([None, "valley", "mountain"]),
+        angles,
+    )
+
+    def solved(names):
+        onto = st.just(()) | st.lists(point_names, min_size=len(names), max_size=len(names)).map(tuple)
+        return onto.map(lambda o: (tuple(names), o if names else ()))
+
+    return st.tuples(
+        st.lists(clause, min_size=1, max_size=3).map(tuple),
+        st.lists(point_names, max_size=3).flatmap(solved),
+    ).map(lambda t: {"drives": t[0], "solve": t[1][0], "onto": t[1][1]})
 
 
 def _option_values(opt) -> st.SearchStrategy:

@@ -21,10 +21,11 @@ from origami_repl.language.grammar import Cursor, Keyword, Options, Flag, Pair
 from origami_repl.language.tokens import is_point_name, lex
 
 USAGES = {
-    "new": "new [SIZE]",
+    "new": "new [SIZE] [corners P Q R S]",
     "point": "point NAME on SEG T\npoint NAME mid PAIR\npoint NAME cross SEG SEG",
     "diag": "diag PAIR [FOLDOPTS]",
     "parallel": "parallel SEG [FOLDOPTS]",
+    "compound": "compound POINTS by diag|parallel PQ [valley|mountain] [ANGLE] [and ...] [solve POINTS [onto POINTS]]",
     "flip": "flip",
     "unfold": "unfold STEP",
     "frames": "frames N",
@@ -84,7 +85,7 @@ def test_every_command_class_belongs_to_one_spec():
         for _, cls in inspect.getmembers(commands, inspect.isclass)
         if issubclass(cls, Command) and cls is not Command and cls.__module__ == commands.__name__
     ]
-    assert len(classes) == 27  # 25 commands; point has three forms
+    assert len(classes) == 28  # 26 commands; point has three forms
     for cls in classes:
         assert cls in spec_of(cls).classes
     assert sum(len(s.classes) for s in COMMANDS.values()) == len(classes)
