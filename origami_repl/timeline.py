@@ -84,7 +84,9 @@ def positions_at(doc: Document, ref: FrameRef) -> tuple[Sheet, np.ndarray, np.nd
         return sheet, sheet.positions, sheet.layer
     step = doc.steps[ref.step]
     t = (ref.j - 1) / (step.frames - 1)
-    return step.start, step.frame(ref.j, doc.settings.interp), step.layer_at(t)
+    # The end key is drawn with the end state's creases and layers (same mesh as the start).
+    mesh = step.end if ref.j == step.frames else step.start
+    return mesh, step.frame(ref.j, doc.settings.interp), step.layer_at(t)
 
 
 def palette_of(doc: Document) -> Palette:
@@ -122,7 +124,7 @@ def iter_frames(doc: Document, view: View | None = None) -> Iterator:
     for i, step in enumerate(doc.steps):
         poses = step.all_frames(doc.settings.interp)
         start_scene = scene_for(step.start, step.start.layer)
-        end_scene = scene_for(step.start, step.end.layer)
+        end_scene = scene_for(step.end, step.end.layer)
         first = 0 if i == 0 else 1
         for j in range(first, step.frames):
             scene = end_scene if j == step.frames - 1 else start_scene

@@ -1,0 +1,39 @@
+"""The Python API gives the same answers as the REPL and the session files."""
+
+import numpy as np
+import pytest
+
+from origami_repl import Origami
+from origami_repl.errors import OrigamiError
+
+
+def test_script_with_a_loop_folds_like_typing():
+    o = Origami().run("point E mid A B", "point F mid D C")
+    for line in ("parallel EF", "diag B C"):
+        o.run(line)
+    assert o.steps == 2 and o.frame_count == 17
+    # Fig. 4: A lands on B; mid-way it is straight above E at height |AE| (eq. 7, 8).
+    assert np.allclose(o.point("A", step=1), [200, 0, 0], atol=1e-9)
+    assert np.allclose(o.point("A", step=1, frame=5), [100, 0, 100], atol=1e-9)
+    assert o.positions().shape[0] == 3
+    assert o.check()["max_edge_rel_err"] <= 1e-9
+
+
+def test_bad_line_raises_with_the_caret_and_changes_nothing():
+    o = Origami().run("diag A C")
+    before = o.positions().copy()
+    with pytest.raises(OrigamiError) as info:
+        o.run("diag A Q")
+    assert str(info.value) == "diag A Q\n       ^\nunknown point 'Q'; known: A B C D"
+    assert np.array_equal(before, o.positions()) and o.steps == 1
+
+
+def test_image_and_export(tmp_path):
+    o = Origami().run("diag A C")
+    img = o.image(scale=2)
+    assert img.size == (512, 512)
+    (gif,) = o.export(tmp_path / "fold.gif")
+    assert gif.exists()
+    o.save(tmp_path / "fold.ori")
+    again = Origami.from_session(tmp_path / "fold.ori")
+    assert np.array_equal(again.positions(), o.positions())
