@@ -11,9 +11,10 @@ from fractions import Fraction
 from .. import document as d
 from ..display.palette import parse_colour
 from ..errors import LimitError, OrigamiError
+from ..paper.collapse import collapse, crease_edges_on
 from ..paper.compound import CompoundSpec, Drive, compound_fold
 from ..paper.folds import FoldSpec, basic_fold, turn_over
-from ..paper.points import point_cross, point_mid, point_on
+from ..paper.points import lookup, point_cross, point_mid, point_on
 from ..paper.unfold import unfold_step
 from . import commands as c
 
@@ -96,6 +97,8 @@ def apply(doc: d.Document, cmd: c.Command, line: str) -> d.Document:
             onto=tuple(cmd.onto) if cmd.onto else (),
         )
         return _with_step(doc, compound_fold(doc.sheet, doc.points, spec, s.frames, text), line)
+    if isinstance(cmd, c.Collapse):
+        return _with_step(doc, _collapse(doc, cmd, text), line)
     if isinstance(cmd, c.Frames):
         return _set(doc, line, frames=cmd.count)
     if isinstance(cmd, c.View):
@@ -133,9 +136,39 @@ MODEL_COMMANDS = (
     c.Outlines,
     c.Fit,
     c.Compound,
+    c.Collapse,
 )
 
-FOLD_COMMANDS = (c.Diag, c.Parallel, c.Flip, c.Unfold, c.Compound)
+FOLD_COMMANDS = (c.Diag, c.Parallel, c.Flip, c.Unfold, c.Compound, c.Collapse)
+
+
+def _collapse(doc: d.Document, cmd: c.Collapse, text: str):
+    """The collapse step: the named creases (or every flat remembered one) to +-180 degrees."""
+    sheet = doc.sheet
+    angles = sheet.fold_angles()
+    targets: dict = {}
+    if not cmd.creases:
+        for e, sense in sheet.creases.items():
+            if e in angles and abs(angles[e]) < 1e-6:
+                targets[e] = 180.0 if sense == "V" else -180.0
+        if not targets:
+            raise OrigamiError("there are no flat creases to collapse; make some first with fold-and-unfold")
+    for clause in cmd.creases:
+        a, b = (lookup(doc.points, n) for n in clause.segment)
+        if clause.segment[0] == clause.segment[1]:
+            raise OrigamiError(f"a crease needs two different points", subject=clause.segment[1])
+        edges = crease_edges_on(sheet, a.uv, b.uv)
+        known = [e for e in edges if e in sheet.creases]
+        if not known and clause.sense is None:
+            name = "".join(clause.segment)
+            raise OrigamiError(
+                f"there is no crease along {name}; crease it first (e.g. 'parallel {name} unfold') or give its sense",
+                subject=clause.segment[0],
+            )
+        for e in edges if clause.sense else known:
+            sense = clause.sense or ("valley" if sheet.creases[e] == "V" else "mountain")
+            targets[e] = 180.0 if sense == "valley" else -180.0
+    return collapse(sheet, doc.points, targets, cmd.fix, doc.settings.frames, text, what="these creases")
 
 
 def _colour(text: str):

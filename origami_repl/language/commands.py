@@ -127,6 +127,22 @@ class Compound(Command):
 
 
 @dataclass(frozen=True)
+class CreaseClause:
+    """`SEG [valley|mountain]` in a collapse: the creases along SEG, in a sense (None: remembered)."""
+
+    segment: Names
+    sense: str | None = None
+
+
+@dataclass(frozen=True)
+class Collapse(Command):
+    """Fold several existing creases at once; with none named, every flat remembered crease."""
+
+    creases: tuple[CreaseClause, ...] = ()
+    fix: str | None = None
+
+
+@dataclass(frozen=True)
 class Flip(Command):
     pass
 

@@ -1,4 +1,6 @@
-"""The syntax of the paper's compound fold: points that follow basic folds, points solved.
+"""The syntax of the multi-part folds: the paper's compound fold and the collapse.
+
+The compound fold: points that follow basic folds, points solved.
 
     compound B by diag B F solve G onto A
     compound B by diag B F and G by diag G A          (the paper's naive Fig. 7)
@@ -11,7 +13,7 @@ POINTS` lists the points found from their distances to their neighbours, and `on
 
 from __future__ import annotations
 
-from .commands import DriveClause, FoldOptions
+from .commands import CreaseClause, DriveClause, FoldOptions
 from .cursor import Element, Expectation, error_at
 from .messages import or_list, quote
 from .numeric import looks_numeric, read_number, in_range
@@ -20,6 +22,7 @@ from .tokens import split_names
 _KINDS = ("diag", "parallel")
 _SENSES = ("valley", "mountain")
 WORDS = ("by", "and", "solve", "onto", *_KINDS, *_SENSES)
+COLLAPSE_WORDS = ("fix", *_SENSES)
 
 
 def _points(cur, needs: str, stop: tuple[str, ...]) -> tuple[str, ...]:
@@ -144,4 +147,73 @@ class CompoundBody(Element):
             out += ["solve", *obj.solve]
         if obj.onto:
             out += ["onto", *obj.onto]
+        return out
+
+
+def _segment(cur, needs: str) -> tuple[str, str]:
+    """Two point names, typed `EF` or `E F`."""
+    tok = cur.require(Expectation("point", hint="SEG"), needs)
+    names = split_names(tok.text) if tok.text not in cur.reserved else None
+    if names and len(names) == 2:
+        cur.take("pair")
+        return (names[0], names[1])
+    if names and len(names) == 1:
+        cur.take("point")
+        second = cur.require(Expectation("point"), "a second point")
+        more = split_names(second.text) if second.text not in cur.reserved else None
+        if not more or len(more) != 1:
+            raise error_at(second, f"expected a second point, got {quote(second.text)}")
+        cur.take("point")
+        return (names[0], more[0])
+    raise error_at(tok, f"expected {needs}, got {quote(tok.text)}")
+
+
+class CollapseBody(Element):
+    """Everything after `collapse`: `[SEG [valley|mountain]]... [fix P]`."""
+
+    metavar = "[SEG [valley|mountain]]... [fix P]"
+    doc = "the creases to fold (default: every flat crease made so far) and the point that stays put"
+
+    def fields(self):
+        return ("creases", "fix")
+
+    def words(self):
+        return set(COLLAPSE_WORDS)
+
+    def expectation(self):
+        return Expectation("point", ("fix",), hint="SEG")
+
+    def parse(self, cur):
+        creases = []
+        fix = None
+        while not cur.at_end():
+            tok = cur.peek()
+            if tok.text == "fix":
+                cur.take("keyword")
+                p = cur.require(Expectation("point", hint="P"), "the point that stays put, e.g. 'fix A'")
+                got = split_names(p.text) if p.text not in cur.reserved else None
+                if not got or len(got) != 1:
+                    raise error_at(p, f"expected the point that stays put, got {quote(p.text)}")
+                cur.take("point")
+                fix = got[0]
+                break
+            seg = _segment(cur, "a crease as two points on it, or 'fix P'")
+            sense = None
+            if not cur.at_end() and cur.peek().text in _SENSES:
+                sense = cur.take("keyword").text
+            creases.append(CreaseClause(seg, sense))
+        if cur.at_end() and fix is None:
+            cur.offer(Expectation("keyword", ("fix", *_SENSES), also=("point",)))
+        cur.values["creases"] = tuple(creases)
+        cur.values["fix"] = fix
+
+    def render(self, obj, reserved):
+        out = []
+        for cl in obj.creases:
+            a, b = cl.segment
+            out += [a + b] if len(a) == len(b) == 1 and a + b not in reserved else [a, b]
+            if cl.sense:
+                out.append(cl.sense)
+        if obj.fix:
+            out += ["fix", obj.fix]
         return out

@@ -34,7 +34,7 @@ from .grammar import (
     StepFrame,
     Topic,
 )
-from .compound_syntax import CompoundBody
+from .compound_syntax import CollapseBody, CompoundBody
 from .messages import did_you_mean, quote
 
 from .tokens import Span
@@ -200,6 +200,18 @@ _SPECS: tuple[CommandSpec, ...] = (
         "compound B by diag B F solve G onto A",
         c.Compound,
         (CompoundBody(),),
+    ),
+    CommandSpec(
+        "collapse",
+        "Fold several existing creases at once into the flat state they make.",
+        "Folds creases made earlier (with fold-and-unfold) all together, as books collapse a "
+        "pre-creased square into a base. Name each crease by two points on it, optionally with "
+        "its sense; without any, every flat crease folds to the sense it was made with. `fix P` "
+        "keeps the face holding P still. Every frame is solved so the paper never stretches.\n"
+        "Example: collapse AC EG mountain FH mountain fix E",
+        "collapse AC EG FH fix E",
+        c.Collapse,
+        (CollapseBody(),),
     ),
     CommandSpec(
         "flip",

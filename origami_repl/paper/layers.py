@@ -102,3 +102,118 @@ def ties(sheet: Sheet) -> list[tuple[int, int]]:
         if abs(sheet.layer[f] * (normals[f] @ gn) - sheet.layer[g] * (normals[g] @ gn)) < 0.5:
             out.append((f, g))
     return out
+
+
+def _clip(subject: np.ndarray, clip: np.ndarray) -> np.ndarray:
+    """Intersection of two convex polygons (k, 2) (Sutherland-Hodgman); may be empty."""
+    out = subject
+    c = clip if _ccw(clip) else clip[::-1]
+    for i in range(len(c)):
+        a, b = c[i], c[(i + 1) % len(c)]
+        if len(out) == 0:
+            break
+        inp, out = out, []
+        for j in range(len(inp)):
+            p, q = inp[j], inp[(j + 1) % len(inp)]
+            sp = (b[0] - a[0]) * (p[1] - a[1]) - (b[1] - a[1]) * (p[0] - a[0])
+            sq = (b[0] - a[0]) * (q[1] - a[1]) - (b[1] - a[1]) * (q[0] - a[0])
+            if sp >= 0:
+                out.append(p)
+            if sp * sq < 0:
+                out.append(p + (q - p) * (sp / (sp - sq)))
+        out = np.array(out).reshape(-1, 2)
+    return np.asarray(out).reshape(-1, 2)
+
+
+def _ccw(poly: np.ndarray) -> bool:
+    x, y = poly[:, 0], poly[:, 1]
+    return float(np.dot(x, np.roll(y, -1)) - np.dot(y, np.roll(x, -1))) >= 0
+
+
+def order_from_approach(sheet: Sheet, end_positions: np.ndarray, approach_positions: np.ndarray) -> np.ndarray:
+    """Layer offsets (f,) for an end state, read off a frame just before it.
+
+    Where faces come to lie on each other, the frame just before the end shows which is above:
+    the paper cannot pass through itself, so the order it approaches in is the order it lands in.
+    Faces that were already on each other keep their order (they are coplanar in both frames).
+    Within each plane the pairwise orders are sorted into levels (a topological sort).
+    """
+    layer = sheet.layer.copy()
+    normals = face_normals(sheet.faces, end_positions)
+    eps = sheet.eps * 10
+    for members, gn in plane_groups(sheet, end_positions, normals):
+        if len(members) < 2:
+            continue
+        e1 = end_positions[:, sheet.faces[members[0]][1]] - end_positions[:, sheet.faces[members[0]][0]]
+        e1 = e1 / np.linalg.norm(e1)
+        e2 = np.cross(gn, e1)
+        origin = end_positions[:, sheet.faces[members[0]][0]]
+        flat = {}
+        for f in members:
+            xyz = end_positions[:, list(sheet.faces[f])] - origin[:, None]
+            flat[int(f)] = np.stack([e1 @ xyz, e2 @ xyz], axis=1)
+        # Offsets turn with their faces: this is the order carried into the end state.
+        old = {int(f): sheet.layer[f] * (normals[f] @ gn) for f in members}
+        above: dict[int, set[int]] = {int(f): set() for f in members}
+        ms = [int(f) for f in members]
+        for i, f in enumerate(ms):
+            for g in ms[i + 1 :]:
+                if not convex_overlap(flat[f], flat[g], eps):
+                    continue
+                region = _clip(flat[f], flat[g])
+                if len(region) < 3:
+                    continue
+                c2 = region.mean(axis=0)
+                hf = _height(sheet, f, c2, flat[f], approach_positions, gn)
+                hg = _height(sheet, g, c2, flat[g], approach_positions, gn)
+                if abs(hf - hg) > eps:
+                    a, b = (f, g) if hf > hg else (g, f)
+                elif old[f] != old[g]:
+                    a, b = (f, g) if old[f] > old[g] else (g, f)
+                else:
+                    continue
+                above[a].add(b)  # a lies above b along gn
+        levels = _levels(above)
+        orient = normals[members] @ gn
+        for f, o in zip(members, orient):
+            layer[f] = levels[int(f)] * o
+    return layer
+
+
+def _height(sheet: Sheet, f: int, point2: np.ndarray, poly2: np.ndarray, approach: np.ndarray, gn: np.ndarray) -> float:
+    """Height along gn, in the approach frame, of the paper point of face f lying at point2."""
+    cyc = list(sheet.faces[f])
+    # Affine weights of point2 in the face's first, best-spread triangle (faces are rigid).
+    best, tri = -1.0, (0, 1, 2)
+    for j in range(1, len(cyc) - 1):
+        for k in range(j + 1, len(cyc)):
+            (x1, y1), (x2, y2) = poly2[j] - poly2[0], poly2[k] - poly2[0]
+            a = abs(x1 * y2 - y1 * x2)
+            if a > best:
+                best, tri = a, (0, j, k)
+    m = np.vstack([poly2[list(tri)].T, np.ones(3)])
+    w = np.linalg.solve(m, np.array([point2[0], point2[1], 1.0]))
+    xyz = approach[:, [cyc[i] for i in tri]] @ w
+    return float(xyz @ gn)
+
+
+def _levels(above: dict[int, set[int]]) -> dict[int, float]:
+    """Integer levels with a > b for every a above b (longest path from the bottom)."""
+    below_of = {f: set(bs) for f, bs in above.items()}
+    level: dict[int, float] = {}
+    visiting: set[int] = set()
+
+    def depth(f: int) -> float:
+        if f in level:
+            return level[f]
+        if f in visiting:  # a cycle: the motion passed the paper through itself; keep going
+            return 0.0
+        visiting.add(f)
+        d = 0.0 if not below_of[f] else 1.0 + max(depth(b) for b in below_of[f])
+        visiting.discard(f)
+        level[f] = d
+        return d
+
+    for f in above:
+        depth(f)
+    return level

@@ -10,8 +10,8 @@ from fractions import Fraction
 
 from hypothesis import strategies as st
 
-from origami_repl.language import COMMANDS, DriveClause, FoldOptions, TypedNumber
-from origami_repl.language.compound_syntax import CompoundBody
+from origami_repl.language import COMMANDS, CreaseClause, DriveClause, FoldOptions, TypedNumber
+from origami_repl.language.compound_syntax import CollapseBody, CompoundBody
 from origami_repl.language.grammar import (
     Bare,
     Branch,
@@ -115,6 +115,11 @@ def values_for(el) -> st.SearchStrategy:
         return st.lists(point_names, min_size=4, max_size=4, unique=True).map(lambda c: {el.field: tuple(c)})
     if isinstance(el, CompoundBody):
         return _compound_values()
+    if isinstance(el, CollapseBody):
+        clause = st.builds(CreaseClause, st.tuples(point_names, point_names), st.sampled_from([None, "valley", "mountain"]))
+        return st.tuples(st.lists(clause, max_size=4).map(tuple), st.none() | point_names).map(
+            lambda t: {"creases": t[0], "fix": t[1]}
+        )
     if isinstance(el, Branch):
         return st.one_of(
             [values_for(form.seq).map(lambda d, c=form.cls: {**d, "__class__": c}) for form in el.forms.values()]
