@@ -21,7 +21,7 @@ from ..errors import FoldError
 from .folds import FoldSpec, VALLEY_SENSE, resolve_crease
 from .geometry import rotation_matrices, unit
 from .isometry import face_pairs, report
-from .layers import settle
+from .layers import order_from_approach
 from .motion import Step, Turn
 from .points import PaperPoint, lookup, position
 from .sheet import Sheet
@@ -166,7 +166,7 @@ def compound_fold(sheet: Sheet, points: Mapping[str, PaperPoint], spec: Compound
     trial = known(np.array([0.5, 0.99]))
     trial = solver(None, trial, np.array([0.5, 0.99]))
     moving = np.array([any(moved[v] or np.linalg.norm(trial[0][:, v] - start[:, v]) > sheet.eps for v in cyc) for cyc in sheet.faces])
-    layer = settle(sheet, end_pos, moving, trial[1])
+    layer = order_from_approach(sheet, end_pos, trial[1])
     creases = dict(sheet.creases)
     end = Sheet(sheet.size, sheet.paper, end_pos, sheet.faces, layer, creases)
     for e, ang in end.fold_angles().items():
