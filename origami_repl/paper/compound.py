@@ -168,10 +168,12 @@ def compound_fold(sheet: Sheet, points: Mapping[str, PaperPoint], spec: Compound
     moving = np.array([any(moved[v] or np.linalg.norm(trial[0][:, v] - start[:, v]) > sheet.eps for v in cyc) for cyc in sheet.faces])
     layer = order_from_approach(sheet, end_pos, trial[1])
     creases = dict(sheet.creases)
-    end = Sheet(sheet.size, sheet.paper, end_pos, sheet.faces, layer, creases)
-    for e, ang in end.fold_angles().items():
+    end_angles = sheet.fold_angles(end_pos)
+    # At +-180 degrees the sign of a fold angle is rounding; just before the end it is not.
+    near_end = sheet.fold_angles(trial[1])
+    for e, ang in end_angles.items():
         if abs(ang) > 1e-6:
-            creases[e] = "V" if ang > 0 else "M"
+            creases[e] = "V" if near_end[e] > 0 else "M"
     end = Sheet(sheet.size, sheet.paper, end_pos, sheet.faces, layer, creases)
     step = Step("compound", text, sheet, end, tuple(turns), frames, solver=solver if path is not None else None)
     rep = report(sheet, step.all_frames())

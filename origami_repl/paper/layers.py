@@ -69,7 +69,8 @@ def settle(sheet: Sheet, end_positions: np.ndarray, moving: np.ndarray, approach
 def overlapping_pairs(sheet: Sheet) -> list[tuple[int, int, int]]:
     """Faces lying on each other in this state: (f, g, +1 if f is above g along f's normal else -1).
 
-    The order is read along face f's front normal, as FOLD's faceOrders does.
+    The order is read along face f's front normal (FOLD's faceOrders read it along g's: the
+    FOLD export converts).
     """
     out = []
     pos = sheet.positions

@@ -119,3 +119,13 @@ def test_compound_refuses_points_that_are_not_vertices(folded_in_half):
     p["X"] = point_mid(s, p, "X", "A", "F")
     with pytest.raises(FoldError, match="point X is not a corner of any face yet"):
         compound_fold(s, p, CompoundSpec((Drive(("X",), FoldSpec("diag", "B", "F")),)), 9)
+
+
+def test_squash_remembers_each_crease_with_the_sense_it_was_folded(folded_in_half):
+    s, p = folded_in_half
+    step = compound_fold(s, p, SQUASH, 9)
+    v = {n: vertex_of(s, p, n) for n in "CGHB"}
+    mid = step.start.fold_angles(step.frame(5))
+    for a, b in (("C", "H"), ("C", "G")):
+        e = tuple(sorted((v[a], v[b])))
+        assert step.end.creases[e] == ("V" if mid[e] > 0 else "M")
