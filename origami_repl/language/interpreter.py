@@ -92,6 +92,12 @@ class Interpreter:
                 col, width = where
         if type(e).__name__ == "UnknownPointError" and e.subject:
             message = suggest_name(e.subject, self.document.points)
+        if isinstance(e, SessionFileError):
+            # The file's own place first (FILE:LINE:COL), the caret under the path typed here.
+            message = str(e)
+            path = next((s for s in command.spans if s.role == "path"), None)
+            if path is not None:
+                col, width = path.column, path.width
         return CommandError(message, column=col, width=width, cause=e)
 
     def _commit(self, new: Document) -> None:
@@ -146,8 +152,12 @@ class Interpreter:
             from ..exporting import export
 
             path = self._path(cmd.path)
-            written = export(doc, path, cmd.format, scale=cmd.scale, delay=cmd.delay, loop=cmd.loop,
-                             overwrite=cmd.force, progress=self.progress)
+            try:
+                written = export(doc, path, cmd.format, scale=cmd.scale, delay=cmd.delay, loop=cmd.loop,
+                                 overwrite=cmd.force, progress=self.progress)
+            except KeyboardInterrupt:
+                # Single-file writers remove their temporary file; nothing sits under the name.
+                raise OrigamiError(f"export interrupted: nothing was written to {cmd.path}", subject=cmd.path) from None
             return Outcome(text=_written_text(written), written=written, command=cmd)
         if isinstance(cmd, c.Save):
             path = self._path(cmd.path)

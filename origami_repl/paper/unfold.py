@@ -35,8 +35,16 @@ def unfold_step(sheet: Sheet, fold: Step, number: int, frames: int, text: str) -
     a, b = sheet.paper[edges[0][0]], sheet.paper[edges[0][1]]
     on_crease = _on_paper_segment(sheet.paper, a, b, eps)
     pts = sheet.positions[:, on_crease]
-    ends = sheet.positions[:, list(edges[0])]
-    line = Crease(ends[:, 0], unit(ends[:, 1] - ends[:, 0]), np.zeros(3))
+    # The crease's line now: through its two points farthest apart (a later fold may have laid
+    # one part of it on another, so its first edge alone may have no length left).
+    far = np.argmax(np.linalg.norm(pts - pts[:, :1], axis=0))
+    span = pts[:, far] - pts[:, 0]
+    if np.linalg.norm(span) <= eps:
+        raise FoldError(
+            f"step {number} cannot be unfolded: its crease has been folded since; unfold the later folds first",
+            subject=str(number),
+        )
+    line = Crease(pts[:, 0], unit(span), np.zeros(3))
     if np.any(line.distance(pts) > eps):
         raise FoldError(
             f"step {number} cannot be unfolded: its crease has been folded since; unfold the later folds first",
