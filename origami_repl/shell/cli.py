@@ -1,0 +1,155 @@
+"""The origami-repl command: the REPL, and replay / check / show for scripts.
+
+A thin click layer over the core: each subcommand loads a session through the interpreter,
+then exports, reports or draws. Exit status 2 means the session file (or an argument) was
+refused, 1 that writing failed. prompt_toolkit is imported only when the REPL starts, so the
+batch commands start fast.
+"""
+
+from __future__ import annotations
+
+import json
+import os
+import shutil
+import sys
+from pathlib import Path
+
+import click
+
+from .. import __version__
+from ..errors import OrigamiError, ParseError, SessionFileError
+from ..exporting import FORMATS
+from ..language.registry import DELAY_MAX, FRAMES_MAX, FRAMES_MIN, SCALE_MAX
+
+# Where `replay` writes when no --out is given: the session's stem plus this, in the current
+# folder (a PNG sequence is a folder of numbered frames).
+_SUFFIX = {"gif": ".gif", "apng": ".png", "png": "", "fold": ".fold", "text": ".txt"}
+_CONTEXT = {"help_option_names": ["-h", "--help"]}
+
+
+def _version(f):
+    return click.version_option(__version__, "--version", prog_name="origami-repl")(f)
+
+
+def _refuse(error: SessionFileError, path: Path | None) -> None:
+    from .session_files import refusal_text
+
+    click.echo(refusal_text(error, path), err=True)
+    sys.exit(2)
+
+
+def _load(session: str | None, **overrides):
+    """(document, the session file's path) or exit 2 with the refusal on stderr."""
+    from .session_files import default_session, load_session
+
+    try:
+        if session is None:
+            with default_session() as path:
+                return load_session(path, path.name, **overrides), path
+        path = Path(session)
+        return load_session(path, session, **overrides), path
+    except SessionFileError as e:
+        _refuse(e, path if session is not None else None)
+    except OrigamiError as e:
+        click.echo(f"origami-repl: {e}", err=True)
+        sys.exit(2)
+
+
+@click.group(invoke_without_command=True, context_settings=_CONTEXT)
+@_version
+@click.option("--resume", is_flag=True, help="Continue the most recent autosaved session.")
+@click.pass_context
+def main(ctx: click.Context, resume: bool) -> None:
+    """Type origami folds at a prompt and watch them animate.
+
+    Without a command, starts the REPL (type `help` there). The commands below replay saved
+    sessions for scripts."""
+    if ctx.invoked_subcommand is None:
+        from .repl import run_repl
+
+        ctx.exit(run_repl(resume=resume))
+
+
+@main.command(context_settings=_CONTEXT)
+@_version
+@click.argument("session", required=False, type=click.Path(exists=True, dir_okay=False))
+@click.option("--out", "-o", type=click.Path(), help="File (or folder, for png) to write; default SESSION's name + .gif here.")
+@click.option("--format", "fmt", type=click.Choice(FORMATS), help="Export format (default: from --out, else gif).")
+@click.option("--view", type=click.FloatRange(-180, 180), metavar="THETA", help="View angle in degrees, overriding the session's.")
+@click.option("--frames", type=click.IntRange(FRAMES_MIN, FRAMES_MAX), metavar="N", help="Frames per step, overriding the session's.")
+@click.option("--scale", type=click.IntRange(1, SCALE_MAX), metavar="K", help="Enlarge images K times.")
+@click.option("--delay", type=click.IntRange(1, DELAY_MAX), metavar="MS", help="Milliseconds per frame (gif, apng).")
+@click.option("--force", is_flag=True, help="Overwrite an existing output.")
+def replay(session, out, fmt, view, frames, scale, delay, force):
+    """Replay SESSION (default: a bundled example) and export its animation."""
+    from ..exporting import export
+
+    doc, path = _load(session, frames=frames, view=view)
+    if out is None:
+        out = Path(path.stem + _SUFFIX[fmt or "gif"])
+        fmt = fmt or "gif"
+    out = Path(out)
+    try:
+        if fmt == "fold":
+            written = export(doc, out, fmt, overwrite=force)
+        else:
+            with click.progressbar(length=doc.frame_count, label=f"writing {out}", file=sys.stderr) as bar:
+                def progress(done, total):
+                    bar.update(done - bar.pos)
+
+                written = export(doc, out, fmt, scale=scale, delay=delay, overwrite=force, progress=progress)
+    except OrigamiError as e:
+        hint = " (--force overwrites)" if "already exists" in str(e) else ""
+        click.echo(f"origami-repl: {e}{hint}", err=True)
+        sys.exit(1)
+    frames_text = f"{doc.frame_count} frame{'' if doc.frame_count == 1 else 's'}"
+    if len(written) == 1:
+        click.echo(f"wrote {written[0]} ({frames_text})")
+    else:
+        click.echo(f"wrote {len(written)} files, {written[0].name} .. {written[-1].name}, in {written[0].parent}")
+
+
+@main.command(context_settings=_CONTEXT)
+@_version
+@click.argument("session", type=click.Path(exists=True, dir_okay=False))
+@click.option("--json", "as_json", is_flag=True, help="Print the report as JSON.")
+def check(session, as_json):
+    """Replay SESSION and report how far each step stretches the paper."""
+    from ..language.reports import check_report, check_text
+
+    doc, _ = _load(session)
+    report = check_report(doc)
+    click.echo(json.dumps(report, indent=2) if as_json else check_text(report))
+
+
+@main.command(context_settings=_CONTEXT)
+@_version
+@click.argument("session", type=click.Path(exists=True, dir_okay=False))
+@click.argument("where", required=False, metavar="[STEP[.FRAME]]")
+@click.option("--plain", is_flag=True, help="Plain characters, no colour (the default when not on a terminal).")
+def show(session, where, plain):
+    """Print a picture of one frame of SESSION: the end, after STEP, or STEP.FRAME."""
+    from ..display.preview import detect_colour_mode
+    from ..language import Show, parse_line
+    from ..timeline import resolve
+    from .pictures import draw
+
+    step = frame = None
+    if where is not None:
+        # The same grammar as `show 3.5` at the prompt, so both accept the same addresses.
+        try:
+            cmd = parse_line(f"show {where}")
+        except ParseError as e:
+            raise click.BadParameter(e.message, param_hint="STEP[.FRAME]") from None
+        if not isinstance(cmd, Show):
+            raise click.BadParameter(f"'{where}' is not a step", param_hint="STEP[.FRAME]")
+        step, frame = cmd.step, cmd.frame
+    doc, _ = _load(session)
+    try:
+        ref = resolve(doc, step, frame)
+    except IndexError as e:
+        raise click.BadParameter(str(e), param_hint="STEP[.FRAME]") from None
+    mode = "plain" if plain or not sys.stdout.isatty() else detect_colour_mode(os.environ)
+    columns, rows = shutil.get_terminal_size((80, 24))
+    # The caption and the shell's next prompt are all that must stay on screen here.
+    click.echo(draw(doc, ref, (columns, rows), mode, reserved=2), nl=False)

@@ -1,0 +1,179 @@
+"""The interactive REPL: a prompt_toolkit prompt around the shared line runner.
+
+run_repl wires the pieces: completion, highlighting and the toolbar (widgets), persistent
+history and autosaves in the state folder (state, autosave), and one Shell that runs each line
+inside the error boundary. Input and output are injectable so tests drive it through a pipe.
+Ctrl-C cancels the line being typed; Ctrl-D (or `quit`) leaves.
+"""
+
+from __future__ import annotations
+
+import contextlib
+import os
+import shutil
+import sys
+from collections.abc import Mapping
+from typing import TextIO
+
+from .. import __version__
+from ..display.preview import detect_colour_mode
+from ..document import Document
+from ..errors import OrigamiError
+from ..language.interpreter import Interpreter
+from . import pictures
+from .autosave import Autosave, autosaves, newest
+from .runner import Shell
+from .state import history_path, log_path, sessions_dir, state_dir
+from .suggest import name_order
+
+PROMPT = "origami> "
+
+
+def describe(doc: Document) -> str:
+    """One line about the current sheet, for the welcome and for resume."""
+    names = sorted(doc.points, key=name_order)
+    shown = " ".join(names[:16]) + (" …" if len(names) > 16 else "")
+    size = f"{doc.sheet.size:g}"
+    steps = len(doc.steps)
+    progress = f"{steps} step{'' if steps == 1 else 's'}, {doc.frame_count} frames" if steps else "no steps yet"
+    return f"sheet: {size} x {size} square, points {shown}; {progress}"
+
+
+def welcome(doc: Document) -> str:
+    return f"origami-repl {__version__}: type a fold such as `diag A C`; `help` lists the commands.\n{describe(doc)}"
+
+
+def _resume(interp: Interpreter, folder, notes: list) -> Autosave:
+    """Load the newest autosave into `interp`; it stays the file this run autosaves to.
+    What happened is appended to `notes` as (text, is_warning)."""
+    path = newest(folder)
+    if path is None:
+        notes.append(("nothing to resume yet; starting with a fresh sheet", False))
+        return Autosave(folder)
+    try:
+        doc = interp.load_file(path)
+    except OrigamiError as e:
+        notes.append((f"cannot resume {path.name}: {e}\nstarting with a fresh sheet; {path.name} is left as it was", True))
+        return Autosave(folder)
+    interp.document = doc
+    notes.append((f"resumed {path.name}: {len(doc.lines)} lines, {len(doc.steps)} steps, {doc.frame_count} frames", False))
+    return Autosave(folder, path=path, lines=doc.lines)
+
+
+def _resume_hint(folder) -> str | None:
+    files = autosaves(folder)
+    if files:
+        return f"your last session is autosaved as {files[0].name}; `origami-repl --resume` continues it"
+    return None
+
+
+@contextlib.contextmanager
+def _no_echo(stream):
+    """Keys typed during `play` are not echoed into the animation (they still reach the next
+    prompt). Ctrl-C keeps working: only ECHO is turned off, not signals."""
+    try:
+        import termios
+
+        fd = stream.fileno()
+        old = termios.tcgetattr(fd)
+    except (ImportError, OSError, ValueError, AttributeError):
+        yield
+        return
+    new = list(old)
+    new[3] &= ~termios.ECHO
+    try:
+        termios.tcsetattr(fd, termios.TCSANOW, new)
+        yield
+    finally:
+        termios.tcsetattr(fd, termios.TCSANOW, old)
+
+
+def run_repl(resume: bool = False, *, input=None, output=None, stdout: TextIO | None = None,
+             environ: Mapping[str, str] | None = None, fps: float = pictures.FPS,
+             interpreter: Interpreter | None = None) -> int:
+    """Run the REPL until Ctrl-D or `quit`; returns the exit status.
+
+    input/output: prompt_toolkit Input and Output (default: the terminal); stdout: where results
+    and pictures are written (default sys.stdout); environ: for the state folder and colours.
+    With no terminal on stdin (and no input given) lines are read from stdin without a prompt,
+    and the status is 1 if any line was refused. interpreter: run lines in this one (tests and
+    embedding programs look at its document afterwards).
+    """
+    env = os.environ if environ is None else environ
+    out = sys.stdout if stdout is None else stdout
+    state = state_dir(env)
+    folder = sessions_dir(state)
+    # Pictures redirected into a file or a pipe are read as text: no colour escapes there.
+    mode = detect_colour_mode(env) if stdout is not None or sys.stdout.isatty() else "plain"
+    interp = Interpreter() if interpreter is None else interpreter
+    interactive = input is not None or output is not None or sys.stdin.isatty()
+
+    shell = Shell(interp, out, autosave=Autosave(folder), log=log_path(state),
+                  size=lambda: tuple(shutil.get_terminal_size((80, 24))), mode=mode, fps=fps)
+    notes: list[tuple[str, bool]] = []
+    if interp.progress is None:
+        interp.progress = shell.progress
+    if resume:
+        shell.autosave = _resume(interp, folder, notes)
+    elif interactive and (hint := _resume_hint(folder)):
+        notes.append((hint, False))
+
+    def tell_notes():
+        for text, is_warning in notes:
+            (shell.warn if is_warning else shell.say)(text)
+
+    if not interactive:
+        tell_notes()
+        return _run_script(shell)
+
+    from prompt_toolkit import PromptSession
+    from prompt_toolkit.auto_suggest import AutoSuggestFromHistory
+    from prompt_toolkit.history import FileHistory
+
+    from .status import Status
+    from .widgets import STYLE, OrigamiCompleter, OrigamiLexer, toolbar
+
+    session = PromptSession(
+        [("class:prompt", PROMPT)],
+        history=FileHistory(str(history_path(state))),
+        completer=OrigamiCompleter(lambda: interp.document, lambda: interp.base_dir),
+        lexer=OrigamiLexer(lambda: interp.document.points),
+        style=STYLE,
+        bottom_toolbar=toolbar(Status(), lambda: interp.document),
+        auto_suggest=AutoSuggestFromHistory(),
+        complete_while_typing=True,
+        reserve_space_for_menu=pictures.MENU_ROWS,
+        input=input,
+        output=output,
+    )
+
+    def size():
+        s = session.output.get_size()
+        return s.columns, s.rows
+
+    shell.size = size
+    if input is None:
+        shell.quiet = lambda: _no_echo(sys.stdin)
+    # No picture on resume: in a small terminal it would scroll the resume message away; the
+    # welcome's sheet line says where the model is, and `show` draws it.
+    shell.say(welcome(interp.document))
+    tell_notes()
+    while True:
+        try:
+            line = session.prompt()
+        except KeyboardInterrupt:
+            continue  # Ctrl-C throws away the line being typed, as in a shell
+        except EOFError:
+            break
+        if not shell.handle(line):
+            break
+    shell.say("bye")
+    return 0
+
+
+def _run_script(shell: Shell) -> int:
+    """Lines from a pipe or file on stdin, run like typed ones (`origami-repl < moves.txt`)."""
+    for line in sys.stdin:
+        if not shell.handle(line.rstrip("\n")):
+            break
+    return 1 if shell.failures else 0

@@ -1,0 +1,105 @@
+"""Session files for the command line: the embedded default session, replay with overrides,
+and refusals shown the way compilers show them (FILE:LINE:COL: message, the line, a caret).
+
+Replay goes through Interpreter.load_text, the same path as `load` at the prompt, so a replayed
+session makes exactly the frames typing it would. `--frames N` must change every step, and a
+step's frame count is fixed when the step is made, so the override is written into the text:
+`frames N` before the first line and in place of each of the session's own `frames` lines
+(one line for one line, so every other line keeps its number and its columns).
+"""
+
+from __future__ import annotations
+
+import contextlib
+import importlib.resources
+from dataclasses import dataclass, replace
+from pathlib import Path
+from typing import Iterator
+
+from ..document import Document
+from ..errors import OrigamiError, SessionFileError
+from ..language import Frames, format_error, parse_session
+from ..language.interpreter import Interpreter
+from ..language.tokens import lex
+
+DEFAULT_SESSION = "fig5_diagonal.ori"
+# Replayed instead of DEFAULT_SESSION once a session of that name ships with the package.
+PREFERRED_SESSION = "crane.ori"
+
+
+@contextlib.contextmanager
+def default_session() -> Iterator[Path]:
+    """A file path to the session `replay` uses when none is named (package data
+    origami_repl.sessions)."""
+    try:
+        root = importlib.resources.files("origami_repl.sessions")
+    except ModuleNotFoundError:
+        # An editable install maps the top-level sessions/ folder, which has no __init__.py,
+        # in a way the import system cannot find; the checkout's own folder is the same data.
+        root = Path(__file__).resolve().parents[2] / "sessions"
+    for name in (PREFERRED_SESSION, DEFAULT_SESSION):
+        resource = root / name
+        if resource.is_file():
+            with importlib.resources.as_file(resource) as path:
+                yield path
+            return
+    raise OrigamiError(f"the default session {DEFAULT_SESSION} is not installed; name a session file")
+
+
+def load_session(path: Path, name: str | None = None, *, frames: int | None = None,
+                 view: float | None = None) -> Document:
+    """The document a session file builds; `name` is how errors name the file (default: path).
+    frames/view override the session's own settings. Raises SessionFileError or OrigamiError."""
+    name = str(path) if name is None else name
+    try:
+        data = Path(path).read_bytes()
+    except OSError as e:
+        raise OrigamiError(f"cannot read {name}: {e.strerror or e}") from None
+    interp = Interpreter(base_dir=Path(path).parent)
+    if frames is None:
+        doc = interp.load_text(data, name)
+    else:
+        lines = parse_session(data, name)  # refusals here carry the file's own line numbers
+        text = f"frames {frames}\n" + "".join(
+            (f"frames {frames}" if isinstance(sl.command, Frames) else sl.text) + "\n" for sl in lines
+        )
+        try:
+            doc = interp.load_text(text, name)
+        except SessionFileError as e:
+            # One line was put in front: count it out so the line is the file's.
+            raise SessionFileError(e.message, path=e.path, line=max(1, e.line - 1), column=e.column) from None
+    if view is not None:
+        doc = doc.with_(settings=replace(doc.settings, view=float(view)))
+    return doc
+
+
+@dataclass(frozen=True)
+class _At:
+    message: str
+    column: int
+    width: int
+
+    def __str__(self) -> str:
+        return self.message
+
+
+def refusal_text(error: SessionFileError, path: Path | None) -> str:
+    """'FILE:LINE:COL: message', then the line and a caret under the word (if it can be read)."""
+    head = str(error)
+    try:
+        raw = Path(path).read_bytes() if path is not None else None
+    except OSError:
+        raw = None
+    if raw is None:
+        return head
+    lines = raw.decode("utf-8", errors="replace").lstrip("\ufeff").split("\n")
+    if not 1 <= error.line <= len(lines):
+        return head
+    text = lines[error.line - 1].rstrip("\r")
+    width = 1
+    for tok in lex(text, lenient=True).tokens:
+        if tok.column == error.column:
+            width = tok.width
+            break
+    picture = format_error(text, _At(error.message, error.column, width)).split("\n")[:2]
+    return "\n".join([head, *picture])

@@ -1,0 +1,107 @@
+"""The REPL in a real pseudo-terminal, as a person meets it: prompt, preview, Tab, Ctrl-C,
+Ctrl-D, and kill -9 losing nothing."""
+
+import os
+import signal
+import sys
+import time
+
+import pytest
+
+pexpect = pytest.importorskip("pexpect")
+
+from origami_repl.shell.autosave import autosaves  # noqa: E402
+
+PROMPT = "origami>"
+UPPER_HALF = "\u2580"
+
+
+@pytest.fixture
+def spawn(state):
+    children = []
+
+    def start(*args):
+        env = {k: v for k, v in os.environ.items() if k not in ("NO_COLOR", "COLORTERM")}
+        env.update(ORIGAMI_REPL_STATE=str(state), TERM="xterm-256color")
+        child = pexpect.spawn(sys.executable, ["-m", "origami_repl", *args], env=env, encoding="utf-8",
+                              dimensions=(40, 100), timeout=20)
+        children.append(child)
+        child.expect_exact(PROMPT)
+        return child
+
+    yield start
+    for child in children:
+        if child.isalive():
+            child.kill(signal.SIGKILL)
+        child.close(force=True)
+
+
+def wait_for(predicate, timeout=20.0):
+    end = time.monotonic() + timeout
+    while time.monotonic() < end:
+        if predicate():
+            return True
+        time.sleep(0.05)
+    return False
+
+
+def test_fold_shows_a_colour_preview_and_ctrl_d_leaves(spawn):
+    child = spawn()
+    child.sendline("diag A C")
+    child.expect_exact("step 1 frame 9/9: diag A C")
+    assert UPPER_HALF in child.before and "\x1b[38;5;" in child.before  # 256-colour half blocks
+    child.expect_exact(PROMPT)
+    child.sendcontrol("d")
+    child.expect_exact("bye")
+    child.expect(pexpect.EOF)
+    child.close()
+    assert child.exitstatus == 0
+
+
+def test_tab_completes_a_command(spawn):
+    child = spawn()
+    child.send("di")
+    child.send("\t")
+    child.expect_exact("diag")
+    child.send(" A C\r")
+    child.expect_exact("step 1 frame 9/9: diag A C")
+
+
+def test_ctrl_c_stops_play_and_the_prompt_comes_back(spawn):
+    child = spawn()
+    child.sendline("preview off")
+    child.expect_exact(PROMPT)
+    child.sendline("frames 400")
+    child.expect_exact(PROMPT)
+    child.sendline("diag A C")
+    child.expect_exact(PROMPT)
+    child.sendline("play")
+    child.expect_exact("step 1 frame 3/400")
+    child.sendintr()
+    child.expect(r"stopped at step 1 frame \d+/400")
+    child.expect_exact(PROMPT)
+    child.sendline("steps")
+    child.expect_exact("1 steps, 400 frames")
+
+
+def test_kill_9_loses_nothing(spawn, state):
+    child = spawn()
+    child.sendline("diag A C")
+    child.expect_exact("frame 9/9")
+    child.sendline("flip")
+    child.expect_exact("step 2 frame 9/9: flip")
+
+    def saved():
+        files = autosaves(state / "sessions")
+        return files and files[0].read_text() == "diag A C\nflip\n"
+
+    assert wait_for(saved)
+    os.kill(child.pid, signal.SIGKILL)
+    child.expect(pexpect.EOF)
+    assert saved()
+
+    again = spawn("--resume")
+    assert "resumed" in again.before and "2 lines, 2 steps, 17 frames" in again.before
+    again.sendline("steps")
+    again.expect_exact("2 steps, 17 frames")
+    assert "diag A C" in again.before and "flip" in again.before
