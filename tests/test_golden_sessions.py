@@ -39,3 +39,21 @@ def test_key_frames_match_the_golden_images(session):
     assert stored.shape == strip.shape, "the session has a different number of steps than its golden image"
     diff = np.argwhere((stored != strip).any(axis=2))
     assert diff.size == 0, f"{len(diff)} pixels differ, first at row, column {tuple(diff[0])}"
+
+
+def test_crease_pattern_of_the_preliminary_base_matches_its_golden_image(tmp_path):
+    """Valley creases blue and dashed, mountain red dash-dot-dot, seen from the front."""
+    session = ROOT / "sessions" / "preliminary_base.ori"
+    it = Interpreter(base_dir=tmp_path)
+    it.run_line(f"load {session}")
+    it.run_line("creases cp.png")
+    made = np.asarray(Image.open(tmp_path / "cp.png").convert("RGB"))
+    golden = GOLDEN / "preliminary_base_creases.png"
+    if os.environ.get("ORIGAMI_REGEN") == "1":
+        Image.fromarray(made).save(golden)
+    stored = np.asarray(Image.open(golden).convert("RGB"))
+    assert np.array_equal(stored, made)
+    # The pattern itself: blue (valley) on the diagonal AC, red (mountain) on the midlines.
+    blue, red = np.array([0, 0, 255]), np.array([255, 0, 0])
+    assert (made == blue).all(axis=2).sum() > 100 and (made == red).all(axis=2).sum() > 100
+    assert (made[128, :] == red).all(axis=1).sum() > 50  # the horizontal midline FH

@@ -15,6 +15,7 @@ from .commands import (
     Command,
     Compound,
     CreaseClause,
+    Creases,
     DriveClause,
     Diag,
     Export,

@@ -315,6 +315,11 @@ class Path(Element):
     def expectation(self):
         return Expectation("path", hint=self.metavar)
 
+    def accepts(self, tok, cur):
+        # Where a path is optional, an option word after the command is the option, not a file
+        # (a file named like one can be given in quotes).
+        return tok.quoted or tok.text not in cur.reserved
+
     def parse(self, cur):
         tok = cur.require(self.expectation(), self.needs)
         value = tok.value
@@ -324,7 +329,8 @@ class Path(Element):
         cur.take("path")
 
     def render(self, obj, reserved):
-        return [_path_text(getattr(obj, self.field))]
+        text = _path_text(getattr(obj, self.field))
+        return [f'"{text}"' if text in reserved else text]
 
 
 class StepFrame(Element):

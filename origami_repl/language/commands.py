@@ -227,6 +227,15 @@ class Export(Command):
 
 
 @dataclass(frozen=True)
+class Creases(Command):
+    """Show the crease pattern, or write it as a PNG to `path`."""
+
+    path: str | None = None
+    scale: int | None = None
+    force: bool = False
+
+
+@dataclass(frozen=True)
 class Save(Command):
     path: str
     force: bool = False

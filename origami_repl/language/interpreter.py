@@ -41,6 +41,7 @@ class Outcome:
     quit: bool = False
     written: list[Path] = field(default_factory=list)
     command: c.Command | None = None
+    picture: object | None = None  # a FrameStore to preview that is not a frame (the crease pattern)
 
 
 class Interpreter:
@@ -159,6 +160,18 @@ class Interpreter:
                 # Single-file writers remove their temporary file; nothing sits under the name.
                 raise OrigamiError(f"export interrupted: nothing was written to {cmd.path}", subject=cmd.path) from None
             return Outcome(text=_written_text(written), written=written, command=cmd)
+        if isinstance(cmd, c.Creases):
+            from ..display.crease_pattern import render_crease_pattern, sheet_crease_edges
+            from ..display.export import write_png
+
+            sheet = doc.sheet
+            store = render_crease_pattern(sheet.paper, sheet.size, sheet_crease_edges(sheet), doc.settings.background)
+            if cmd.path is None:
+                n = len(sheet.creases)
+                return Outcome(text=f"crease pattern: {n} crease edge{'s' if n != 1 else ''}", picture=store, command=cmd)
+            path = self._path(cmd.path)
+            write_png(store, path, cmd.scale or 1, overwrite=cmd.force)
+            return Outcome(text=f"wrote {cmd.path}", written=[path], command=cmd)
         if isinstance(cmd, c.Save):
             path = self._path(cmd.path)
             own = self.session_path is not None and path.resolve() == self.session_path.resolve()
@@ -198,7 +211,7 @@ class Interpreter:
             if sl.command is None:
                 sub.document = sub.document.with_(lines=sub.document.lines + (sl.text,))
                 continue
-            if isinstance(sl.command, (c.Show, c.Play, c.Steps, c.Check, c.Points, c.Help, c.Export, c.Save)):
+            if isinstance(sl.command, (c.Show, c.Play, c.Steps, c.Check, c.Points, c.Help, c.Export, c.Save, c.Creases)):
                 # Views of the model, and writes: a session file is data and writes nothing when
                 # it is replayed (exports are asked for at the prompt or with replay --out).
                 sub.document = sub.document.with_(lines=sub.document.lines + (sl.text,))

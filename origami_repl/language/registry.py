@@ -363,6 +363,26 @@ _SPECS: tuple[CommandSpec, ...] = (
         ),
     ),
     CommandSpec(
+        "creases",
+        "Show the crease pattern: the unfolded sheet with every crease made so far.",
+        "Draws the flat sheet with its creases as books do: valley creases blue and dashed, "
+        "mountain creases red with a dash and two dots, seen from the front. With PATH, writes "
+        "it as a PNG instead (scale K enlarges it, force overwrites).\nExample: creases cp.png scale 2",
+        "creases",
+        c.Creases,
+        (
+            Optional(Path("path", doc="a PNG file to write the crease pattern to")),
+            Options(
+                Keyed(
+                    "scale", Integer("scale", "K", noun="the scale", lo=1, hi=SCALE_MAX),
+                    example="scale 2", doc=f"enlarge the image K times, 1 to {SCALE_MAX}",
+                ),
+                Flag("force", "force", doc="overwrite an existing file"),
+                noun="creases option",
+            ),
+        ),
+    ),
+    CommandSpec(
         "save",
         "Save the session as a text file of commands.",
         "Writes every command typed so far, comments included, to PATH; force overwrites an "

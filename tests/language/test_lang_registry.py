@@ -42,6 +42,7 @@ USAGES = {
     "check": "check",
     "points": "points",
     "export": "export PATH [FORMAT] [scale K] [delay MS] [loop N] [force]",
+    "creases": "creases [PATH] [scale K] [force]",
     "save": "save PATH [force]",
     "load": "load PATH",
     "undo": "undo [N]",
@@ -86,7 +87,7 @@ def test_every_command_class_belongs_to_one_spec():
         for _, cls in inspect.getmembers(commands, inspect.isclass)
         if issubclass(cls, Command) and cls is not Command and cls.__module__ == commands.__name__
     ]
-    assert len(classes) == 29  # 27 commands; point has three forms
+    assert len(classes) == 30  # 28 commands; point has three forms
     for cls in classes:
         assert cls in spec_of(cls).classes
     assert sum(len(s.classes) for s in COMMANDS.values()) == len(classes)

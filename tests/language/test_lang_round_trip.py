@@ -35,6 +35,8 @@ CANONICAL = [
     "collapse",
     "collapse fix E",
     "collapse AC EG mountain FH valley fix E",
+    "creases",
+    "creases cp.png scale 2 force",
     "flip",
     "unfold 2",
     "frames 24",

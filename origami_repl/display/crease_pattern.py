@@ -1,0 +1,80 @@
+"""The crease pattern: the unfolded sheet with every crease made so far, as books draw it.
+
+Drawn into the frame store like any frame: the paper white (its front side up), the boundary
+black, valley creases blue and dashed, mountain creases red with a dash and two dots (the usual
+origami diagram convention), senses as seen from the paper's front. Splits that were never
+folded are not creases and are not drawn.
+"""
+
+from __future__ import annotations
+
+import numpy as np
+
+from .framestore import SIZE, FrameStore
+
+VALLEY_COLOUR = (0, 0, 7)
+MOUNTAIN_COLOUR = (7, 0, 0)
+BOUNDARY_COLOUR = (0, 0, 0)
+PAPER_COLOUR = (7, 7, 7)
+MARGIN = 8
+
+# Dash patterns in screen pixels along the line: (on, off, on, off, ...), repeating.
+_DASH = {"V": (6, 3), "M": (7, 2, 1, 2, 1, 2), "B": (1,)}
+
+
+def _mask(length: np.ndarray, pattern: tuple[int, ...]) -> np.ndarray:
+    """bool: which arc lengths fall in an 'on' part of a dash pattern."""
+    if len(pattern) == 1:
+        return np.ones(length.shape, dtype=bool)
+    period = float(sum(pattern))
+    s = np.mod(length, period)
+    on = np.zeros(length.shape, dtype=bool)
+    start = 0.0
+    for k, seg in enumerate(pattern):
+        if k % 2 == 0:
+            on |= (s >= start) & (s < start + seg)
+        start += seg
+    return on
+
+
+def render_crease_pattern(paper: np.ndarray, size: float, edges, background=(1, 1, 2)) -> FrameStore:
+    """The crease pattern of a sheet of side `size`.
+
+    paper: (n, 2) flat-sheet vertex coordinates; edges: iterable of (i, j, kind) with kind
+    'B' (boundary), 'V' or 'M'. The square is scaled to fill the screen less a margin.
+    """
+    scale = (SIZE - 2 * MARGIN) / size
+    levels = np.zeros((SIZE, SIZE, 3), dtype=np.uint8)
+    levels[:] = background
+    lo = MARGIN
+    hi = SIZE - MARGIN
+    levels[lo:hi, lo:hi] = PAPER_COLOUR
+    colour = {"V": VALLEY_COLOUR, "M": MOUNTAIN_COLOUR, "B": BOUNDARY_COLOUR}
+    # Creases first, the boundary last so it stays unbroken.
+    for kind in ("V", "M", "B"):
+        segs = [(i, j) for i, j, k in edges if k == kind]
+        if not segs:
+            continue
+        a = paper[[s[0] for s in segs]] * scale + MARGIN
+        b = paper[[s[1] for s in segs]] * scale + MARGIN
+        lengths = np.linalg.norm(b - a, axis=1)
+        counts = np.maximum(2, np.ceil(lengths * 2).astype(int) + 1)
+        seg_id = np.repeat(np.arange(len(segs)), counts)
+        t = np.concatenate([np.linspace(0.0, 1.0, c) for c in counts])
+        pts = a[seg_id] + (b - a)[seg_id] * t[:, None]
+        keep = _mask(t * lengths[seg_id], _DASH[kind])
+        x = np.clip(np.floor(pts[keep, 0]).astype(int), 0, SIZE - 1)
+        y = np.clip(np.floor(pts[keep, 1]).astype(int), 0, SIZE - 1)
+        levels[y, x] = colour[kind]
+    return FrameStore.from_levels(levels)
+
+
+def sheet_crease_edges(sheet) -> list[tuple[int, int, str]]:
+    """(i, j, kind) for the boundary and every remembered crease of a sheet."""
+    out = []
+    for e, fs in sheet.edge_faces.items():
+        if len(fs) == 1:
+            out.append((e[0], e[1], "B"))
+        elif e in sheet.creases:
+            out.append((e[0], e[1], sheet.creases[e]))
+    return out
