@@ -56,4 +56,4 @@ def test_crease_pattern_of_the_preliminary_base_matches_its_golden_image(tmp_pat
     # The pattern itself: blue (valley) on the diagonal AC, red (mountain) on the midlines.
     blue, red = np.array([0, 0, 255]), np.array([255, 0, 0])
     assert (made == blue).all(axis=2).sum() > 100 and (made == red).all(axis=2).sum() > 100
-    assert (made[128, :] == red).all(axis=1).sum() > 50  # the horizontal midline FH
+    assert (made[127, :] == red).all(axis=1).sum() > 50  # the horizontal midline FH (Y = 129)
