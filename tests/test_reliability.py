@@ -220,3 +220,13 @@ def test_interrupted_export_leaves_no_half_file_and_says_what_was_written(tmp_pa
     with pytest.raises(CommandError, match="export interrupted: nothing was written"):
         it.run_line(f"export {tmp_path / 'anim.gif'}")
     assert [p.name for p in tmp_path.iterdir() if p.is_file()] == []
+
+
+def test_written_files_get_ordinary_permissions(tmp_path):
+    it = _fresh()
+    it.run_line(f"export {tmp_path / 'a.gif'}")
+    it.run_line(f"save {tmp_path / 'a.ori'}")
+    mask = os.umask(0)
+    os.umask(mask)
+    for name in ("a.gif", "a.ori"):
+        assert (tmp_path / name).stat().st_mode & 0o777 == 0o666 & ~mask
