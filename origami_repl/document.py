@@ -9,6 +9,7 @@ value.
 from __future__ import annotations
 
 from dataclasses import dataclass, field, replace
+from functools import cached_property
 from types import MappingProxyType
 from typing import Mapping
 
@@ -42,16 +43,62 @@ class Settings:
     fit: bool = False
 
 
+class LineLog:
+    """The session's lines as a persistent list: appending is O(1) and shares every line before,
+    so a session of N lines replays in O(N), not O(N^2)."""
+
+    __slots__ = ("prev", "text", "size")
+
+    def __init__(self, prev: "LineLog | None" = None, text: str | None = None):
+        self.prev = prev
+        self.text = text
+        self.size = (prev.size if prev is not None else 0) + (text is not None)
+
+    @classmethod
+    def of(cls, lines) -> "LineLog":
+        if isinstance(lines, LineLog):
+            return lines
+        log = cls()
+        for line in lines:
+            log = log.append(line)
+        return log
+
+    def append(self, text: str) -> "LineLog":
+        return LineLog(self, text)
+
+    def __len__(self) -> int:
+        return self.size
+
+    def to_tuple(self) -> tuple[str, ...]:
+        out = []
+        node = self
+        while node is not None and node.text is not None:
+            out.append(node.text)
+            node = node.prev
+        return tuple(reversed(out))
+
+
 @dataclass(frozen=True, eq=False)
 class Document:
     sheet: Sheet
     points: Mapping[str, PaperPoint]
     steps: tuple[Step, ...] = ()
     settings: Settings = field(default_factory=Settings)
-    lines: tuple[str, ...] = ()
+    log: LineLog = field(default_factory=LineLog)
 
     def __post_init__(self):
-        object.__setattr__(self, "points", MappingProxyType(dict(self.points)))
+        if not isinstance(self.points, MappingProxyType):
+            object.__setattr__(self, "points", MappingProxyType(dict(self.points)))
+        object.__setattr__(self, "log", LineLog.of(self.log))
+
+    @cached_property
+    def lines(self) -> tuple[str, ...]:
+        """Every line of the session so far (comments too): what `save` writes."""
+        return self.log.to_tuple()
+
+    def with_line(self, line: str, **changes) -> "Document":
+        """This document with `line` appended to its session text (and any other changes)."""
+        return replace(self, log=self.log.append(line), **changes)
 
     @classmethod
     def new(
@@ -61,7 +108,7 @@ class Document:
         lines: tuple[str, ...] = (),
         corners: tuple[str, str, str, str] = ("A", "B", "C", "D"),
     ) -> "Document":
-        return cls(new_square(size), corner_points(size, corners), (), settings or Settings(), lines)
+        return cls(new_square(size), corner_points(size, corners), (), settings or Settings(), LineLog.of(lines))
 
     def with_(self, **changes) -> "Document":
         return replace(self, **changes)

@@ -230,3 +230,15 @@ def test_written_files_get_ordinary_permissions(tmp_path):
     os.umask(mask)
     for name in ("a.gif", "a.ori"):
         assert (tmp_path / name).stat().st_mode & 0o777 == 0o666 & ~mask
+
+
+def test_replay_keeps_every_line_and_is_linear_in_session_length():
+    """The session text is a persistent list: N lines cost N appends, not N^2 copies."""
+    from origami_repl.document import LineLog
+
+    log = LineLog()
+    shared = log.append("new")
+    a, b = shared.append("diag A C"), shared.append("flip")
+    assert a.prev is b.prev is shared  # appending shares the past instead of copying it
+    doc = Interpreter().load_text("point E mid A B\n" + "view 10\n" * 5000, "long.ori")
+    assert len(doc.lines) == 5001 and doc.lines[0] == "point E mid A B" and doc.settings.view == 10

@@ -47,13 +47,13 @@ def _check_limits(doc: d.Document) -> d.Document:
 
 
 def _with_step(doc: d.Document, step, line: str) -> d.Document:
-    return _check_limits(doc.with_(sheet=step.end, steps=doc.steps + (step,), lines=doc.lines + (line,)))
+    return _check_limits(doc.with_line(line, sheet=step.end, steps=doc.steps + (step,)))
 
 
 def _set(doc: d.Document, line: str, **settings) -> d.Document:
     from dataclasses import replace
 
-    return doc.with_(settings=replace(doc.settings, **settings), lines=doc.lines + (line,))
+    return doc.with_line(line, settings=replace(doc.settings, **settings))
 
 
 def apply(doc: d.Document, cmd: c.Command, line: str) -> d.Document:
@@ -62,19 +62,19 @@ def apply(doc: d.Document, cmd: c.Command, line: str) -> d.Document:
     text = cmd.to_text()
     if isinstance(cmd, c.New):
         size = d.DEFAULT_SIZE if cmd.size is None else float(cmd.size)
-        return d.Document.new(size, s, doc.lines + (line,), corners=cmd.corners or ("A", "B", "C", "D"))
+        return d.Document.new(size, s, doc.log.append(line), corners=cmd.corners or ("A", "B", "C", "D"))
     if isinstance(cmd, c.PointOn):
         _free_name(doc, cmd.name)
         p = point_on(doc.sheet, doc.points, cmd.name, cmd.segment[0], cmd.segment[1], Fraction(cmd.t))
-        return doc.with_(points={**doc.points, cmd.name: p}, lines=doc.lines + (line,))
+        return doc.with_line(line, points={**doc.points, cmd.name: p})
     if isinstance(cmd, c.PointMid):
         _free_name(doc, cmd.name)
         p = point_mid(doc.sheet, doc.points, cmd.name, *cmd.pair)
-        return doc.with_(points={**doc.points, cmd.name: p}, lines=doc.lines + (line,))
+        return doc.with_line(line, points={**doc.points, cmd.name: p})
     if isinstance(cmd, c.PointCross):
         _free_name(doc, cmd.name)
         p = point_cross(doc.sheet, doc.points, cmd.name, *cmd.first, *cmd.second)
-        return doc.with_(points={**doc.points, cmd.name: p}, lines=doc.lines + (line,))
+        return doc.with_line(line, points={**doc.points, cmd.name: p})
     if isinstance(cmd, c.Diag):
         step = basic_fold(doc.sheet, doc.points, fold_spec("diag", *cmd.pair, cmd.options), s.frames, text)
         return _with_step(doc, step, line)

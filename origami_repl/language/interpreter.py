@@ -66,7 +66,7 @@ class Interpreter:
         command, _comment = parse_with_comment(line)
         if command is None:
             if line.strip():
-                self.document = self.document.with_(lines=self.document.lines + (line.rstrip("\n"),))
+                self.document = self.document.with_line(line.rstrip("\n"))
             return Outcome()
         return self.execute(command, line.rstrip("\n"))
 
@@ -209,12 +209,12 @@ class Interpreter:
         sub._depth = self._depth + 1
         for sl in lines:
             if sl.command is None:
-                sub.document = sub.document.with_(lines=sub.document.lines + (sl.text,))
+                sub.document = sub.document.with_line(sl.text)
                 continue
             if isinstance(sl.command, (c.Show, c.Play, c.Steps, c.Check, c.Points, c.Help, c.Export, c.Save, c.Creases)):
                 # Views of the model, and writes: a session file is data and writes nothing when
                 # it is replayed (exports are asked for at the prompt or with replay --out).
-                sub.document = sub.document.with_(lines=sub.document.lines + (sl.text,))
+                sub.document = sub.document.with_line(sl.text)
                 continue
             if isinstance(sl.command, c.Quit):
                 break

@@ -67,7 +67,7 @@ def test_an_internal_error_is_one_red_line_and_a_log_entry(environ, state):
     class Buggy(Interpreter):
         def run_line(self, line):
             if line == "boom":
-                self.document = self.document.with_(lines=("half done",))
+                self.document = self.document.with_line("half done")
                 raise ZeroDivisionError("the engine divided by zero")
             return super().run_line(line)
 
