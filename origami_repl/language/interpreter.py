@@ -180,6 +180,8 @@ class Interpreter:
             return Outcome(text=f"saved {len(doc.lines)} lines to {cmd.path}", written=[path], command=cmd)
         if isinstance(cmd, c.Load):
             path = self._path(cmd.path)
+            if not path.is_file():
+                raise OrigamiError(f"cannot read {cmd.path}: no such file", subject=cmd.path)
             new = self.load_file(path)
             self._commit(new)
             self.session_path = path
@@ -192,20 +194,21 @@ class Interpreter:
         return p if p.is_absolute() else self.base_dir / p
 
     # ---- whole sessions -----------------------------------------------------------------------
-    def load_file(self, path: Path) -> Document:
+    def load_file(self, path: Path, base_dir: Path | None = None) -> Document:
         """The document a session file builds, from a fresh sheet. Raises SessionFileError."""
         try:
             data = Path(path).read_bytes()
         except OSError as e:
             raise OrigamiError(f"cannot read {path}: {e.strerror or e}") from None
-        return self.load_text(data, path)
+        return self.load_text(data, path, base_dir)
 
-    def load_text(self, data: str | bytes, path) -> Document:
-        """Run a session's text in a fresh interpreter; the whole file applies or none of it."""
+    def load_text(self, data: str | bytes, path, base_dir: Path | None = None) -> Document:
+        """Run a session's text in a fresh interpreter; the whole file applies or none of it.
+        Paths inside are relative to `base_dir`, by default the session file's folder."""
         if self._depth >= MAX_LOAD_DEPTH:
             raise OrigamiError(f"sessions load each other more than {MAX_LOAD_DEPTH} deep")
         lines = parse_session(data, path)
-        sub = Interpreter(base_dir=Path(path).parent, progress=self.progress)
+        sub = Interpreter(base_dir=Path(path).parent if base_dir is None else base_dir, progress=self.progress)
         sub._depth = self._depth + 1
         for sl in lines:
             if sl.command is None:

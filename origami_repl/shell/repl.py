@@ -51,7 +51,8 @@ def _resume(interp: Interpreter, folder, notes: list) -> Autosave:
         notes.append(("nothing to resume yet; starting with a fresh sheet", False))
         return Autosave(folder)
     try:
-        doc = interp.load_file(path)
+        # Paths typed at the prompt were relative to where the REPL runs, not to the autosave.
+        doc = interp.load_file(path, base_dir=interp.base_dir)
     except OrigamiError as e:
         notes.append((f"cannot resume {path.name}: {e}\nstarting with a fresh sheet; {path.name} is left as it was", True))
         return Autosave(folder)

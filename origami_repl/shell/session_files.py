@@ -22,7 +22,7 @@ from ..language import Frames, format_error, parse_session
 from ..language.interpreter import Interpreter
 from ..language.tokens import lex
 
-DEFAULT_SESSION = "fig5_diagonal.ori"
+DEFAULT_SESSION = "preliminary_base.ori"
 # Replayed instead of DEFAULT_SESSION once a session of that name ships with the package.
 PREFERRED_SESSION = "crane.ori"
 
@@ -31,12 +31,7 @@ PREFERRED_SESSION = "crane.ori"
 def default_session() -> Iterator[Path]:
     """A file path to the session `replay` uses when none is named (package data
     origami_repl.sessions)."""
-    try:
-        root = importlib.resources.files("origami_repl.sessions")
-    except ModuleNotFoundError:
-        # An editable install maps the top-level sessions/ folder, which has no __init__.py,
-        # in a way the import system cannot find; the checkout's own folder is the same data.
-        root = Path(__file__).resolve().parents[2] / "sessions"
+    root = importlib.resources.files("origami_repl.sessions")
     for name in (PREFERRED_SESSION, DEFAULT_SESSION):
         resource = root / name
         if resource.is_file():
