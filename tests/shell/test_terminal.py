@@ -76,7 +76,7 @@ def test_ctrl_c_stops_play_and_the_prompt_comes_back(spawn):
     child.sendline("diag A C")
     child.expect_exact(PROMPT)
     child.sendline("play")
-    child.expect_exact("step 1 frame 3/400")
+    child.expect(r"step 1 frame \d+/400")  # a loaded machine may skip frames to keep time
     child.sendintr()
     child.expect(r"stopped at step 1 frame \d+/400")
     child.expect_exact(PROMPT)
