@@ -157,6 +157,11 @@ class Shell:
             self.say(outcome.text)
         if outcome.show is not None and (isinstance(outcome.command, Show) or doc.settings.preview):
             self.picture(outcome.show)
+        if outcome.picture is not None:  # a picture that is not a frame: the crease pattern
+            size = self.size()
+            if pictures.fits(size):
+                self.out.write(pictures.picture_text(doc, outcome.picture, size, self.mode, pictures.RESERVED_ROWS))
+                self.out.flush()
         if outcome.play is not None:
             if not pictures.fits(self.size()):
                 self.say("(the terminal is too small to play the animation)")

@@ -168,3 +168,10 @@ def test_history_persists_between_runs(environ, state):
     i = Interpreter()
     drive("\x1b[A" + ENTER, environ, interpreter=i)  # up arrow: the last line again
     assert [s.text for s in i.document.steps] == ["diag A C"]
+
+
+def test_creases_shows_the_crease_pattern(environ):
+    i = Interpreter()
+    _, out = drive(typed("diag A C unfold", "creases"), environ, interpreter=i)
+    assert "crease pattern: 1 crease edge" in out
+    assert out.count("@") > 200  # the white sheet, drawn in the plain preview after the message
