@@ -31,7 +31,12 @@ PREFERRED_SESSION = "crane.ori"
 def default_session() -> Iterator[Path]:
     """A file path to the session `replay` uses when none is named (package data
     origami_repl.sessions)."""
-    root = importlib.resources.files("origami_repl.sessions")
+    try:
+        root = importlib.resources.files("origami_repl.sessions")
+    except ModuleNotFoundError:
+        # Run from a checkout (python -m pytest in the repository), the source package shadows
+        # the installed one and has no sessions subpackage: the top-level folder is the same data.
+        root = Path(__file__).resolve().parents[2] / "sessions"
     for name in (PREFERRED_SESSION, DEFAULT_SESSION):
         resource = root / name
         if resource.is_file():
