@@ -114,30 +114,62 @@ class CompoundPath:
         guesses = known(self.grid_t)
         path = np.empty((grid + 1, 3, len(constraints.solved)))
         path[0] = start[:, constraints.solved]
-        worst = 0.0
-        prev = start[:, constraints.solved]
-        before = None
-        for i in range(1, grid + 1):
-            x = guesses[i].copy()
-            if i == grid and end is not None:
-                # The end key is given: it must satisfy the equations, and it is taken as it is
-                # (where the end is flat the equations alone may not fix it).
-                x[:, constraints.solved] = end
-                self._check(SolveStats(0, _relative(x, constraints)), 1.0, x)
-                path[i] = end
-                break
-            if before is not None:
-                x[:, constraints.solved] = 2 * prev - before  # extrapolate along the path
-            elif i == 1:
-                x[:, constraints.solved] = guesses[i][:, constraints.solved]
-            x, stats = newton(x, constraints)
-            self._check(stats, self.grid_t[i], x)
-            sol = x[:, constraints.solved]
-            worst = max(worst, stats.residual)
-            before, prev = prev, sol
-            path[i] = sol
+        self.worst = 0.0
+        if end is None:
+            self._follow(path, guesses, range(1, grid + 1))
+        else:
+            # The end key is given: it must satisfy the equations, and it is taken as it is
+            # (where the end is flat the equations alone may not fix it).
+            x = guesses[grid].copy()
+            x[:, constraints.solved] = end
+            self._check(SolveStats(0, _relative(x, constraints)), 1.0, x)
+            path[grid] = end
+            self._follow(path, guesses, range(1, grid))
+            self._continuous(path, guesses, grid)
+        worst = self.worst
         self.path = path
         self.worst_residual = worst
+
+    def _follow(self, path: np.ndarray, guesses: np.ndarray, indices) -> None:
+        """Solve the grid points `indices` in order. Each starts from the seed at that point,
+        which moves smoothly from one key to the other: where the start (or the end) is flat
+        and mirror roots meet, the seed, not the frames before, says which way the paper goes.
+        If that lands far from the point before, the extrapolated path is tried instead."""
+        c = self.constraints
+        prev = before = None
+        for i in indices:
+            prev = path[i - 1]
+            x, stats = newton(guesses[i].copy(), c)
+            if before is not None and self._jumps(prev, x[:, c.solved], guesses, i):
+                y = guesses[i].copy()
+                y[:, c.solved] = 2 * prev - before
+                y, stats_y = newton(y, c)
+                if stats_y.residual <= stats.residual or stats.residual > 1e-10:
+                    x, stats = y, stats_y
+            self._check(stats, self.grid_t[i], x)
+            self.worst = max(self.worst, stats.residual)
+            before = prev
+            path[i] = x[:, c.solved]
+
+    def _jumps(self, a: np.ndarray, b: np.ndarray, guesses: np.ndarray, i: int) -> bool:
+        """A solved point moving between grid points much more than its seed does."""
+        c = self.constraints
+        seed_move = np.linalg.norm(guesses[i][:, c.solved] - guesses[i - 1][:, c.solved], axis=0)
+        move = np.linalg.norm(b - a, axis=0)
+        return bool(np.any(move > 3.0 * seed_move + 1e-3 * (1.0 + np.abs(a).max())))
+
+    def _continuous(self, path: np.ndarray, guesses: np.ndarray, grid: int) -> None:
+        """Refuse a path that jumps (to a mirror root) anywhere between the keys."""
+        c = self.constraints
+        for i in range(1, grid + 1):
+            if self._jumps(path[i - 1], path[i], guesses, i):
+                k = int(np.argmax(np.linalg.norm(path[i] - path[i - 1], axis=0)))
+                name = self.names.get(int(c.solved[k]), f"vertex {c.solved[k]}")
+                raise SolveError(
+                    f"no continuous motion takes {name} from the start to the end of this fold "
+                    f"(it would jump at {self.grid_t[i]:.0%} of the step)",
+                    subject=name,
+                )
 
     def _check(self, stats: SolveStats, t: float, x: np.ndarray) -> None:
         if stats.residual <= 1e-10:

@@ -129,3 +129,23 @@ def test_squash_remembers_each_crease_with_the_sense_it_was_folded(folded_in_hal
     for a, b in (("C", "H"), ("C", "G")):
         e = tuple(sorted((v[a], v[b])))
         assert step.end.creases[e] == ("V" if mid[e] > 0 else "M")
+
+
+def test_no_solved_point_jumps_in_any_shipped_session():
+    """Root continuity over every shipped session: between frames a solved point moves no more
+    than the motion allows (here: at most its path length over the grid, checked on 4x frames)."""
+    from pathlib import Path
+
+    from origami_repl import Origami
+
+    sessions = sorted((Path(__file__).resolve().parents[2] / "sessions").glob("*.ori"))
+    for path in sessions:
+        o = Origami.from_session(path)
+        for step in o.document.steps:
+            if step.solver is None:
+                continue
+            fine = step.poses(np.linspace(0, 1, 4 * 32 + 1))  # frames between the grid points too
+            moves = np.linalg.norm(np.diff(fine, axis=0), axis=1)  # (F-1, n)
+            # A continuous path: no frame-to-frame move more than 4x the median move of that vertex.
+            med = np.median(moves, axis=0) + 1e-9
+            assert (moves <= 4 * med[None] + 0.05 * step.start.size / 32).all(), (path.name, step.text)
