@@ -27,23 +27,30 @@ fold_ops = st.tuples(
 
 
 @settings(max_examples=60, deadline=None, suppress_health_check=[HealthCheck.too_slow])
-@given(st.lists(point_defs, min_size=2, max_size=4), st.lists(fold_ops, min_size=1, max_size=4))
-def test_random_fold_sequences_keep_the_paper_unstretched(defs, ops):
-    sheet = new_square(200.0)
-    pts = dict(corner_points(200.0))
+@given(
+    st.sampled_from([1.0, 37.5, 200.0, 1e4]),
+    st.lists(point_defs, min_size=2, max_size=4),
+    st.lists(fold_ops, min_size=1, max_size=4),
+    st.lists(st.booleans(), min_size=4, max_size=4),
+)
+def test_random_fold_sequences_keep_the_paper_unstretched(size, defs, ops, unfolds):
+    sheet = new_square(size)
+    pts = dict(corner_points(size))
     for k, (a, b, eighths) in enumerate(defs):
         if a != b:
             pts[f"P{k}"] = point_on(sheet, pts, f"P{k}", a, b, eighths / 8)
     names = sorted(pts)
     paper_before = {n: (p.u, p.v) for n, p in pts.items()}
-    for kind, i, j, sense, angle, mover, flap in ops:
+    for (kind, i, j, sense, angle, mover, flap), unfold in zip(ops, unfolds):
         try:
             if kind == "flip":
                 step = turn_over(sheet, 5)
             else:
                 a, b = names[i % len(names)], names[j % len(names)]
                 move = names[mover % len(names)] if mover is not None else None
-                spec = FoldSpec(kind, a, b, sense=sense, angle=angle, move=move, flap=flap, flap_point=move if flap else None)
+                spec = FoldSpec(
+                    kind, a, b, sense=sense, angle=angle, move=move, flap=flap, flap_point=move if flap else None, unfold=unfold
+                )
                 step = basic_fold(sheet, pts, spec, 5)
         except OrigamiError:
             continue
