@@ -173,7 +173,7 @@ def test_missing_session_file(run):
     assert r.exit_code == 2 and "does not exist" in r.stderr
 
 
-@pytest.mark.parametrize("session", [FIG4, FIG5], ids=lambda p: p.name)
+@pytest.mark.parametrize("session", sorted(SESSIONS.glob("*.ori")), ids=lambda p: p.name)
 def test_replay_makes_exactly_the_frames_typing_makes(run, tmp_path, session):
     """Load and replay produce byte for byte the images typing the same lines does."""
     assert run("replay", session, "--format", "png", "--out", "replayed").exit_code == 0
@@ -183,7 +183,7 @@ def test_replay_makes_exactly_the_frames_typing_makes(run, tmp_path, session):
     export(i.document, tmp_path / "typed", "png")
     replayed = sorted((tmp_path / "replayed").iterdir())
     typed = sorted((tmp_path / "typed").iterdir())
-    assert [p.name for p in replayed] == [p.name for p in typed] and len(typed) == 9
+    assert [p.name for p in replayed] == [p.name for p in typed] and len(typed) == i.document.frame_count
     for a, b in zip(replayed, typed):
         assert a.read_bytes() == b.read_bytes(), a.name
 
