@@ -86,21 +86,7 @@ class CompoundBody(Element):
             pts = _points(cur, "the points that follow a fold", ("by",))
             _word(cur, ("by",), "'by' and a fold, e.g. 'B by diag B F'")
             kind = _word(cur, _KINDS, "'diag' or 'parallel'")
-            tok = cur.require(Expectation("point", hint="PQ"), "two points")
-            names = split_names(tok.text) if tok.text not in cur.reserved else None
-            if names and len(names) == 2:
-                cur.take("pair")
-                pair = (names[0], names[1])
-            elif names and len(names) == 1:
-                cur.take("point")
-                second = cur.require(Expectation("point"), "a second point")
-                more = split_names(second.text) if second.text not in cur.reserved else None
-                if not more or len(more) != 1:
-                    raise error_at(second, f"expected a second point, got {quote(second.text)}")
-                cur.take("point")
-                pair = (names[0], more[0])
-            else:
-                raise error_at(tok, f"expected two points after '{kind}', got {quote(tok.text)}")
+            pair = _segment(cur, f"two points after '{kind}'")
             sense, angle = None, None
             while not cur.at_end():
                 nxt = cur.peek()

@@ -66,6 +66,20 @@ def settle(sheet: Sheet, end_positions: np.ndarray, moving: np.ndarray, approach
     return layer
 
 
+def in_plane(sheet: Sheet, positions: np.ndarray, members, gn: np.ndarray) -> dict[int, np.ndarray]:
+    """Each face of a plane group as a (k, 2) polygon in that plane's own coordinates."""
+    first = sheet.faces[members[0]]
+    origin = positions[:, first[0]]
+    e1 = positions[:, first[1]] - origin
+    e1 = e1 / np.linalg.norm(e1)
+    e2 = np.cross(gn, e1)
+    out = {}
+    for f in members:
+        xyz = positions[:, list(sheet.faces[f])] - origin[:, None]
+        out[int(f)] = np.stack([e1 @ xyz, e2 @ xyz], axis=1)
+    return out
+
+
 def overlapping_pairs(sheet: Sheet) -> list[tuple[int, int, int]]:
     """Faces lying on each other in this state: (f, g, +1 if f is above g along f's normal else -1).
 
@@ -78,10 +92,7 @@ def overlapping_pairs(sheet: Sheet) -> list[tuple[int, int, int]]:
     for members, gn in plane_groups(sheet, pos, normals):
         if len(members) < 2:
             continue
-        e1 = pos[:, sheet.faces[members[0]][1]] - pos[:, sheet.faces[members[0]][0]]
-        e1 = e1 / np.linalg.norm(e1)
-        e2 = np.cross(gn, e1)
-        flat = {int(f): np.array([[pos[:, v] @ e1, pos[:, v] @ e2] for v in sheet.faces[f]]) for f in members}
+        flat = in_plane(sheet, pos, members, gn)
         world = {int(f): sheet.layer[f] * (normals[f] @ gn) for f in members}
         ms = [int(f) for f in members]
         for i, f in enumerate(ms):
@@ -145,14 +156,7 @@ def order_from_approach(sheet: Sheet, end_positions: np.ndarray, approach_positi
     for members, gn in plane_groups(sheet, end_positions, normals):
         if len(members) < 2:
             continue
-        e1 = end_positions[:, sheet.faces[members[0]][1]] - end_positions[:, sheet.faces[members[0]][0]]
-        e1 = e1 / np.linalg.norm(e1)
-        e2 = np.cross(gn, e1)
-        origin = end_positions[:, sheet.faces[members[0]][0]]
-        flat = {}
-        for f in members:
-            xyz = end_positions[:, list(sheet.faces[f])] - origin[:, None]
-            flat[int(f)] = np.stack([e1 @ xyz, e2 @ xyz], axis=1)
+        flat = in_plane(sheet, end_positions, members, gn)
         # Offsets turn with their faces: this is the order carried into the end state.
         old = {int(f): sheet.layer[f] * (normals[f] @ gn) for f in members}
         above: dict[int, set[int]] = {int(f): set() for f in members}
