@@ -15,6 +15,7 @@ from ..paper.collapse import collapse, crease_edges_on
 from ..paper.compound import CompoundSpec, Drive, compound_fold
 from ..paper.folds import FoldSpec, basic_fold, turn_over
 from ..paper.points import lookup, point_cross, point_mid, point_on
+from ..paper.traditional import reverse_fold, squash_fold
 from ..paper.unfold import unfold_step
 from . import commands as c
 
@@ -99,6 +100,11 @@ def apply(doc: d.Document, cmd: c.Command, line: str) -> d.Document:
         return _with_step(doc, compound_fold(doc.sheet, doc.points, spec, s.frames, text), line)
     if isinstance(cmd, c.Collapse):
         return _with_step(doc, _collapse(doc, cmd, text), line)
+    if isinstance(cmd, c.Reverse):
+        step = reverse_fold(doc.sheet, doc.points, *cmd.segment, cmd.mode == "inside", s.frames, text)
+        return _with_step(doc, step, line)
+    if isinstance(cmd, c.Squash):
+        return _with_step(doc, squash_fold(doc.sheet, doc.points, *cmd.pair, s.frames, text), line)
     if isinstance(cmd, c.Frames):
         return _set(doc, line, frames=cmd.count)
     if isinstance(cmd, c.View):
@@ -137,9 +143,11 @@ MODEL_COMMANDS = (
     c.Fit,
     c.Compound,
     c.Collapse,
+    c.Reverse,
+    c.Squash,
 )
 
-FOLD_COMMANDS = (c.Diag, c.Parallel, c.Flip, c.Unfold, c.Compound, c.Collapse)
+FOLD_COMMANDS = (c.Diag, c.Parallel, c.Flip, c.Unfold, c.Compound, c.Collapse, c.Reverse, c.Squash)
 
 
 def _collapse(doc: d.Document, cmd: c.Collapse, text: str):

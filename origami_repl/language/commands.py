@@ -143,6 +143,21 @@ class Collapse(Command):
 
 
 @dataclass(frozen=True)
+class Reverse(Command):
+    """The inside or outside reverse fold of the tip beyond the crease through two points."""
+
+    mode: str  # 'inside' | 'outside'
+    segment: Names
+
+
+@dataclass(frozen=True)
+class Squash(Command):
+    """The squash fold: the flap whose spine ends at the first point opens and lands it on the second."""
+
+    pair: Names
+
+
+@dataclass(frozen=True)
 class Flip(Command):
     pass
 

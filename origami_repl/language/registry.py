@@ -214,6 +214,34 @@ _SPECS: tuple[CommandSpec, ...] = (
         (CollapseBody(),),
     ),
     CommandSpec(
+        "reverse",
+        "Reverse-fold the tip of a flap, inside or outside, along a crease through two points.",
+        "The tip of the flap beyond the crease through the two points of SEG (drawn across both "
+        "layers of the flap, from its folded edge to its open edge) is turned inside out: "
+        "`inside` pushes it in between the flap's layers, `outside` wraps it around them. The "
+        "tip is the side of the crease holding less paper. With rigid paper the flap opens flat "
+        "at the crease on the way and closes again; every frame is solved so the paper never "
+        "stretches.\nExamples: reverse inside O H    reverse outside O H",
+        "reverse inside O H",
+        c.Reverse,
+        (
+            Keyword("mode", ("inside", "outside"), doc="inside: the tip goes between the layers; outside: around them"),
+            Segment("segment", doc="two points on the crease, on the flap's top layer"),
+        ),
+    ),
+    CommandSpec(
+        "squash",
+        "Squash-fold a flap: open it and press its spine's end onto a point.",
+        "The two-layer flap whose folded edge (spine) ends at the first point is opened and "
+        "pressed flat so that point lands on the second, spread evenly about the spine's new "
+        "line. The corner that stays is where the spine meets the perpendicular bisector of "
+        "the two points; it must already be a corner of the paper's faces (crease through it "
+        "first).\nExample: squash B F",
+        "squash B F",
+        c.Squash,
+        (Pair("pair", doc="the end of the flap's spine, then the point it lands on"),),
+    ),
+    CommandSpec(
         "flip",
         "Turn the model over.",
         "Turns the whole model over as a step of its own (the paper's turn-over).\nExample: flip",

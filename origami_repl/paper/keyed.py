@@ -1,0 +1,182 @@
+"""Motion through several key states given as fold angles: the collapse machinery, key by key.
+
+A named fold (traditional.py) knows its end as fold angles on edges, and sometimes a state the
+paper must pass through on the way (an inside reverse fold must open its flap flat at the crease
+first: a rigid face cannot turn a valley spine into a mountain one otherwise). Each key is placed
+by forward kinematics over a face tree (collapse.FoldKinematics, which refuses a key the paper
+cannot take); between keys every vertex off the fixed face is solved by Newton from its face
+distances (solver.CompoundPath), seeded by interpolated fold angles. Each leg is solved on its
+own grid, and its last solved point must be close to the next key, so the frames never jump.
+"""
+
+from __future__ import annotations
+
+from typing import Mapping
+
+import numpy as np
+
+from ..errors import FoldError, SolveError
+from .collapse import FoldKinematics, _check_maekawa
+from .compound import vertex_names
+from .isometry import face_pairs, report
+from .layers import order_from_approach
+from .motion import Step
+from .points import PaperPoint
+from .sheet import Sheet
+from .solver import Constraints, newton
+
+GRID = 64  # solved points per leg, as solver.py's continuation uses
+
+APPROACH = 0.98  # the fraction of the last leg whose frame tells the layer order
+
+
+class _Leg:
+    """One leg between two keys: kinematic seed, solved path, end positions."""
+
+    def __init__(self, sheet: Sheet, root: int, targets: dict, names: dict, what: str):
+        current = sheet.fold_angles()
+        change = {e: targets[e] - current[e] for e in targets if abs(targets[e] - current[e]) > 1e-6}
+        self.kin = FoldKinematics(sheet, root, change)
+        self.end, disagreement = self.kin.positions_at(1.0)
+        if disagreement > sheet.eps * 1e3:
+            raise FoldError(f"{what}: the paper cannot take the fold angles asked for (it would tear or stretch)")
+        self.rigid = False
+        grid = np.linspace(0.0, 1.0, 33)
+        if max(self.kin.positions_at(float(t))[1] for t in grid) <= sheet.eps:
+            # Every face agrees where every vertex is all along: the fold angles are consistent
+            # at each fraction, so the turns themselves are the motion (nothing to solve). Newton
+            # is not used here because a folded-flat start is a branch point it can leave.
+            self.rigid = True
+            self.worst_residual = 0.0
+            return
+        # Faces the fold angles leave where they are stay exactly there (they are not solved:
+        # left free, Newton could turn a flat-folded layer a hair through the one under it).
+        fixed = set(sheet.faces[root])
+        for t in (0.5, 1.0):
+            for f, (r, tr) in self.kin.faces_at(t).items():
+                if np.allclose(r, np.eye(3), atol=1e-12) and np.allclose(tr, 0.0, atol=sheet.eps):
+                    fixed.update(sheet.faces[f])
+        solved = np.array([v for v in range(sheet.vertex_count) if v not in fixed])
+        self.fixed = np.array(sorted(fixed), dtype=int)
+        self.start = sheet.positions
+        pairs = face_pairs(sheet)
+        keep = np.isin(pairs[:, 0], solved) | np.isin(pairs[:, 1], solved)
+        a, b = pairs[keep, 0], pairs[keep, 1]
+        c = Constraints(a, b, np.linalg.norm(sheet.paper[a] - sheet.paper[b], axis=1), solved)
+        self.c = c
+        self.grid_t = np.linspace(0.0, 1.0, GRID + 1)
+        self.path = self._solve(sheet, names, what)
+
+    def _solve(self, sheet: Sheet, names: dict, what: str) -> np.ndarray:
+        """(GRID+1, 3, k) solved points on the grid. Each point starts Newton from the seed at
+        its own fraction (not from the frame before, which lets the path lag or run ahead of
+        the seed's timing and turn up on the far side of a branch point); consecutive points
+        must then lie close together, or the motion would jump and the fold is refused."""
+        c = self.c
+        seeds = self.seeded(self.grid_t)
+        path = np.empty((len(self.grid_t), 3, len(c.solved)))
+        path[0] = sheet.positions[:, c.solved]
+        path[-1] = self.end[:, c.solved]
+        worst = 0.0
+        for i in range(1, len(self.grid_t) - 1):
+            x, stats = newton(seeds[i], c)
+            if stats.residual > 1e-10:
+                raise SolveError(
+                    f"{what}: no unstretched position of the paper near the interpolated fold angles "
+                    f"at {self.grid_t[i]:.0%} of the fold (residual {stats.residual:.2g})"
+                )
+            worst = max(worst, stats.residual)
+            path[i] = x[:, c.solved]
+        self.worst_residual = worst
+        strides = np.max(np.linalg.norm(np.diff(path, axis=0), axis=1), axis=1)
+        typical = float(np.median(strides))
+        k = int(np.argmax(strides))
+        if strides[k] > 4.0 * typical + sheet.eps * 10:
+            raise SolveError(
+                f"{what}: the solved motion jumps between {self.grid_t[k]:.0%} and {self.grid_t[k + 1]:.0%} "
+                f"of the fold ({strides[k]:.3g} units against a typical {typical:.3g}): "
+                "Newton's method found no continuous unstretched path"
+            )
+        return path
+
+    def seeded(self, t: np.ndarray) -> np.ndarray:
+        out = np.stack([self.kin.positions_at(float(ti))[0] for ti in t])
+        if not self.rigid:
+            out[:, :, self.fixed] = self.start[:, self.fixed]  # a shared corner may be placed by a moving face first
+        return out
+
+    def frames(self, t: np.ndarray) -> np.ndarray:
+        if self.rigid:
+            return self.seeded(t)
+        out = self.seeded(t)
+        c, n = self.c, len(self.grid_t) - 1
+        for i, ti in enumerate(np.asarray(t, dtype=float)):
+            g = min(int(np.floor(ti * n + 1e-12)), n)
+            if abs(self.grid_t[g] - ti) < 1e-15:
+                out[i][:, c.solved] = self.path[g]
+                continue
+            w = (ti - self.grid_t[g]) / (self.grid_t[g + 1] - self.grid_t[g])
+            out[i][:, c.solved] = (1 - w) * self.path[g] + w * self.path[g + 1]
+            out[i], stats = newton(out[i], c)
+            if stats.residual > 1e-10:
+                raise SolveError(f"no unstretched frame at {ti:.0%} of the fold (residual {stats.residual:.2g})")
+        return out
+
+
+def keyed_fold(
+    sheet: Sheet,
+    points: Mapping[str, PaperPoint],
+    keys: list[dict[tuple[int, int], float]],
+    root: int,
+    frames: int,
+    text: str,
+    kind: str,
+    what: str,
+    crease_senses: dict[tuple[int, int], str] | None = None,
+) -> Step:
+    """One step through the key states `keys` (each: edge -> fold angle, others unchanged), the
+    face `root` held still. The end layer order is read off a frame just before the end."""
+    names = vertex_names(sheet, points)
+    _check_maekawa(sheet, sheet.fold_angles(), keys[-1], names)
+    legs, here = [], sheet
+    for targets in keys:
+        leg = _Leg(here, root, targets, names, what)
+        # Every key's order is read off its own approach: the next leg starts from it.
+        approach = leg.frames(np.array([APPROACH]))[0]
+        layer = order_from_approach(here, leg.end, approach)
+        legs.append(leg)
+        here = Sheet(sheet.size, sheet.paper, leg.end, sheet.faces, layer, sheet.creases)
+    creases = dict(sheet.creases)
+    angles = keys[-1]
+    for e, a in angles.items():
+        if abs(a) > 1e-6:
+            creases[e] = "V" if a > 0 else "M"
+    if crease_senses:
+        creases.update(crease_senses)
+    end = Sheet(sheet.size, sheet.paper, here.positions, sheet.faces, here.layer, creases)
+    m = len(legs)
+
+    def solver(_a, posed, t):
+        out = posed.copy()
+        t = np.asarray(t, dtype=float)
+        for i, ti in enumerate(t):
+            k = min(int(ti * m), m - 1)
+            local = ti * m - k
+            out[i] = legs[k].frames(np.array([local]))[0]
+        return out
+
+    step = Step(kind, text, sheet, end, (), frames, solver=solver, info={"names": names})
+    rep = report(sheet, step.all_frames())
+    if rep.max_rel_err > 1e-9:
+        i, j = rep.pair
+        raise FoldError(
+            f"{what} cannot fold without stretching the paper between {names.get(i, i)} and {names.get(j, j)} "
+            f"(by {rep.max_rel_err:.2%})"
+        )
+    step.info.update(
+        isometry=rep,
+        residual=max(leg.worst_residual for leg in legs),
+        moving_faces=sheet.face_count - 1,
+        keys=m,
+    )
+    return step

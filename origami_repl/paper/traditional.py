@@ -1,0 +1,252 @@
+"""The traditional compound folds by name: inside and outside reverse folds, the squash fold.
+
+Each is (1) the faces its creases cross split along them, only in the layers of the flap
+concerned, (2) a target fold angle for every affected edge, worked out from what the fold does to
+the flap, and (3) the collapse machinery (keyed.py) to reach it: end state by forward kinematics,
+Maekawa's count, a Newton-solved motion in which the paper never stretches, the layer order read
+off a frame just before the end.
+
+Reverse folds. The tip beyond the crease is mirrored in the plane through the crease standing
+square to the paper, so every fold inside the tip changes sign (its spine: valley -> mountain) and
+each layer creases on the line by 180 degrees: inward (between the layers) for an inside reverse
+fold, outward (around them) for an outside one. With rigid faces the tip cannot turn inside out
+while the flap stays closed: where the crease meets the spine four creases meet, two of them in
+one line, and such a vertex only passes from one folded mode to the other through the flat state.
+So the motion has two keys, as a person's fingers do it: the flap opens flat at the crease, then
+closes with the tip reversed; every vertex off the fixed face is solved in both legs and the
+flap's base returns to its place.
+"""
+
+from __future__ import annotations
+
+from typing import Mapping
+
+import numpy as np
+
+from ..errors import FoldError
+from .folds import FoldSpec, _components, _lighter_side, _touching, resolve_crease
+from .geometry import unit
+from .keyed import keyed_fold
+from .motion import Step
+from .points import PaperPoint, lookup, position
+from .sheet import Sheet, edge_key
+from .split import split_faces
+
+FLAT = 180.0
+
+
+def _split_flap(sheet: Sheet, origin, cut_normal, crease, what: str):
+    """Split the layers the crease crosses; (sheet, moving faces bool) for the side cut_normal
+    points to, the faces joined to the crease on that side."""
+    trial = split_faces(sheet, origin, cut_normal)
+    plus = trial.side > 0
+    seeds = list(np.flatnonzero(_touching(trial.sheet, crease) & plus))
+    chosen = _components(trial.sheet, plus, seeds)
+    if not chosen.any() or not (trial.side < 0).any():
+        raise FoldError(f"the crease of {what} does not cross the paper")
+    keys = {int(o) for o in trial.origin[chosen]}
+    result = split_faces(sheet, origin, cut_normal, only=keys)
+    start = result.sheet
+    moving = np.array([int(o) in keys and int(s) > 0 for o, s in zip(result.origin, result.side)])
+    on_line = crease.distance(start.positions) <= start.eps * 10
+    for (i, j), fs in start.edge_faces.items():
+        if len(fs) == 2 and moving[fs[0]] != moving[fs[1]] and not (on_line[i] and on_line[j]):
+            raise FoldError(
+                f"{what} would tear the paper: the tip is joined to the rest away from the crease; choose another crease"
+            )
+    return start, moving, on_line
+
+
+def _world_height(sheet: Sheet, g: np.ndarray) -> np.ndarray:
+    """(f,) each face's stacking offset along the direction g (layers.py keeps it per face)."""
+    return sheet.layer * (sheet.face_normals @ g)
+
+
+def reverse_fold(
+    sheet: Sheet, points: Mapping[str, PaperPoint], a: str, b: str, inside: bool, frames: int, text: str = ""
+) -> Step:
+    """`reverse inside|outside A B`: the tip beyond the crease through A and B (on the flap,
+    across both its layers) is reversed into (inside) or around (outside) the flap. The tip is
+    the side of the crease holding less paper."""
+    what = f"the {'inside' if inside else 'outside'} reverse fold along {a}{b}"
+    crease, _ = resolve_crease(sheet, points, FoldSpec("parallel", a, b))
+    cut = unit(np.cross(crease.normal, crease.direction))
+    cut = cut * _lighter_side(sheet, crease, cut)
+    start, moving, on_line = _split_flap(sheet, crease.origin, cut, crease, what)
+    angles = start.fold_angles()
+    g = crease.normal
+    normals = start.face_normals
+    height = _world_height(start, g)
+    crossed = [f for f in range(start.face_count) if any(on_line[v] for v in start.faces[f]) and
+               sum(on_line[v] for v in start.faces[f]) >= 2]
+    mid = float(np.mean(height[crossed]))
+    final: dict[tuple[int, int], float] = {}
+    opened: dict[tuple[int, int], float] = {}
+    crease_vertices = set()
+    for e, fs in start.edge_faces.items():
+        if len(fs) != 2:
+            continue
+        m0, m1 = moving[fs[0]], moving[fs[1]]
+        if m0 and m1 and abs(angles[e]) > 1e-6:
+            final[e] = -angles[e]  # the tip is mirrored: every fold in it changes sense
+            opened[e] = 0.0
+        elif m0 != m1 and on_line[e[0]] and on_line[e[1]]:
+            still = fs[0] if not m0 else fs[1]
+            side = np.sign(mid - height[still])
+            if side == 0:
+                raise FoldError(f"{what}: the flap has a middle layer; it has no inside to reverse into")
+            w = side * g if inside else -side * g  # where this layer's tip goes
+            final[e] = FLAT if normals[still] @ w > 0 else -FLAT
+            opened[e] = 0.0
+            crease_vertices.update(e)
+    if not any(m0 != m1 for m0, m1 in [(moving[fs[0]], moving[fs[1]]) for fs in start.edge_faces.values() if len(fs) == 2]):
+        raise FoldError(f"the crease of {what} does not cross the flap")
+    # The flap opens flat where the crease meets its spine, so the tip can turn inside out.
+    for e, fs in start.edge_faces.items():
+        if len(fs) == 2 and e not in final and abs(abs(angles[e]) - FLAT) < 1e-6 and (e[0] in crease_vertices or e[1] in crease_vertices):
+            opened[e] = 0.0
+            final[e] = angles[e]
+    if not any(abs(abs(angles[e]) - FLAT) < 1e-6 for e in opened):
+        raise FoldError(f"{what}: the crease crosses no folded edge; a reverse fold needs a flap with a spine")
+    root = _root(start, ~moving)
+    step = keyed_fold(start, points, [opened, final], root, frames, text, "reverse", what)
+    step.info.update(crease=f"{a}{b}")
+    return step
+
+
+def _root(sheet: Sheet, allowed: np.ndarray) -> int:
+    """The face held still: the largest allowed face, the lowest one on a tie (the table's)."""
+    z = _world_height(sheet, np.array([0.0, 0.0, 1.0]))
+    return max(np.flatnonzero(allowed), key=lambda f: (round(float(sheet.face_areas[f]), 6), -z[f], -f))
+
+
+def _flat_layer(sheet: Sheet, seed: int) -> np.ndarray:
+    """bool (f,): the faces joined to `seed` by edges lying unfolded (one layer of a flap)."""
+    angles = sheet.fold_angles()
+    out = np.zeros(sheet.face_count, dtype=bool)
+    stack = [seed]
+    while stack:
+        f = stack.pop()
+        if out[f]:
+            continue
+        out[f] = True
+        for e in zip(sheet.faces[f], sheet.faces[f][1:] + sheet.faces[f][:1]):
+            fs = sheet.edge_faces[edge_key(*e)]
+            if len(fs) == 2 and abs(angles[edge_key(*e)]) < 1e-6:
+                stack.extend(g for g in fs if not out[g])
+    return out
+
+
+def _wedge(sheet: Sheet, faces: np.ndarray, c: np.ndarray, r0: np.ndarray, r1: np.ndarray, g: np.ndarray) -> np.ndarray:
+    """bool (f,): faces of `faces` whose centre lies in the angle from ray r0 to ray r1 about c
+    (both rays from c, in the plane with normal g; the angle is the one under 180 degrees)."""
+    out = np.zeros(sheet.face_count, dtype=bool)
+    turn = np.sign(np.cross(r0, r1) @ g)
+    for f in np.flatnonzero(faces):
+        m = sheet.positions[:, list(sheet.faces[f])].mean(axis=1) - c
+        out[f] = np.sign(np.cross(r0, m) @ g) == turn and np.sign(np.cross(m, r1) @ g) == turn
+    return out
+
+
+def squash_fold(sheet: Sheet, points: Mapping[str, PaperPoint], p: str, q: str, frames: int, text: str = "") -> Step:
+    """`squash P Q`: the two-layer flap whose spine (folded edge) ends at P is opened and pressed
+    flat so that P lands on Q, symmetrically about the spine's new line CQ. C, the point that
+    stays, is where the spine meets the perpendicular bisector of P and Q (|CP| = |CQ|).
+
+    Seen from C the spine ray s (to P), the bisector ray b and the new spine ray h (to Q) fan
+    out: the upper layer's wedges s..b and b..h turn over about h (creasing along b and h), the
+    lower layer's wedge s..b folds onto b..h along b, and the spine opens flat."""
+    what = f"the squash fold of {p} onto {q}"
+    xp, xq = position(sheet, lookup(points, p)), position(sheet, lookup(points, q))
+    vp = int(np.argmin(np.linalg.norm(sheet.positions - xp[:, None], axis=0) + 1e9 * (np.linalg.norm(sheet.paper - lookup(points, p).uv[None], axis=1) > sheet.eps * 10)))
+    angles = sheet.fold_angles()
+    spines = [e for e in sheet.edge_faces if vp in e and len(sheet.edge_faces[e]) == 2 and abs(abs(angles[e]) - FLAT) < 1e-6]
+    if len(spines) != 1:
+        raise FoldError(f"{what}: {p} must be the end of a flap's folded edge (its spine)", subject=p)
+    (spine,) = spines
+    other = spine[0] if spine[1] == vp else spine[1]
+    d = unit(sheet.positions[:, other] - xp)
+    pq = xq - xp
+    if abs(d @ pq) <= sheet.eps:
+        raise FoldError(f"{what}: {q} is not on the side the spine runs to; P cannot land there", subject=q)
+    c = xp + d * (pq @ pq) / (2.0 * (d @ pq))
+    fa, fb = sheet.edge_faces[spine]
+    g = _viewer(sheet.face_normals[fa])
+    height = _world_height(sheet, g)
+    top, bottom = (fa, fb) if height[fa] > height[fb] else (fb, fa)
+    u = g if height[top] > height[bottom] else -g  # from the lower layer toward the upper
+    rs, rh = unit(xp - c), unit(xq - c)
+    rb = unit(rs + rh)
+    # Split the upper layer along b and h, the lower along b (rays from C only).
+    start = sheet
+    for ray, layer_face in ((rb, top), (rh, top), (rb, bottom)):
+        start = _split_ray(start, c, ray, g, _flat_layer(start, _face_at(start, sheet, layer_face)), what)
+    fa2 = _face_at(start, sheet, top)
+    fb2 = _face_at(start, sheet, bottom)
+    up_layer, low_layer = _flat_layer(start, fa2), _flat_layer(start, fb2)
+    w1_up = _wedge(start, up_layer, c, rs, rb, g)
+    w2_up = _wedge(start, up_layer, c, rb, rh, g)
+    w1_low = _wedge(start, low_layer, c, rs, rb, g)
+    ang = start.fold_angles()
+    normals = start.face_normals
+    on = lambda e, ray: all(np.linalg.norm(np.cross(start.positions[:, v] - c, ray)) <= start.eps * 10 and (start.positions[:, v] - c) @ ray >= -start.eps for v in e)
+    final: dict = {}
+    b_up = []
+    for e, fs in start.edge_faces.items():
+        if len(fs) != 2:
+            continue
+        f0, f1 = fs
+        if on(e, rs) and abs(abs(ang[e]) - FLAT) < 1e-6 and {bool(up_layer[f0]), bool(up_layer[f1])} == {True, False}:
+            final[e] = 0.0  # the spine opens
+        elif on(e, rb) and low_layer[f0] and low_layer[f1] and w1_low[f0] != w1_low[f1]:
+            still = f0 if not w1_low[f0] else f1
+            final[e] = FLAT if normals[still] @ u > 0 else -FLAT
+        elif on(e, rh) and up_layer[f0] and up_layer[f1] and w2_up[f0] != w2_up[f1]:
+            still = f0 if not w2_up[f0] else f1
+            final[e] = FLAT if normals[still] @ u > 0 else -FLAT
+        elif on(e, rb) and up_layer[f0] and up_layer[f1] and w1_up[f0] != w1_up[f1]:
+            b_up.append(e)
+    if not b_up or not any(v == 0.0 for v in final.values()):
+        raise FoldError(f"{what}: the creases do not cross the flap's two layers")
+    # The upper layer's bisector crease takes the sense that lets the creases at C lie flat.
+    vc = [v for v in range(start.vertex_count) if np.linalg.norm(start.positions[:, v] - c) <= start.eps * 10]
+    names = {}
+    for sense in (FLAT, -FLAT):
+        trial = {**final, **{e: sense for e in b_up}}
+        merged = {**ang, **trial}
+        at_c = [a for e, a in merged.items() if vc and vc[0] in e and abs(abs(a) - FLAT) < 1e-6]
+        if abs(sum(1 for a in at_c if a > 0) - sum(1 for a in at_c if a < 0)) == 2:
+            final = trial
+            break
+    else:
+        raise FoldError(f"{what}: the creases at the squash's corner cannot lie flat")
+    moving = w1_up | w2_up | w1_low
+    root = _root(start, ~moving)
+    step = keyed_fold(start, points, [final], root, frames, text, "squash", what)
+    step.info.update(crease=f"{p}{q}")
+    return step
+
+
+def _viewer(n: np.ndarray) -> np.ndarray:
+    for k in (2, 1, 0):
+        if abs(n[k]) > 1e-9:
+            return n if n[k] > 0 else -n
+    return n
+
+
+def _face_at(new: Sheet, old: Sheet, f: int) -> int:
+    """A face of `new` (split from `old`) lying inside old face f: same plane and layer, and
+    sharing most of its vertices (splits only add vertices)."""
+    cyc = set(old.faces[f])
+    return max(range(new.face_count), key=lambda k: len(cyc & set(new.faces[k])) - 0.1 * len(new.faces[k]))
+
+
+def _split_ray(sheet: Sheet, c, ray, g, layer: np.ndarray, what: str) -> Sheet:
+    """Split faces of `layer` along the ray from c (only faces ahead of c along the ray)."""
+    normal = unit(np.cross(g, ray))
+    only = set()
+    for f in np.flatnonzero(layer):
+        ahead = [(sheet.positions[:, v] - c) @ ray for v in sheet.faces[f]]
+        if min(ahead) >= -sheet.eps * 10:
+            only.add(int(f))
+    return split_faces(sheet, c, normal, only=only).sheet

@@ -1,0 +1,113 @@
+"""The traditional folds by name, each on a minimal example: the end positions and the layer
+order against values worked out by hand, and the paper unstretched in every frame."""
+
+from pathlib import Path
+
+import numpy as np
+import pytest
+
+from origami_repl import Origami
+from origami_repl.errors import OrigamiError
+from origami_repl.paper.compound import vertex_of
+from origami_repl.paper.isometry import report
+from origami_repl.paper.layers import ties
+from origami_repl.paper.sheet import edge_key
+
+SESSIONS = Path(__file__).resolve().parents[2] / "sessions"
+
+# The square folded in half along AC (B onto D): a two-layer triangle ACD whose spine is AC.
+TRIANGLE = ("new 200", "point O cross AC BD", "point H mid D A", "point E mid A B", "diag B D")
+# The paper's 3 x 3 grid (sessions/fig6_squash.ori), folded in half with the centre line creased.
+GRID = (
+    "new 200 corners A I G E", "point F mid A I", "point B mid I G", "point H mid G E",
+    "point D mid E A", "point C cross AG IE", "parallel HF unfold", "parallel BD move E",
+)
+
+
+def _face(sheet, pts, *names):
+    want = {vertex_of(sheet, pts, n) for n in names}
+    (f,) = [k for k, c in enumerate(sheet.faces) if set(c) == want]
+    return f
+
+
+def _z(sheet):
+    return sheet.layer * sheet.face_normals[:, 2]
+
+
+def _unstretched(o, frames=97):
+    step = o.document.steps[-1]
+    rep = report(step.start, step.all_frames(frames=frames))
+    assert rep.max_rel_err <= 1e-9
+    assert o.check()["max_edge_rel_err"] <= 1e-9
+    return step
+
+
+def _crease(sheet, pts, a, b):
+    return dict(sheet.creases)[edge_key(vertex_of(sheet, pts, a), vertex_of(sheet, pts, b))]
+
+
+def test_inside_reverse_fold_of_a_triangles_corner():
+    o = Origami().run(*TRIANGLE, "reverse inside O H")
+    end, pts = o.document.sheet, o.document.points
+    # By hand: the tip (AOH below, AEO above it) is mirrored in the line OH: A goes to D's
+    # place, E onto H; the rest stays (B lies on D since the first fold).
+    for names, where in (("ABD", (0, 200)), ("EH", (0, 100)), ("O", (100, 100)), ("C", (200, 200))):
+        for n in names:
+            assert np.allclose(o.point(n), [*where, 0], atol=1e-9), n
+    # Bottom to top: the lower layer HOCD, its tip AOH turned in, the upper layer's tip AEO, the
+    # upper layer EBCO: the tip lies between the layers.
+    z = _z(end)
+    hocd, aoh, aeo, ebco = (_face(end, pts, *f) for f in ("HOCD", "AOH", "AEO", "EBCO"))
+    assert z[hocd] < z[aoh] < z[aeo] < z[ebco]
+    assert ties(end) == []
+    # The spine beyond the crease is reversed; both layers crease toward the inside.
+    assert _crease(end, pts, "A", "O") == "M" and _crease(end, pts, "O", "C") == "V"
+    assert _crease(end, pts, "O", "H") == "V" and _crease(end, pts, "O", "E") == "V"
+    step = _unstretched(o)
+    # The flap opens flat at the crease on the way (rigid paper has no other path), then closes.
+    mid = step.poses(np.array([0.5]))[0]
+    assert np.allclose(mid[2], 0.0, atol=1e-9)
+    assert step.info["residual"] <= 1e-10
+
+
+def test_outside_reverse_fold_a_single_crease_corner_cannot_make_is_refused():
+    # One corner where four creases meet, the odd one (OC, between the two wide angles) not
+    # beside the narrowest angle: no rigid motion reaches it, even through the flat sheet.
+    o = Origami().run(*TRIANGLE)
+    before = o.positions().copy()
+    with pytest.raises(OrigamiError, match="outside reverse fold along OH: the solved motion jumps"):
+        o.run("reverse outside O H")
+    assert np.array_equal(before, o.positions()) and o.steps == 1
+
+
+def test_squash_fold_of_the_papers_grid():
+    o = Origami().run(*GRID, "squash B F")
+    end, pts = o.document.sheet, o.document.points
+    # By hand (the paper's Figs. 6-8): C stays; B, the spine's end, lands on F; G, the top
+    # layer's corner, turns over to A; the crease CI|CG is the bisector of B and F.
+    for names, where in (("BHF", (100, 0)), ("GAE", (0, 0)), ("I", (200, 0)), ("C", (100, 100)), ("D", (0, 100))):
+        for n in names:
+            assert np.allclose(o.point(n), [*where, 0], atol=1e-9), n
+    z = _z(end)
+    afcd, dche, cgh, cbg = (_face(end, pts, *f) for f in ("AFCD", "DCHE", "CGH", "CBG"))
+    cfi, cib = _face(end, pts, "C", "F", "I"), _face(end, pts, "C", "I", "B")
+    # Left: the two layers of the half that stayed, then the top layer's wedges turned over,
+    # the spine's side CBG on top. Right: the lower layer, its wedge CIB folded onto it.
+    assert z[afcd] < z[dche] < z[cgh] < z[cbg]
+    assert z[cfi] < z[cib]
+    assert ties(end) == []
+    _unstretched(o)
+
+
+def test_squash_by_name_ends_as_the_papers_compound_form():
+    lines = [l for l in open(SESSIONS / "fig6_squash.ori").read().splitlines() if l and not l.startswith("#")]
+    ref = Origami().run(*lines)
+    named = Origami().run(*lines[:-1], "squash B F")
+    assert np.allclose(ref.positions(), named.positions(), atol=1e-9)
+    assert np.array_equal(ref.document.sheet.layer, named.document.sheet.layer)
+
+
+def test_squash_needs_the_end_of_a_spine():
+    o = Origami().run(*GRID)
+    with pytest.raises(OrigamiError, match="must be the end of a flap's folded edge"):
+        o.run("squash I F")
