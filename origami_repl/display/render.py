@@ -8,12 +8,17 @@ tie in depth; the tie is broken by each face's layer along its own front normal:
 with n_z the z component of the face's current unit front normal (+z points at the viewer), so
 turning the whole stack over reverses the order, as it does with real paper. Each pixel shows
 its face's visible side (front if front-facing, section 5.3) at the face's brightness (5.4).
+
+`render` and `render_ids` run the compiled kernels when they are there (display/fast.py);
+`render_reference` and `render_ids_reference` are the numpy code the kernels repeat, and give
+the same frame store bit for bit.
 """
 
 from __future__ import annotations
 
 import numpy as np
 
+from origami_repl.display import fast
 from origami_repl.display.framestore import FrameStore
 from origami_repl.display.outline import outline_masks
 from origami_repl.display.palette import Palette, shade_array
@@ -40,12 +45,28 @@ def _visible_faces(scene: Scene, positions: np.ndarray,
 
 def render_ids(scene: Scene, positions: np.ndarray, view: View) -> np.ndarray:
     """(256, 256) int face id visible at each pixel, -1 for background, indexed [Y-1, X-1]."""
+    if fast.kernels() is not None:
+        return fast.draw_packed(scene, positions, view, Palette(), False, want_buffers=True)[1]
+    return render_ids_reference(scene, positions, view)
+
+
+def render_ids_reference(scene: Scene, positions: np.ndarray, view: View) -> np.ndarray:
+    """`render_ids` in numpy alone."""
     return _visible_faces(scene, positions, view)[1]
 
 
 def render(scene: Scene, positions: np.ndarray, view: View, palette: Palette = Palette(),
            outlines: bool = True) -> FrameStore:
     """Draw one frame: positions (3, n) of the scene's vertices, seen through `view`."""
+    if fast.kernels() is not None:
+        return FrameStore._from_packed(*fast.draw_packed(scene, positions, view, palette,
+                                                         outlines)[0])
+    return render_reference(scene, positions, view, palette, outlines)
+
+
+def render_reference(scene: Scene, positions: np.ndarray, view: View,
+                     palette: Palette = Palette(), outlines: bool = True) -> FrameStore:
+    """`render` in numpy alone: the specification the compiled kernels follow."""
     faces, ids, zbuf = _visible_faces(scene, positions, view)
     side = np.where(faces.front_facing[:, None], palette.front, palette.back)  # (f, 3)
     # One colour table, indexed per pixel: each face's shade, then its crease shade, then the

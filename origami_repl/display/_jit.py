@@ -1,0 +1,524 @@
+"""Compiled (numba) kernels for the renderer's per-pixel work and the frame store's bit-planes.
+
+Every kernel repeats, operation for operation, the numpy reference it stands for (projection.py,
+raster.py, outline.py, framestore.py): the same IEEE operations on the same operands in the same
+order, no fast-math and no fused multiply-add, so results are bit-for-bit those of the reference,
+not merely close. Where numpy's own order of a reduction is an implementation detail (the dot
+products of `np.einsum`, the sums of `np.linalg.norm`), that step stays in numpy and its result
+is passed in. The reference stays the specification; tests/display/test_fast_render.py checks
+the two against each other.
+
+This module imports numba; `origami_repl.display.fast` decides whether it is used at all.
+Compiled code is cached next to this file (cache=True), so only the first run on a machine pays
+for compilation.
+"""
+
+from __future__ import annotations
+
+import math
+
+import numpy as np
+from numba import njit
+
+SIZE = 256
+
+INSIDE_EPS = 1e-9
+DEGENERATE_AREA2 = 1e-12
+SPAN_EPS = 1e-9
+ON_EDGE = 1.0
+
+_M1 = np.uint64(0x00AA00AA00AA00AA)
+_M2 = np.uint64(0x0000CCCC0000CCCC)
+_M3 = np.uint64(0x00000000F0F0F0F0)
+_PACK = np.uint64(0x8040201008040201)
+_BYTE = np.uint64(0xFF)
+_HASH = np.uint64(0x9E3779B97F4A7C15)  # Fibonacci hashing of face-pair keys
+
+
+@njit(cache=True, nogil=True)
+def face_cross(p, scale, cx, cy, tri, tri_face, face_count, X, Y, depth, out):
+    """Screen X, Y, depth per vertex and the per-face sum of triangle cross products (f, 3).
+
+    Reference: projection.project_faces (X = scale p'x + cX ...; np.cross; np.bincount, which
+    adds a face's triangles in triangle order onto 0.0).
+    """
+    n = p.shape[1]
+    for v in range(n):
+        X[v] = scale * p[0, v] + cx
+        Y[v] = scale * p[1, v] + cy
+        depth[v] = scale * p[2, v]
+    for f in range(face_count):
+        out[f, 0] = 0.0
+        out[f, 1] = 0.0
+        out[f, 2] = 0.0
+    for t in range(tri.shape[0]):
+        a, b, c = tri[t, 0], tri[t, 1], tri[t, 2]
+        u0 = p[0, b] - p[0, a]
+        u1 = p[1, b] - p[1, a]
+        u2 = p[2, b] - p[2, a]
+        v0 = p[0, c] - p[0, a]
+        v1 = p[1, c] - p[1, a]
+        v2 = p[2, c] - p[2, a]
+        f = tri_face[t]
+        out[f, 0] += u1 * v2 - u2 * v1
+        out[f, 1] += u2 * v0 - u0 * v2
+        out[f, 2] += u0 * v1 - u1 * v0
+
+
+@njit(cache=True, nogil=True)
+def _clip_int(v, low, high):
+    """np.clip(v, low, high).astype(int64) for a finite or infinite float v."""
+    if v < low:
+        v = low
+    elif v > high:
+        v = high
+    return np.int64(v)
+
+
+@njit(cache=True, nogil=True)
+def rasterise(X, Y, depth, tri, tri_id, tri_offset_face, face_offset, ids, zbuf):
+    """Z-buffer the triangles into flat (65536,) ids (int32) and zbuf (float64), in place.
+
+    Reference: raster.rasterise and raster._samples. tri_offset_face[t] indexes face_offset
+    (the layer tie-break of the triangle's face). Nearest sample wins; on an exact tie of depth
+    the larger id, as the reference's two np.maximum.at passes decide.
+
+    zbuf is only meaningful where ids >= 0 (it is never cleared); `depth_at` reads it as -inf
+    elsewhere, as the reference's buffer holds it. The inner loop has no branches, so it is
+    vectorised; it computes every sample exactly as the reference does.
+    """
+    for i in range(SIZE * SIZE):
+        ids[i] = -1
+    xs = np.empty(3)
+    ys = np.empty(3)
+    for t in range(tri.shape[0]):
+        off = face_offset[tri_offset_face[t]]
+        for j in range(3):
+            xs[j] = X[tri[t, j]]
+            ys[j] = Y[tri[t, j]]
+        z0 = depth[tri[t, 0]] + off
+        z1 = depth[tri[t, 1]] + off
+        z2 = depth[tri[t, 2]] + off
+        ex1 = xs[1] - xs[0]
+        ey1 = ys[1] - ys[0]
+        ex2 = xs[2] - xs[0]
+        ey2 = ys[2] - ys[0]
+        area2 = ex1 * ey2 - ex2 * ey1
+        if not abs(area2) > DEGENERATE_AREA2:
+            continue
+        k0 = xs[0]
+        k1 = ys[0]
+        k2 = ey2 / area2
+        k3 = -ex2 / area2
+        k4 = -ey1 / area2
+        k5 = ex1 / area2
+        k6 = z0
+        k7 = z1 - z0
+        k8 = z2 - z0
+        sid = np.int32(tri_id[t])
+        ymin = min(ys[0], min(ys[1], ys[2]))
+        ymax = max(ys[0], max(ys[1], ys[2]))
+        row0 = _clip_int(np.ceil(ymin), 1.0, SIZE + 1.0)
+        row1 = _clip_int(np.floor(ymax), 0.0, float(SIZE))
+        xmin = min(xs[0], min(xs[1], xs[2]))
+        xmax = max(xs[0], max(xs[1], xs[2]))
+        absmax = max(abs(xs[0]), max(abs(xs[1]), abs(xs[2])))
+        slack = SPAN_EPS * (1 + absmax)
+        for r in range(row0, row1 + 1):
+            row = float(r)
+            lo = np.inf
+            hi = -np.inf
+            for e in range(3):
+                xa, ya = xs[e], ys[e]
+                e2 = e + 1 if e < 2 else 0
+                xb, yb = xs[e2], ys[e2]
+                dy = yb - ya
+                if dy != 0:
+                    tt = (row - ya) / dy
+                    if tt >= 0 and tt <= 1:
+                        at = xa + tt * (xb - xa)
+                        if at < lo:
+                            lo = at
+                        if at > hi:
+                            hi = at
+            left = lo - slack
+            right = hi + slack
+            if not (np.isfinite(left) and np.isfinite(right)):
+                left = xmin
+                right = xmax
+            col0 = _clip_int(np.ceil(left), 1.0, SIZE + 1.0)
+            col1 = _clip_int(np.floor(right), 0.0, float(SIZE))
+            dyr = row - k1
+            k3d = k3 * dyr  # the same product for every sample of the row
+            k5d = k5 * dyr
+            base = (r - 1) * SIZE - 1
+            for c in range(col0, col1 + 1):
+                dx = c - k0
+                b1 = k2 * dx + k3d
+                b2 = k4 * dx + k5d
+                d = k6 + b1 * k7 + b2 * k8
+                pix = np.uint64(base + c)
+                ic = ids[pix]
+                zc = zbuf[pix] if ic >= 0 else -np.inf
+                take = ((b1 >= -INSIDE_EPS) & (b2 >= -INSIDE_EPS) & (b1 + b2 <= 1 + INSIDE_EPS)
+                        & ((d > zc) | ((d == zc) & (sid > ic))))
+                zbuf[pix] = d if take else zc
+                ids[pix] = sid if take else ic
+
+
+@njit(cache=True, nogil=True)
+def depth_at(ids, zbuf, out):
+    """The reference's depth buffer: zbuf where a face is drawn, -inf elsewhere."""
+    for i in range(SIZE * SIZE):
+        out[i] = zbuf[i] if ids[i] >= 0 else -np.inf
+
+
+@njit(cache=True, nogil=True, inline="always")
+def _within_one(qx, qy):
+    """hypot(qx, qy) <= 1.0, as the reference decides it (np.hypot is C's hypot).
+
+    The square sum decides unless it lies within 1e-9 of 1, where its rounding (a few 1e-16)
+    could matter; there hypot itself decides. So the answer is hypot's, only cheaper.
+    """
+    s = qx * qx + qy * qy
+    if s < 1.0 - 1e-9:
+        return True
+    if s > 1.0 + 1e-9:
+        return False
+    return math.hypot(qx, qy) <= ON_EDGE
+
+
+@njit(cache=True, nogil=True)
+def pair_table(keys, bits, slot_key, slot_start):
+    """Open-addressing hash of the sorted face-pair keys: slot -> (key, first index in keys)."""
+    mask = slot_key.shape[0] - 1
+    for i in range(slot_key.shape[0]):
+        slot_key[i] = -1
+        slot_start[i] = 0
+    for i in range(keys.shape[0]):
+        if i > 0 and keys[i - 1] == keys[i]:
+            continue
+        h = np.int64((np.uint64(keys[i]) * _HASH) >> np.uint64(64 - bits))
+        while slot_key[h] != -1:
+            h = (h + 1) & mask
+        slot_key[h] = keys[i]
+        slot_start[h] = i
+
+
+@njit(cache=True, nogil=True, inline="always")
+def _pair_start(slot_key, slot_start, bits, want):
+    """Index of the first key == want in the sorted keys, or -1 (no interior edge)."""
+    mask = slot_key.shape[0] - 1
+    h = np.int64((np.uint64(want) * _HASH) >> np.uint64(64 - bits))
+    while True:
+        k = slot_key[h]
+        if k == want:
+            return slot_start[h]
+        if k == -1:
+            return -1
+        h = (h + 1) & mask
+
+
+@njit(cache=True, nogil=True, inline="always")
+def _flat_edge(start, want, mid_x, mid_y, keys, key_edge, coplanar, edge_v, edge_creased, X, Y):
+    """0: not on a flat edge of the pair; 1: on one (hidden); 3: on one that is creased.
+
+    Reference: outline._flat_edges and outline._segment_distance.
+    """
+    result = 0
+    i = start
+    while i < keys.shape[0] and keys[i] == want:
+        e = key_edge[i]
+        i += 1
+        if not coplanar[e]:
+            continue
+        ax, ay = X[edge_v[e, 0]], Y[edge_v[e, 0]]
+        bx, by = X[edge_v[e, 1]], Y[edge_v[e, 1]]
+        vx = bx - ax
+        vy = by - ay
+        length2 = vx * vx + vy * vy
+        t = ((mid_x - ax) * vx + (mid_y - ay) * vy) / length2 if length2 > 0 else 0.0
+        if t < 0.0:
+            t = 0.0
+        elif t > 1.0:
+            t = 1.0
+        if _within_one(mid_x - (ax + t * vx), mid_y - (ay + t * vy)):
+            result |= 3 if edge_creased[e] else 1
+    return result
+
+
+@njit(cache=True, nogil=True, inline="always")
+def _lowest_byte(w):
+    """Index 0..7 of the lowest non-zero byte of a non-zero uint64."""
+    b = 0
+    while (w & (_BYTE << np.uint64(8 * b))) == 0:
+        b += 1
+    return b
+
+
+@njit(cache=True, nogil=True)
+def outlines(ids, zbuf, face_count, slot_key, slot_start, bits, keys, key_edge, coplanar,
+             edge_v, edge_creased, X, Y, line):
+    """Mark outline (bit 1) and crease-line (bit 2) pixels in line (65536,) uint8, zeroed here.
+
+    Reference: outline.outline_masks. Between two 4-neighbours showing different faces the
+    nearer pixel carries the mark (on an exact tie the larger id); a boundary on a flat interior
+    edge of the two faces is no outline, but a crease line if the edge is creased. Each row's
+    boundaries are found with a vectorised comparison into a row of flags, then visited eight
+    flags at a time.
+    """
+    for i in range(SIZE * SIZE):
+        line[i] = 0
+    flags = np.zeros(SIZE, dtype=np.uint8)
+    words = flags.view(np.uint64)
+    for half in range(2):
+        step = 1 if half == 0 else SIZE
+        rows = SIZE if half == 0 else SIZE - 1
+        for r in range(rows):
+            base = r * SIZE
+            if half == 0:
+                for c in range(SIZE - 1):
+                    flags[c] = ids[base + c] != ids[base + c + 1]
+                flags[SIZE - 1] = 0
+            else:
+                for c in range(SIZE):
+                    flags[c] = ids[base + c] != ids[base + SIZE + c]
+            for wj in range(SIZE // 8):
+                w = words[wj]
+                while w != 0:
+                    b = _lowest_byte(w)
+                    w &= ~(_BYTE << np.uint64(8 * b))
+                    c = wj * 8 + b
+                    p = base + c
+                    q = p + step
+                    ip, iq = ids[p], ids[q]
+                    zp = zbuf[p] if ip >= 0 else -np.inf
+                    zq = zbuf[q] if iq >= 0 else -np.inf
+                    mark = p if (zp > zq or (zp == zq and ip > iq)) else q
+                    found = 0
+                    if ip >= 0 and iq >= 0:
+                        want = min(ip, iq) * np.int64(face_count) + max(ip, iq)
+                        start = _pair_start(slot_key, slot_start, bits, want)
+                        if start >= 0:
+                            mid_x = c + 1.5 if half == 0 else c + 1.0
+                            mid_y = r + 1.0 if half == 0 else r + 1.5
+                            found = _flat_edge(start, want, mid_x, mid_y, keys, key_edge,
+                                               coplanar, edge_v, edge_creased, X, Y)
+                    if found == 0:
+                        line[mark] |= 1
+                    elif found == 3:
+                        line[mark] |= 2
+
+
+@njit(cache=True, nogil=True)
+def colour_table(front_facing, brightness, front, back, background, outline, crease, table):
+    """The render's colour table as 9-bit plane codes (reference: render.render).
+
+    Rows 0..f-1: each face's shade; f..2f-1: its crease shade; 2f: background; 2f+1: outline.
+    A code's bit k is plane k = channel * 3 + bit. crease[0] < 0 means "two levels darker".
+    """
+    f = brightness.shape[0]
+    for i in range(f):
+        side = front if front_facing[i] else back
+        level = brightness[i]
+        dark = level - 2 if level > 2 else 0
+        code = 0
+        dcode = 0
+        for ch in range(3):
+            code |= ((2 * side[ch] * level + 7) // 14) << (3 * ch)
+            if crease[0] < 0:
+                dcode |= ((2 * side[ch] * dark + 7) // 14) << (3 * ch)
+            else:
+                dcode |= crease[ch] << (3 * ch)
+        table[i] = code
+        table[f + i] = dcode
+    table[2 * f] = background[0] | (background[1] << 3) | (background[2] << 6)
+    table[2 * f + 1] = outline[0] | (outline[1] << 3) | (outline[2] << 6)
+
+
+@njit(cache=True, nogil=True)
+def _transpose8(x):
+    """8 x 8 bit transpose of a uint64 (bit 8 r + c -> bit 8 c + r), Hacker's Delight 7-3."""
+    t = (x ^ (x >> np.uint64(7))) & _M1
+    x = x ^ t ^ (t << np.uint64(7))
+    t = (x ^ (x >> np.uint64(14))) & _M2
+    x = x ^ t ^ (t << np.uint64(14))
+    t = (x ^ (x >> np.uint64(28))) & _M3
+    x = x ^ t ^ (t << np.uint64(28))
+    return x
+
+
+@njit(cache=True, nogil=True, inline="always")
+def _pack_group(c0, c1, c2, c3, c4, c5, c6, c7, low, high, g):
+    """Eight 9-bit codes (pixels X = 8j+1 .. 8j+8 of a row) into group g of the planes.
+
+    low[g] (uint64): byte k is plane k's byte, pixel 8j+1 its high bit; high[g]: plane 8's.
+    """
+    # pixel i in byte 7 - i, so after the transpose it is bit 7 - i of each plane's byte
+    x = ((np.uint64(c0 & 0xFF) << np.uint64(56)) | (np.uint64(c1 & 0xFF) << np.uint64(48))
+         | (np.uint64(c2 & 0xFF) << np.uint64(40)) | (np.uint64(c3 & 0xFF) << np.uint64(32))
+         | (np.uint64(c4 & 0xFF) << np.uint64(24)) | (np.uint64(c5 & 0xFF) << np.uint64(16))
+         | (np.uint64(c6 & 0xFF) << np.uint64(8)) | np.uint64(c7 & 0xFF))
+    h = ((c0 >> 8) << 7) | ((c1 >> 8) << 6) | ((c2 >> 8) << 5) | ((c3 >> 8) << 4) \
+        | ((c4 >> 8) << 3) | ((c5 >> 8) << 2) | ((c6 >> 8) << 1) | (c7 >> 8)
+    low[g] = _transpose8(x)
+    high[g] = np.uint8(h & 0xFF)
+
+
+@njit(cache=True, nogil=True)
+def spread_table(table, uniform_low, uniform_high):
+    """For each 9-bit code of a colour table, the group of eight pixels all of that colour."""
+    for i in range(table.shape[0]):
+        c = np.uint64(table[i])
+        x = np.uint64(0)
+        for k in range(8):
+            if (c >> np.uint64(k)) & np.uint64(1):
+                x |= _BYTE << np.uint64(8 * k)
+        uniform_low[i] = x
+        uniform_high[i] = np.uint8(0xFF) if (c >> np.uint64(8)) & np.uint64(1) else np.uint8(0)
+
+
+@njit(cache=True, nogil=True)
+def compose(ids, line, table, face_count, low, high):
+    """Per pixel colour from the face id and the line marks, packed into the planes.
+
+    Reference: render.render: the face's shade (table row id), its crease shade (id + f) on a
+    crease line, the background (2f) where no face is, the outline colour (2f + 1) on an
+    outline whatever else. low (8192,) uint64 and high (8192,) uint8 are the planes' groups.
+    A group of eight pixels of one face and no line (most of them) is one table look-up.
+    """
+    n = table.shape[0]
+    uniform_low = np.empty(n, dtype=np.uint64)
+    uniform_high = np.empty(n, dtype=np.uint8)
+    spread_table(table, uniform_low, uniform_high)
+    background = np.int64(2 * face_count)
+    outline = background + 1
+    iw = ids.view(np.uint64)
+    lw = line.view(np.uint64)
+    c = np.empty(8, dtype=np.uint16)
+    for g in range(SIZE * SIZE // 8):
+        w0 = iw[4 * g]
+        if (lw[g] == 0 and iw[4 * g + 1] == w0 and iw[4 * g + 2] == w0 and iw[4 * g + 3] == w0
+                and (w0 >> np.uint64(32)) == (w0 & np.uint64(0xFFFFFFFF))):
+            k = np.int64(ids[8 * g])
+            index = k if k >= 0 else background
+            low[g] = uniform_low[index]
+            high[g] = uniform_high[index]
+            continue
+        for i in range(8):
+            m = line[8 * g + i]
+            k = np.int64(ids[8 * g + i])
+            if m & 1:
+                index = outline
+            elif k < 0:
+                index = background
+            elif m & 2:
+                index = k + face_count
+            else:
+                index = k
+            c[i] = table[index]
+        _pack_group(c[0], c[1], c[2], c[3], c[4], c[5], c[6], c[7], low, high, g)
+
+
+@njit(cache=True, nogil=True)
+def pack_codes(codes, low, high):
+    """(65536,) 9-bit codes (row 0 = Y 1) -> the planes' groups (reference: from_indexed)."""
+    for g in range(SIZE * SIZE // 8):
+        b = 8 * g
+        _pack_group(codes[b], codes[b + 1], codes[b + 2], codes[b + 3], codes[b + 4],
+                    codes[b + 5], codes[b + 6], codes[b + 7], low, high, g)
+
+
+@njit(cache=True, nogil=True)
+def unpack_codes(low, high, codes):
+    """The planes' groups -> (65536,) 9-bit codes uint16; the inverse of pack_codes."""
+    for g in range(SIZE * SIZE // 8):
+        x = _transpose8(low[g])
+        hb = high[g]
+        for i in range(8):
+            lo = (x >> np.uint64(8 * (7 - i))) & _BYTE
+            codes[8 * g + i] = np.uint16(lo) | (np.uint16((hb >> (7 - i)) & 1) << 8)
+
+
+@njit(cache=True, nogil=True)
+def levels_of(low, high, top_first, lut, out):
+    """The planes -> (256, 256, 3) uint8 lut[level] per channel; rows flipped if top_first."""
+    codes = np.empty(SIZE * SIZE, dtype=np.uint16)
+    unpack_codes(low, high, codes)
+    for r in range(SIZE):
+        row = SIZE - 1 - r if top_first else r
+        for c in range(SIZE):
+            code = codes[r * SIZE + c]
+            out[row, c, 0] = lut[code & 7]
+            out[row, c, 1] = lut[(code >> 3) & 7]
+            out[row, c, 2] = lut[(code >> 6) & 7]
+
+
+@njit(cache=True, nogil=True)
+def pack_levels(levels, low, high):
+    """(256, 256, 3) levels 0..7, row 0 = Y 1 -> the planes (reference: from_levels)."""
+    codes = np.empty(SIZE * SIZE, dtype=np.uint16)
+    for r in range(SIZE):
+        for c in range(SIZE):
+            codes[r * SIZE + c] = (np.uint16(levels[r, c, 0]) | (np.uint16(levels[r, c, 1]) << 3)
+                                   | (np.uint16(levels[r, c, 2]) << 6))
+    pack_codes(codes, low, high)
+
+
+@njit(cache=True, nogil=True)
+def pack_indexed(table, index, low, high):
+    """Colour table (m,) 9-bit codes and (65536,) indices into it -> the planes."""
+    codes = np.empty(SIZE * SIZE, dtype=np.uint16)
+    for i in range(SIZE * SIZE):
+        codes[i] = table[index[i]]
+    pack_codes(codes, low, high)
+
+
+@njit(cache=True, nogil=True)
+def face_quantities(face_cross, length, half_scale2, scale2, face_area, face_layer, layer_eps,
+                    nudge, normals, brightness, offset, front):
+    """The rest of projection.project_faces and render._visible_faces, per face.
+
+    normals = face_cross / length (0 where length is 0); signed area = half_scale2 * cross z;
+    brightness = clip(int(floor(8 * (|area| / scale2) / S1 + nudge)), 0, 7) (0 where S1 is 0);
+    offset = layer_eps * layer * n_z; front = signed area > 0. Returns False when some
+    brightness left the range where a float turns into an int the same way everywhere: the
+    caller then takes numpy's answer for the frame.
+    """
+    ok = True
+    for f in range(face_cross.shape[0]):
+        L = length[f]
+        for i in range(3):
+            normals[f, i] = face_cross[f, i] / L if L > 0 else 0.0
+        signed = half_scale2 * face_cross[f, 2]
+        area = face_area[f]
+        ratio = (abs(signed) / scale2) / area if area > 0 else 0.0
+        level = np.floor(8 * ratio + nudge)
+        if level >= 0.0 and level < 1e15:
+            b = np.int64(level)
+            brightness[f] = 7 if b > 7 else b
+        else:
+            brightness[f] = 0
+            ok = False
+        offset[f] = layer_eps * face_layer[f] * normals[f, 2]
+        front[f] = signed > 0
+    return ok
+
+
+@njit(cache=True, nogil=True)
+def draw(X, Y, depth, tri, tri_face, face_offset, face_count, slot_key, slot_start, bits, keys,
+         key_edge, coplanar, edge_v, edge_creased, table, with_outlines, ids, zbuf, line, low,
+         high):
+    """One frame into the planes: rasterise, outline, look up colours, pack.
+
+    ids (65536,) int32, zbuf (65536,) float64 and line (65536,) uint8 are work buffers,
+    overwritten whole; low (8192,) uint64 and high (8192,) uint8 receive the planes.
+    """
+    rasterise(X, Y, depth, tri, tri_face, tri_face, face_offset, ids, zbuf)
+    if with_outlines:
+        outlines(ids, zbuf, face_count, slot_key, slot_start, bits, keys, key_edge, coplanar,
+                 edge_v, edge_creased, X, Y, line)
+    else:
+        for i in range(SIZE * SIZE):
+            line[i] = 0
+    compose(ids, line, table, face_count, low, high)

@@ -1,0 +1,192 @@
+"""Whether the compiled kernels (_jit.py, numba) are used, and the renderer's fast path.
+
+The numpy code in projection.py, raster.py, outline.py and framestore.py is the reference; the
+kernels repeat it operation for operation, so both give the same frame store bit for bit.
+The kernels are used when numba imports and ORIGAMI_NO_JIT is unset (or "0"); set
+ORIGAMI_NO_JIT=1 to run the numpy reference everywhere. numba is imported on the first frame
+drawn, not when the package is imported, so commands that draw nothing never pay for it.
+"""
+
+from __future__ import annotations
+
+import os
+import threading
+import weakref
+from dataclasses import dataclass
+
+import numpy as np
+
+from origami_repl.display.scene import Scene
+
+SIZE = 256  # framestore.SIZE (not imported: framestore imports this module)
+
+_kernels = None  # None: not decided yet; False: numpy only; else the _jit module
+
+
+def kernels():
+    """The compiled kernels module, or None when the numpy reference is to be used."""
+    global _kernels
+    if _kernels is None:
+        if os.environ.get("ORIGAMI_NO_JIT", "") not in ("", "0"):
+            _kernels = False
+        else:
+            try:
+                from origami_repl.display import _jit
+            except ImportError:
+                _kernels = False
+            else:
+                _kernels = _jit
+    return _kernels or None
+
+
+def use_kernels(enabled: bool) -> None:
+    """Switch the compiled kernels on (if numba is there) or off, for this process."""
+    global _kernels
+    _kernels = None if enabled else False
+    if enabled and kernels() is None:
+        raise RuntimeError("the compiled kernels need numba, which does not import here")
+
+
+@dataclass(frozen=True, eq=False)
+class SceneArrays:
+    """A scene's arrays in the dtypes and layout the kernels take, made once per scene."""
+
+    tri: np.ndarray  # (t, 3) int64
+    tri_face: np.ndarray  # (t,) int64
+    face_area: np.ndarray  # (f,) float64
+    face_layer: np.ndarray  # (f,) float64
+    edge_a: np.ndarray  # (k,) int64: first face of each interior edge
+    edge_b: np.ndarray  # (k,) int64
+    edge_v: np.ndarray  # (k, 2) int64
+    edge_creased: np.ndarray  # (k,) bool
+    keys: np.ndarray  # (k,) int64: min face * f + max face, sorted
+    key_edge: np.ndarray  # (k,) int64: the edge of each sorted key
+    slot_key: np.ndarray  # hash of the distinct keys: the key in each slot, -1 if empty
+    slot_start: np.ndarray  # the slot's key's first index in keys
+    bits: int  # slot count = 2 ** bits
+
+
+_prepared: weakref.WeakKeyDictionary = weakref.WeakKeyDictionary()
+
+
+def scene_arrays(scene: Scene) -> SceneArrays:
+    got = _prepared.get(scene)
+    if got is None:
+        f = scene.face_count
+        faces = np.ascontiguousarray(np.asarray(scene.edge_faces, dtype=np.int64).reshape(-1, 2))
+        keys = faces.min(axis=1) * f + faces.max(axis=1)
+        order = np.argsort(keys, kind="stable")
+        bits = 3
+        while (1 << bits) < 2 * keys.size:
+            bits += 1
+        slot_key = np.empty(1 << bits, dtype=np.int64)
+        slot_start = np.empty(1 << bits, dtype=np.int64)
+        kernels().pair_table(np.ascontiguousarray(keys[order]), bits, slot_key, slot_start)
+        got = SceneArrays(
+            tri=np.ascontiguousarray(np.asarray(scene.triangles, dtype=np.int64).reshape(-1, 3)),
+            tri_face=np.ascontiguousarray(scene.triangle_face, dtype=np.int64),
+            face_area=np.ascontiguousarray(scene.face_area, dtype=float),
+            face_layer=np.ascontiguousarray(scene.face_layer, dtype=float),
+            edge_a=np.ascontiguousarray(faces[:, 0]),
+            edge_b=np.ascontiguousarray(faces[:, 1]),
+            edge_v=np.ascontiguousarray(
+                np.asarray(scene.edge_vertices, dtype=np.int64).reshape(-1, 2)),
+            edge_creased=np.ascontiguousarray(
+                np.asarray(scene.edge_creased, dtype=bool).reshape(-1)),
+            keys=np.ascontiguousarray(keys[order]),
+            key_edge=np.ascontiguousarray(order.astype(np.int64)),
+            slot_key=slot_key,
+            slot_start=slot_start,
+            bits=bits,
+        )
+        _prepared[scene] = got
+    return got
+
+
+_NO_CREASE = np.array([-1, -1, -1], dtype=np.int64)
+_colour_cache: dict = {}
+
+
+def _colours(value) -> np.ndarray:
+    """A palette colour as the kernels take it, (3,) int64; None (no crease colour) as -1s."""
+    if value is None:
+        return _NO_CREASE
+    got = _colour_cache.get(value)
+    if got is None:
+        got = _colour_cache[value] = np.asarray(value, dtype=np.int64)
+    return got
+
+
+class _Buffers(threading.local):
+    """Per-thread work buffers, reused between frames (the kernels overwrite them whole)."""
+
+    def __init__(self):
+        self.ids = np.empty(SIZE * SIZE, dtype=np.int32)
+        self.zbuf = np.empty(SIZE * SIZE, dtype=float)
+        self.line = np.empty(SIZE * SIZE, dtype=np.uint8)
+
+
+_buffers = _Buffers()
+
+
+def draw_packed(scene: Scene, positions: np.ndarray, view, palette, outlines: bool,
+                want_buffers: bool = False):
+    """One frame into the frame store's stored form (low, high) with the kernels.
+
+    Returns ((low, high), ids, zbuf); ids and zbuf (256, 256) are copies when want_buffers,
+    else None.
+    The face quantities whose numpy order of summation is an implementation detail (the norms,
+    the einsum of coplanarity) are computed here with the very calls the reference makes.
+    """
+    from origami_repl.display.projection import BRIGHTNESS_NUDGE, MAX_BRIGHTNESS, view_space
+    from origami_repl.display.outline import COPLANAR
+    from origami_repl.display.render import LAYER_EPS
+
+    K = kernels()
+    arrays = scene_arrays(scene)
+    f = scene.face_count
+    p = view_space(positions, view)
+    n = p.shape[1]
+    X = np.empty(n)
+    Y = np.empty(n)
+    depth = np.empty(n)
+    face_cross = np.empty((f, 3))
+    K.face_cross(p, view.scale, view.centre[0], view.centre[1], arrays.tri, arrays.tri_face, f,
+                 X, Y, depth, face_cross)
+    # numpy's own norm (its order of summation is numpy's business), the rest per face in the
+    # kernel, each step as project_faces and _visible_faces write it.
+    length = np.linalg.norm(face_cross, axis=1)
+    normals = np.empty((f, 3))
+    brightness = np.empty(f, dtype=np.int64)
+    face_offset = np.empty(f)
+    front = np.empty(f, dtype=np.bool_)
+    if not K.face_quantities(face_cross, length, 0.5 * view.scale**2, view.scale**2,
+                             arrays.face_area, arrays.face_layer, LAYER_EPS, BRIGHTNESS_NUDGE,
+                             normals, brightness, face_offset, front):
+        signed_area = 0.5 * view.scale**2 * face_cross[:, 2]
+        ratio = np.divide(np.abs(signed_area) / view.scale**2, arrays.face_area,
+                          out=np.zeros_like(arrays.face_area), where=arrays.face_area > 0)
+        level = np.floor(8 * ratio + BRIGHTNESS_NUDGE).astype(np.int64)
+        brightness = np.clip(level, 0, MAX_BRIGHTNESS)
+
+    if outlines and arrays.edge_a.size:
+        coplanar = np.abs(np.einsum("ij,ij->i", normals[arrays.edge_a],
+                                    normals[arrays.edge_b])) > COPLANAR
+    else:
+        coplanar = np.zeros(arrays.edge_a.size, dtype=bool)
+
+    table = np.empty(2 * f + 2, dtype=np.uint16)
+    K.colour_table(front, brightness, _colours(palette.front), _colours(palette.back),
+                   _colours(palette.background), _colours(palette.outline),
+                   _colours(palette.crease), table)
+    low = np.empty(SIZE * SIZE // 8, dtype=np.uint64)
+    high = np.empty(SIZE * SIZE // 8, dtype=np.uint8)
+    buf = _buffers
+    K.draw(X, Y, depth, arrays.tri, arrays.tri_face, face_offset, f, arrays.slot_key,
+           arrays.slot_start, arrays.bits, arrays.keys, arrays.key_edge, coplanar, arrays.edge_v,
+           arrays.edge_creased, table, bool(outlines), buf.ids, buf.zbuf, buf.line, low, high)
+    if want_buffers:
+        zbuf = np.empty(SIZE * SIZE)
+        K.depth_at(buf.ids, buf.zbuf, zbuf)
+        return (low, high), buf.ids.astype(np.int64).reshape(SIZE, SIZE), zbuf.reshape(SIZE, SIZE)
+    return (low, high), None, None
