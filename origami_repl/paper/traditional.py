@@ -25,6 +25,7 @@ import numpy as np
 
 from ..errors import FoldError
 from .folds import FoldSpec, _components, _lighter_side, _touching, resolve_crease
+from .compound import vertex_of
 from .geometry import unit
 from .keyed import keyed_fold
 from .motion import Step
@@ -99,8 +100,6 @@ def reverse_fold(
             final[e] = FLAT if normals[still] @ w > 0 else -FLAT
             opened[e] = 0.0
             crease_vertices.update(e)
-    if not any(m0 != m1 for m0, m1 in [(moving[fs[0]], moving[fs[1]]) for fs in start.edge_faces.values() if len(fs) == 2]):
-        raise FoldError(f"the crease of {what} does not cross the flap")
     # The flap opens flat where the crease meets its spine, so the tip can turn inside out.
     for e, fs in start.edge_faces.items():
         if len(fs) == 2 and e not in final and abs(abs(angles[e]) - FLAT) < 1e-6 and (e[0] in crease_vertices or e[1] in crease_vertices):
@@ -158,7 +157,7 @@ def squash_fold(sheet: Sheet, points: Mapping[str, PaperPoint], p: str, q: str, 
     lower layer's wedge s..b folds onto b..h along b, and the spine opens flat."""
     what = f"the squash fold of {p} onto {q}"
     xp, xq = position(sheet, lookup(points, p)), position(sheet, lookup(points, q))
-    vp = int(np.argmin(np.linalg.norm(sheet.positions - xp[:, None], axis=0) + 1e9 * (np.linalg.norm(sheet.paper - lookup(points, p).uv[None], axis=1) > sheet.eps * 10)))
+    vp = vertex_of(sheet, points, p)
     angles = sheet.fold_angles()
     spines = [e for e in sheet.edge_faces if vp in e and len(sheet.edge_faces[e]) == 2 and abs(abs(angles[e]) - FLAT) < 1e-6]
     if len(spines) != 1:
@@ -180,7 +179,7 @@ def squash_fold(sheet: Sheet, points: Mapping[str, PaperPoint], p: str, q: str, 
     # Split the upper layer along b and h, the lower along b (rays from C only).
     start = sheet
     for ray, layer_face in ((rb, top), (rh, top), (rb, bottom)):
-        start = _split_ray(start, c, ray, g, _flat_layer(start, _face_at(start, sheet, layer_face)), what)
+        start = _split_ray(start, c, ray, g, _flat_layer(start, _face_at(start, sheet, layer_face)))
     fa2 = _face_at(start, sheet, top)
     fb2 = _face_at(start, sheet, bottom)
     up_layer, low_layer = _flat_layer(start, fa2), _flat_layer(start, fb2)
@@ -210,7 +209,6 @@ def squash_fold(sheet: Sheet, points: Mapping[str, PaperPoint], p: str, q: str, 
         raise FoldError(f"{what}: the creases do not cross the flap's two layers")
     # The upper layer's bisector crease takes the sense that lets the creases at C lie flat.
     vc = [v for v in range(start.vertex_count) if np.linalg.norm(start.positions[:, v] - c) <= start.eps * 10]
-    names = {}
     for sense in (FLAT, -FLAT):
         trial = {**final, **{e: sense for e in b_up}}
         merged = {**ang, **trial}
@@ -241,7 +239,7 @@ def _face_at(new: Sheet, old: Sheet, f: int) -> int:
     return max(range(new.face_count), key=lambda k: len(cyc & set(new.faces[k])) - 0.1 * len(new.faces[k]))
 
 
-def _split_ray(sheet: Sheet, c, ray, g, layer: np.ndarray, what: str) -> Sheet:
+def _split_ray(sheet: Sheet, c, ray, g, layer: np.ndarray) -> Sheet:
     """Split faces of `layer` along the ray from c (only faces ahead of c along the ray)."""
     normal = unit(np.cross(g, ray))
     only = set()
