@@ -38,9 +38,112 @@ class SolveStats:
     residual: float  # largest |(|x_a - x_b| - d)| / d after the solve
 
 
+def _squares(diff: np.ndarray) -> np.ndarray:
+    """|v|^2 per column of (..., 3, m) as (v0 v0 + v1 v1) + v2 v2, elementwise (no reduction
+    whose order could depend on the array's shape)."""
+    return diff[..., 0, :] * diff[..., 0, :] + diff[..., 1, :] * diff[..., 1, :] \
+        + diff[..., 2, :] * diff[..., 2, :]
+
+
 def _residual(x: np.ndarray, c: Constraints) -> np.ndarray:
-    diff = x[:, c.a] - x[:, c.b]
-    return np.einsum("ij,ij->j", diff, diff) - c.d**2
+    """r_j = |x_a - x_b|^2 - d^2 for (3, n) or (F, 3, n) positions: (m,) or (F, m)."""
+    return _squares(x[..., c.a] - x[..., c.b]) - c.d**2
+
+
+def _batch_dot(u: np.ndarray, v: np.ndarray) -> np.ndarray:
+    """(F,) dot products of the rows of (F, m) arrays, one BLAS dot per row whatever F is."""
+    return (u[:, None, :] @ v[:, :, None])[:, 0, 0]
+
+
+@dataclass(frozen=True, eq=False)
+class _Plan:
+    """Where each constraint's derivatives go in the (m, 3k) Jacobian, flattened."""
+
+    k: int
+    m: int
+    a_rows: np.ndarray  # constraints whose first vertex is solved
+    a_flat: np.ndarray  # (3, len(a_rows)) flat Jacobian index per axis
+    b_rows: np.ndarray
+    b_flat: np.ndarray
+    eye: np.ndarray  # (3k, 3k)
+
+
+_plans: dict[int, tuple[Constraints, _Plan]] = {}
+
+
+def _plan(c: Constraints, n: int) -> _Plan:
+    got = _plans.get(id(c))
+    if got is not None and got[0] is c:
+        return got[1]
+    k, m = len(c.solved), len(c.d)
+    col = -np.ones(n, dtype=int)
+    col[c.solved] = np.arange(k)
+    ca, cb = col[c.a], col[c.b]
+    rows = np.arange(m)
+    a_rows, b_rows = rows[ca >= 0], rows[cb >= 0]
+    axes = np.arange(3)[:, None]
+    plan = _Plan(
+        k, m,
+        a_rows, a_rows[None] * (3 * k) + 3 * ca[ca >= 0][None] + axes,
+        b_rows, b_rows[None] * (3 * k) + 3 * cb[cb >= 0][None] + axes,
+        np.eye(3 * k),
+    )
+    if len(_plans) > 64:
+        _plans.clear()
+    _plans[id(c)] = (c, plan)
+    return plan
+
+
+def newton_batch(x: np.ndarray, c: Constraints,
+                 tol: float = 1e-13) -> tuple[np.ndarray, np.ndarray, np.ndarray]:
+    """`newton` for F independent systems at once: (F, 3, n) starts -> (F, 3, n) solutions,
+    iterations (F,), residuals (F,) (largest relative distance error, as SolveStats).
+
+    Each system runs exactly the iteration `newton` describes, with its own damping, and stops
+    on its own; every step is elementwise or one LAPACK/BLAS call per system, so a system's
+    result does not depend on which others share its batch (a frame asked alone is the same
+    frame asked with the whole step).
+    """
+    x = np.array(x, dtype=float)
+    F = x.shape[0]
+    plan = _plan(c, x.shape[2])
+    k, m = plan.k, plan.m
+    scale = c.d**2
+    lam = np.full(F, 1e-6)
+    r = _residual(x, c) / scale
+    iterations = np.zeros(F, dtype=int)
+    done = np.zeros(F, dtype=bool)
+    for it in range(1, MAX_ITER + 1):
+        act = np.flatnonzero(~done)
+        if act.size == 0:
+            break
+        A = act.size
+        xa, ra, la = (x, r, lam.copy()) if A == F else (x[act], r[act], lam[act])
+        diff = (xa[:, :, c.a] - xa[:, :, c.b]) / scale  # (A, 3, m)
+        jac = np.zeros((A, m * 3 * k))
+        for axis in range(3):
+            # each entry is written once; + 0.0 as adding onto the zeros did (-0.0 -> 0.0)
+            jac[:, plan.a_flat[axis]] = 2.0 * diff[:, axis, plan.a_rows] + 0.0
+            jac[:, plan.b_flat[axis]] = -2.0 * diff[:, axis, plan.b_rows] + 0.0
+        jac = jac.reshape(A, m, 3 * k)
+        jt = jac.transpose(0, 2, 1)
+        jtj = jt @ jac
+        g = (jt @ ra[:, :, None])[:, :, 0]
+        trace = jtj[:, 0, 0].copy()
+        for i in range(1, 3 * k):  # the diagonal summed in order, elementwise
+            trace += jtj[:, i, i]
+        damp = la * (trace / (3 * k) + 1e-30)
+        step = np.linalg.solve(jtj + damp[:, None, None] * plan.eye, -g[:, :, None])[:, :, 0]
+        trial = xa.copy()
+        trial[:, :, c.solved] += step.reshape(A, k, 3).transpose(0, 2, 1)
+        r_new = _residual(trial, c) / scale
+        better = _batch_dot(r_new, r_new) < _batch_dot(ra, ra)
+        x[act[better]] = trial[better]
+        r[act[better]] = r_new[better]
+        lam[act] = np.where(better, np.maximum(la * 0.1, 1e-15), la * 10.0)
+        iterations[act] = it
+        done[act] = np.abs(r[act]).max(axis=1) < tol
+    return x, iterations, _relative_batch(x, c)
 
 
 def newton(x: np.ndarray, c: Constraints, tol: float = 1e-13) -> tuple[np.ndarray, SolveStats]:
@@ -48,45 +151,23 @@ def newton(x: np.ndarray, c: Constraints, tol: float = 1e-13) -> tuple[np.ndarra
 
     Levenberg-Marquardt damped Gauss-Newton on r_j = |x_a - x_b|^2 - d^2, with the damping
     shrinking as it converges, so the iteration is Newton's (quadratic) near a regular root.
+    A step is taken when it lowers |r|, then the damping shrinks tenfold; else it grows tenfold.
     """
-    x = x.copy()
-    k = len(c.solved)
-    col = -np.ones(x.shape[1], dtype=int)
-    col[c.solved] = np.arange(k)
-    ca, cb = col[c.a], col[c.b]
-    scale = c.d**2
-    lam = 1e-6
-    r = _residual(x, c) / scale
-    for it in range(1, MAX_ITER + 1):
-        diff = (x[:, c.a] - x[:, c.b]) / scale  # (3, m)
-        jac = np.zeros((len(c.d), 3 * k))
-        rows = np.arange(len(c.d))
-        for sgn, cc in ((2.0, ca), (-2.0, cb)):
-            m = cc >= 0
-            for axis in range(3):
-                np.add.at(jac, (rows[m], 3 * cc[m] + axis), sgn * diff[axis, m])
-        jtj = jac.T @ jac
-        g = jac.T @ r
-        step = np.linalg.solve(jtj + lam * (np.trace(jtj) / (3 * k) + 1e-30) * np.eye(3 * k), -g)
-        trial = x.copy()
-        trial[:, c.solved] += step.reshape(k, 3).T
-        r_new = _residual(trial, c) / scale
-        if np.linalg.norm(r_new) < np.linalg.norm(r):
-            x, r = trial, r_new
-            lam = max(lam * 0.1, 1e-15)
-        else:
-            lam *= 10.0
-        if np.max(np.abs(r)) < tol:
-            break
-    return x, SolveStats(it, _relative(x, c))
+    out, iterations, residual = newton_batch(np.asarray(x, dtype=float)[None], c, tol)
+    return out[0], SolveStats(int(iterations[0]), float(residual[0]))
+
+
+def _relative_batch(x: np.ndarray, c: Constraints) -> np.ndarray:
+    """(F,) largest relative error of the distance equations at (F, 3, n) positions."""
+    if not len(c.d):
+        return np.zeros(x.shape[0])
+    got = np.sqrt(_squares(x[:, :, c.a] - x[:, :, c.b]))
+    return np.max(np.abs(got - c.d) / c.d, axis=1)
 
 
 def _relative(x: np.ndarray, c: Constraints) -> float:
     """Largest relative error of the distance equations at positions x."""
-    if not len(c.d):
-        return 0.0
-    got = np.linalg.norm(x[:, c.a] - x[:, c.b], axis=0)
-    return float(np.max(np.abs(got - c.d) / c.d))
+    return float(_relative_batch(np.asarray(x, dtype=float)[None], c)[0])
 
 
 class CompoundPath:
@@ -136,10 +217,13 @@ class CompoundPath:
         and mirror roots meet, the seed, not the frames before, says which way the paper goes.
         If that lands far from the point before, the extrapolated path is tried instead."""
         c = self.constraints
+        indices = list(indices)
+        # Every first attempt starts from its own seed: solve them all in one batch.
+        first, first_it, first_res = newton_batch(guesses[indices], c)
         prev = before = None
-        for i in indices:
+        for n, i in enumerate(indices):
             prev = path[i - 1]
-            x, stats = newton(guesses[i].copy(), c)
+            x, stats = first[n], SolveStats(int(first_it[n]), float(first_res[n]))
             if before is not None and self._jumps(prev, x[:, c.solved], guesses, i):
                 y = guesses[i].copy()
                 y[:, c.solved] = 2 * prev - before
@@ -195,7 +279,9 @@ class CompoundPath:
         """(F, 3, n) frames with the solved points solved, for fractions t (F,)."""
         out = known_frames.copy()
         c = self.constraints
-        for i, ti in enumerate(np.asarray(t, dtype=float)):
+        t = np.asarray(t, dtype=float)
+        polish = []
+        for i, ti in enumerate(t):
             g = min(int(np.floor(ti * (len(self.grid_t) - 1) + 1e-12)), len(self.grid_t) - 1)
             if abs(self.grid_t[g] - ti) < 1e-15:
                 out[i][:, c.solved] = self.path[g]
@@ -203,9 +289,12 @@ class CompoundPath:
             # Predict by the secant through the grid points around t, then polish.
             g1 = min(g + 1, len(self.grid_t) - 1)
             w = (ti - self.grid_t[g]) / (self.grid_t[g1] - self.grid_t[g])
-            x = out[i].copy()
-            x[:, c.solved] = (1 - w) * self.path[g] + w * self.path[g1]
-            x, stats = newton(x, c)
-            self._check(stats, ti, x)
-            out[i] = x
+            out[i][:, c.solved] = (1 - w) * self.path[g] + w * self.path[g1]
+            polish.append(i)
+        if polish:
+            # The frames are independent systems: polish them all in one batch.
+            solved, iterations, residual = newton_batch(out[polish], c)
+            for n, i in enumerate(polish):
+                self._check(SolveStats(int(iterations[n]), float(residual[n])), t[i], solved[n])
+                out[i] = solved[n]
         return out
