@@ -24,7 +24,8 @@ def spawn(state):
         env = {k: v for k, v in os.environ.items() if k not in ("NO_COLOR", "COLORTERM")}
         env.update(ORIGAMI_REPL_STATE=str(state), TERM="xterm-256color")
         child = pexpect.spawn(sys.executable, ["-m", "origami_repl", *args], env=env, encoding="utf-8",
-                              dimensions=(40, 100), timeout=20)
+                              # Ctrl-C may cut a half-block character in two mid-play.
+                              codec_errors="replace", dimensions=(40, 100), timeout=20)
         children.append(child)
         child.expect_exact(PROMPT)
         return child
