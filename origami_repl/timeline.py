@@ -123,12 +123,16 @@ def iter_frames(doc: Document, view: View | None = None) -> Iterator:
         return
     for i, step in enumerate(doc.steps):
         poses = step.all_frames(doc.settings.interp)
-        start_scene = scene_for(step.start, step.start.layer)
-        end_scene = scene_for(step.end, step.end.layer)
+        scenes: dict[tuple, Scene] = {}  # one scene per layer order the step draws with
         first = 0 if i == 0 else 1
         for j in range(first, step.frames):
-            scene = end_scene if j == step.frames - 1 else start_scene
-            yield render(scene, poses[j], view, pal, outlines=doc.settings.outlines)
+            t = j / (step.frames - 1)
+            layer = step.layer_at(t)
+            mesh = step.end if j == step.frames - 1 else step.start
+            key = (id(layer), mesh is step.end)
+            if key not in scenes:
+                scenes[key] = scene_for(mesh, layer)
+            yield render(scenes[key], poses[j], view, pal, outlines=doc.settings.outlines)
 
 
 def step_of_frame(doc: Document, number: int) -> FrameRef:

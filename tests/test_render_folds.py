@@ -62,3 +62,19 @@ def test_mid_fold_brightness_follows_the_area_ratio():
     img = o.image()
     # The flap AEFD turned 120 degrees leans over x in (100, 150), its back toward the viewer.
     assert np.array_equal(_colour_at(img, round(125 + 28.5), round(100 + 28.5)), level4)
+
+
+def test_fold_and_unfold_mid_step_draws_the_folded_flap_on_top_without_speckle():
+    """Mid-way through `diag A C unfold` the flap lies folded on the sheet: it must cover it
+    cleanly (valley: on top), not fight it pixel by pixel."""
+    for sense, top_is_flap in (("", True), (" mountain", False)):
+        o = Origami().run("view -30", f"diag A C{sense} unfold")
+        doc = o.document
+        step = doc.steps[0]
+        mid = (step.frames + 1) // 2
+        mesh, pos, layer = positions_at(doc, resolve(doc, 1, mid))
+        ids = render_ids(scene_for(mesh, layer), pos, view_of(doc))
+        covered = ids[ids >= 0]
+        flap = 0  # face (A, B, D)
+        assert covered.size > 1000
+        assert (covered == flap).all() == top_is_flap and ((covered == flap).any() == top_is_flap)

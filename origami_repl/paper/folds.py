@@ -210,14 +210,13 @@ def turn_faces(
     axis = unit(np.cross(cut_normal, crease.normal))  # turns the moving side toward the viewer
     turn = Turn(turning, crease.origin, axis, angle, there_and_back=there_and_back)
 
-    end_pos = start.positions.copy()
-    if not there_and_back:
-        end_pos[:, turning] = rotate(start.positions[:, turning], crease.origin, axis, angle)
-        approach = start.positions.copy()
-        approach[:, turning] = rotate(start.positions[:, turning], crease.origin, axis, angle * 0.99)
-        layer = settle(start, end_pos, moving, approach)
-    else:
-        layer = start.layer
+    folded = start.positions.copy()
+    folded[:, turning] = rotate(start.positions[:, turning], crease.origin, axis, angle)
+    approach = start.positions.copy()
+    approach[:, turning] = rotate(start.positions[:, turning], crease.origin, axis, angle * 0.99)
+    folded_layer = settle(start, folded, moving, approach)
+    # A fold-and-unfold passes through the folded state and ends where it began.
+    end_pos, layer = (start.positions, start.layer) if there_and_back else (folded, folded_layer)
     creases = dict(start.creases)
     normals = start.face_normals
     on_line = crease.distance(start.positions) <= start.eps * 10
@@ -231,7 +230,7 @@ def turn_faces(
             crease_edges.append(e)
     end = Sheet(start.size, start.paper, end_pos, start.faces, layer, creases)
     info = {"moving_faces": int(moving.sum()), "crease_edges": crease_edges}
-    return Step(kind, text, start, end, (turn,), frames, info=info)
+    return Step(kind, text, start, end, (turn,), frames, info=info, mid_layer=folded_layer if there_and_back else None)
 
 
 def _crease_words(spec: FoldSpec) -> str:

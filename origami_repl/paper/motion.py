@@ -65,6 +65,8 @@ class Step:
     frames: int
     solver: Solver | None = None
     info: dict = field(default_factory=dict)
+    # For a fold-and-unfold: the layer offsets of the folded state it passes through mid-step.
+    mid_layer: np.ndarray | None = None
 
     def fractions(self, frames: int | None = None) -> np.ndarray:
         n = self.frames if frames is None else frames
@@ -105,6 +107,14 @@ class Step:
         """Face layer offsets for drawing at fraction t: the end state's only at the end key.
 
         Between the keys the moving faces keep their start offsets, which turn with them, so
-        their order among themselves stays right; they can only lie on the other faces at a key.
+        their order among themselves stays right; they can only lie on the other faces at a key,
+        or, in a fold-and-unfold, where it lies folded mid-step: past a quarter turn the folded
+        state's order holds.
         """
-        return self.end.layer if t >= 1.0 else self.start.layer
+        if t >= 1.0:
+            return self.end.layer
+        if self.mid_layer is not None and any(
+            abs(turn.angles(np.array([t]))[0]) > np.pi / 2 for turn in self.turns if turn.there_and_back
+        ):
+            return self.mid_layer
+        return self.start.layer
