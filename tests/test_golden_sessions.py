@@ -42,7 +42,7 @@ def test_key_frames_match_the_golden_images(session):
 
 
 def test_crease_pattern_of_the_preliminary_base_matches_its_golden_image(tmp_path):
-    """Valley creases blue and dashed, mountain red dash-dot-dot, seen from the front."""
+    """Valley creases blue and dashed, mountain red dash-dot-dot, seen from the front (issue 8)."""
     session = ROOT / "sessions" / "preliminary_base.ori"
     it = Interpreter(base_dir=tmp_path)
     it.run_line(f"load {session}")
@@ -54,6 +54,6 @@ def test_crease_pattern_of_the_preliminary_base_matches_its_golden_image(tmp_pat
     stored = np.asarray(Image.open(golden).convert("RGB"))
     assert np.array_equal(stored, made)
     # The pattern itself: blue (valley) on the diagonal AC, red (mountain) on the midlines.
-    blue, red = np.array([0, 0, 255]), np.array([255, 0, 0])
+    blue, red = np.array([0, 0, 146]), np.array([219, 0, 0])  # levels (0, 0, 4) and (6, 0, 0)
     assert (made == blue).all(axis=2).sum() > 100 and (made == red).all(axis=2).sum() > 100
     assert (made[127, :] == red).all(axis=1).sum() > 50  # the horizontal midline FH (Y = 129)

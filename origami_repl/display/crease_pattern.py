@@ -3,7 +3,9 @@
 Drawn into the frame store like any frame: the paper white (its front side up), the boundary
 black, valley creases blue and dashed, mountain creases red with a dash and two dots (the usual
 origami diagram convention), senses as seen from the paper's front. Splits that were never
-folded are not creases and are not drawn.
+folded are not creases and are not drawn. The two crease colours have different brightness
+(levels 4 and 6) so the plain-text preview, which shows brightness, still tells them apart
+('+' valley, '#' mountain); lines can be drawn wider for a small terminal preview.
 """
 
 from __future__ import annotations
@@ -12,8 +14,8 @@ import numpy as np
 
 from .framestore import SIZE, FrameStore
 
-VALLEY_COLOUR = (0, 0, 7)
-MOUNTAIN_COLOUR = (7, 0, 0)
+VALLEY_COLOUR = (0, 0, 4)
+MOUNTAIN_COLOUR = (6, 0, 0)
 BOUNDARY_COLOUR = (0, 0, 0)
 PAPER_COLOUR = (7, 7, 7)
 MARGIN = 8
@@ -37,11 +39,12 @@ def _mask(length: np.ndarray, pattern: tuple[int, ...]) -> np.ndarray:
     return on
 
 
-def render_crease_pattern(paper: np.ndarray, size: float, edges, background=(1, 1, 2)) -> FrameStore:
+def render_crease_pattern(paper: np.ndarray, size: float, edges, background=(1, 1, 2), width: int = 1) -> FrameStore:
     """The crease pattern of a sheet of side `size`.
 
     paper: (n, 2) flat-sheet vertex coordinates; edges: iterable of (i, j, kind) with kind
-    'B' (boundary), 'V' or 'M'. The square is scaled to fill the screen less a margin.
+    'B' (boundary), 'V' or 'M'. The square is scaled to fill the screen less a margin; lines
+    are `width` pixels wide.
     """
     scale = (SIZE - 2 * MARGIN) / size
     levels = np.zeros((SIZE, SIZE, 3), dtype=np.uint8)
@@ -63,9 +66,11 @@ def render_crease_pattern(paper: np.ndarray, size: float, edges, background=(1, 
         t = np.concatenate([np.linspace(0.0, 1.0, c) for c in counts])
         pts = a[seg_id] + (b - a)[seg_id] * t[:, None]
         keep = _mask(t * lengths[seg_id], _DASH[kind])
-        x = np.clip(np.floor(pts[keep, 0]).astype(int), 0, SIZE - 1)
-        y = np.clip(np.floor(pts[keep, 1]).astype(int), 0, SIZE - 1)
-        levels[y, x] = colour[kind]
+        x0 = np.floor(pts[keep, 0]).astype(int) - (width - 1) // 2
+        y0 = np.floor(pts[keep, 1]).astype(int) - (width - 1) // 2
+        for dx in range(width):
+            for dy in range(width):
+                levels[np.clip(y0 + dy, 0, SIZE - 1), np.clip(x0 + dx, 0, SIZE - 1)] = colour[kind]
     return FrameStore.from_levels(levels)
 
 

@@ -91,6 +91,16 @@ def _plain_text(levels: np.ndarray, background: tuple[int, int, int]) -> str:
     return "".join("".join(row) + "\n" for row in chars[index].tolist())
 
 
+def sample_spacing(columns: int, rows: int, mode: str) -> float:
+    """Pixels between neighbouring samples of a preview of that size: a line drawn at least
+    this wide cannot fall between the samples."""
+    if mode == "plain":
+        text_rows = max(1, min(int(rows), int(columns) // 2))
+        return SIZE / text_rows
+    side = max(2, min(int(columns), 2 * int(rows)))
+    return SIZE / side
+
+
 def preview_text(store: FrameStore, columns: int, rows: int, mode: str = "truecolor", *,
                  background: tuple[int, int, int] | None = None) -> str:
     """The frame as text fitting in `columns` x `rows` terminal cells, square pixels square.

@@ -13,6 +13,8 @@ from dataclasses import dataclass, field
 from pathlib import Path
 from typing import Callable
 
+import numpy as np
+
 from ..document import Document
 from ..errors import CommandError, OrigamiError, ParseError, SessionFileError
 from . import commands as c
@@ -41,7 +43,9 @@ class Outcome:
     quit: bool = False
     written: list[Path] = field(default_factory=list)
     command: c.Command | None = None
-    picture: object | None = None  # a FrameStore to preview that is not a frame (the crease pattern)
+    # A picture that is not a frame (the crease pattern): called with the preview's sample
+    # spacing in pixels, so thin lines can be drawn wide enough to survive it.
+    picture: Callable[[float], object] | None = None
 
 
 class Interpreter:
@@ -165,11 +169,17 @@ class Interpreter:
             from ..display.export import write_png
 
             sheet = doc.sheet
-            store = render_crease_pattern(sheet.paper, sheet.size, sheet_crease_edges(sheet), doc.settings.background)
+            edges = sheet_crease_edges(sheet)
             if cmd.path is None:
                 n = len(sheet.creases)
-                return Outcome(text=f"crease pattern: {n} crease edge{'s' if n != 1 else ''}", picture=store, command=cmd)
+
+                def picture(spacing: float, sheet=sheet, edges=edges, bg=doc.settings.background):
+                    # Terminal cells sample the picture sparsely: lines as wide as the spacing.
+                    return render_crease_pattern(sheet.paper, sheet.size, edges, bg, width=max(1, int(np.ceil(spacing))))
+
+                return Outcome(text=f"crease pattern: {n} crease edge{'s' if n != 1 else ''}", picture=picture, command=cmd)
             path = self._path(cmd.path)
+            store = render_crease_pattern(sheet.paper, sheet.size, edges, doc.settings.background)
             write_png(store, path, cmd.scale or 1, overwrite=cmd.force)
             return Outcome(text=f"wrote {cmd.path}", written=[path], command=cmd)
         if isinstance(cmd, c.Save):

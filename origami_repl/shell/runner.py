@@ -20,6 +20,7 @@ from ..errors import OrigamiError, SessionFileError
 from ..language import Show, format_error
 from ..language.interpreter import Interpreter, Outcome
 from .autosave import Autosave
+from ..display.preview import sample_spacing
 from . import pictures
 
 RED, RESET = "\x1b[31m", "\x1b[0m"
@@ -160,7 +161,9 @@ class Shell:
         if outcome.picture is not None:  # a picture that is not a frame: the crease pattern
             size = self.size()
             if pictures.fits(size):
-                self.out.write(pictures.picture_text(doc, outcome.picture, size, self.mode, pictures.RESERVED_ROWS))
+                rows = max(1, size[1] - pictures.RESERVED_ROWS)
+                store = outcome.picture(sample_spacing(size[0], rows, self.mode))
+                self.out.write(pictures.picture_text(doc, store, size, self.mode, pictures.RESERVED_ROWS))
                 self.out.flush()
         if outcome.play is not None:
             if not pictures.fits(self.size()):

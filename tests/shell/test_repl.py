@@ -175,3 +175,4 @@ def test_creases_shows_the_crease_pattern(environ):
     _, out = drive(typed("diag A C unfold", "creases"), environ, interpreter=i)
     assert "crease pattern: 1 crease edge" in out
     assert out.count("@") > 200  # the white sheet, drawn in the plain preview after the message
+    assert out.count("+") > 20  # the valley crease BD, a line of '+' in plain text
