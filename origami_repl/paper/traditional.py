@@ -203,6 +203,10 @@ def squash_fold(sheet: Sheet, points: Mapping[str, PaperPoint], p: str, q: str, 
         elif on(e, rh) and up_layer[f0] and up_layer[f1] and w2_up[f0] != w2_up[f1]:
             still = f0 if not w2_up[f0] else f1
             final[e] = FLAT if normals[still] @ u > 0 else -FLAT
+        elif on(e, rh) and w2_up[f0] != w2_up[f1] and abs(abs(ang[e]) - FLAT) < 1e-6:
+            # The flap is hinged here (it was folded over along h): its upper layer's wedge
+            # turns back over the hinge and lies flat beside the paper it was folded from.
+            final[e] = 0.0
         elif on(e, rb) and up_layer[f0] and up_layer[f1] and w1_up[f0] != w1_up[f1]:
             b_up.append(e)
     if not b_up or not any(v == 0.0 for v in final.values()):
@@ -233,10 +237,20 @@ def _viewer(n: np.ndarray) -> np.ndarray:
 
 
 def _face_at(new: Sheet, old: Sheet, f: int) -> int:
-    """A face of `new` (split from `old`) lying inside old face f: same plane and layer, and
-    sharing most of its vertices (splits only add vertices)."""
-    cyc = set(old.faces[f])
-    return max(range(new.face_count), key=lambda k: len(cyc & set(new.faces[k])) - 0.1 * len(new.faces[k]))
+    """A face of `new` (split from `old`) lying inside old face f: the one holding the old
+    face's first corner whose paper centre lies inside the old face (faces are convex)."""
+    poly = old.paper[list(old.faces[f])]
+    first = old.faces[f][0]
+
+    def inside(k: int) -> bool:
+        m = new.paper[list(new.faces[k])].mean(axis=0)
+        d = np.roll(poly, -1, axis=0) - poly
+        cross = d[:, 0] * (m[1] - poly[:, 1]) - d[:, 1] * (m[0] - poly[:, 0])
+        return bool((cross > 0).all() or (cross < 0).all())
+
+    found = [k for k in range(new.face_count) if inside(k)]
+    with_corner = [k for k in found if first in new.faces[k]]
+    return (with_corner or found)[0]
 
 
 def _split_ray(sheet: Sheet, c, ray, g, layer: np.ndarray) -> Sheet:
