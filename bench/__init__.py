@@ -1,0 +1,1 @@
+"""The benchmark suite: run `python -m bench.run` (see bench/README.md). Not part of the tests."""
