@@ -80,7 +80,10 @@ class Origami:
         """STEP.FRAME as a PIL RGB image, upscaled by an integer factor."""
         from .display.export import to_image
 
-        return to_image(self.render(step, frame), scale)
+        try:
+            return to_image(self.render(step, frame), scale)
+        except ValueError as e:  # the scale's own check
+            raise OrigamiError(str(e)) from None
 
     def export(self, path: str | Path, fmt: str | None = None, **options) -> list[Path]:
         """Export the animation (png folder, gif, apng, fold, text); see `export` in the README."""

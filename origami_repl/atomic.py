@@ -14,12 +14,14 @@ import tempfile
 from pathlib import Path
 from typing import Iterator
 
-from .errors import OrigamiError
+from .errors import FileExistsRefusal, OrigamiError
 
 
 def refuse_existing(path: Path, overwrite: bool) -> None:
+    if os.path.isdir(path):
+        raise OrigamiError(f"{path} is a folder; name a file to write", subject=str(path))
     if not overwrite and os.path.lexists(path):
-        raise OrigamiError(f"{path} already exists; not overwriting it (add 'force' to replace it)", subject=str(path))
+        raise FileExistsRefusal(f"{path} already exists; not overwriting it", subject=str(path))
 
 
 @contextlib.contextmanager

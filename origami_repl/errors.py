@@ -54,6 +54,10 @@ class SessionFileError(OrigamiError):
         return f"{self.path}:{self.line}:{self.column}: {self.message}"
 
 
+class FileExistsRefusal(OrigamiError):
+    """A write refused because the file is there already; each boundary says how to force it."""
+
+
 class LimitError(OrigamiError):
     """A documented limit (frames per step, faces, steps, export size) was passed."""
 

@@ -75,7 +75,8 @@ def export(
         return [atomic_write_text(path, "".join(texts), overwrite=overwrite)]
     try:
         if fmt == "png":
-            path.mkdir(parents=True, exist_ok=True)
+            if path.exists() and not path.is_dir():
+                raise ExportError(f"{path} is a file; a PNG sequence needs a folder", subject=str(path))
             return images.write_png_sequence(frames, path, scale=scale, progress=progress, overwrite=overwrite)
         if fmt == "gif":
             return [images.write_gif(frames, path, delay_ms=delay, loop=loop, scale=scale, progress=progress, overwrite=overwrite)]

@@ -69,7 +69,8 @@ def resolve(doc: Document, step: int | None, frame: int | None) -> FrameRef:
         return FrameRef(-1, 1)
     i = len(doc.steps) if step is None else step
     if not 1 <= i <= len(doc.steps):
-        raise IndexError(f"step {i} does not exist; there are {len(doc.steps)} steps")
+        n = len(doc.steps)
+        raise IndexError(f"step {i} does not exist; " + ("there is 1 step" if n == 1 else f"there are {n} steps"))
     n = doc.steps[i - 1].frames
     j = n if frame is None else frame
     if not 1 <= j <= n:
@@ -95,7 +96,16 @@ def palette_of(doc: Document) -> Palette:
 
 
 def view_of(doc: Document) -> View:
-    """The view: rotation about the sheet's centre line, or a fit of the whole animation."""
+    """The view: rotation about the sheet's centre line, or a fit of the whole animation.
+    Computed once per document (documents never change), since a fit evaluates every frame."""
+    cached = doc.__dict__.get("_view")
+    if cached is None:
+        cached = _compute_view(doc)
+        doc.__dict__["_view"] = cached
+    return cached
+
+
+def _compute_view(doc: Document) -> View:
     size = doc.sheet.size
     pivot = (size / 2.0, size / 2.0, 0.0)
     if not doc.settings.fit:

@@ -37,3 +37,8 @@ def test_image_and_export(tmp_path):
     o.save(tmp_path / "fold.ori")
     again = Origami.from_session(tmp_path / "fold.ori")
     assert np.array_equal(again.positions(), o.positions())
+
+
+def test_bad_scale_is_an_origami_error():
+    with pytest.raises(OrigamiError, match="scale must be a whole number 1..16"):
+        Origami().image(scale=17)

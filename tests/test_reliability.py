@@ -242,3 +242,35 @@ def test_replay_keeps_every_line_and_is_linear_in_session_length():
     assert a.prev is b.prev is shared  # appending shares the past instead of copying it
     doc = Interpreter().load_text("point E mid A B\n" + "view 10\n" * 5000, "long.ori")
     assert len(doc.lines) == 5001 and doc.lines[0] == "point E mid A B" and doc.settings.view == 10
+
+
+def test_writes_onto_folders_and_files_of_the_wrong_kind_are_refused_with_a_message(tmp_path):
+    it = _fresh()
+    (tmp_path / "folder").mkdir()
+    (tmp_path / "plain").write_text("keep")
+    for line, words in (
+        (f"save {tmp_path / 'folder'} force", "is a folder; name a file to write"),
+        (f"export {tmp_path / 'folder'} gif force", "is a folder; name a file to write"),
+        (f"export {tmp_path / 'plain'} png", "is a file; a PNG sequence needs a folder"),
+        (f"export {tmp_path / 'plain'} png force", "is a file; a PNG sequence needs a folder"),
+    ):
+        with pytest.raises(CommandError, match=words):
+            it.run_line(line)
+    assert (tmp_path / "plain").read_text() == "keep"
+    assert sorted(p.name for p in tmp_path.iterdir()) == ["folder", "plain"]
+    assert list((tmp_path / "folder").iterdir()) == []
+
+
+def test_show_of_a_missing_frame_points_at_it():
+    it = _fresh()
+    with pytest.raises(CommandError) as info:
+        it.run_line("show 9.1")
+    assert info.value.column == 6 and "there is 1 step" in str(info.value)
+
+
+def test_a_fitted_view_is_computed_once_per_document():
+    from origami_repl.timeline import view_of
+
+    it = _fresh()
+    it.run_line("fit on")
+    assert view_of(it.document) is view_of(it.document)

@@ -86,7 +86,9 @@ def apply(doc: d.Document, cmd: c.Command, line: str) -> d.Document:
         return _with_step(doc, turn_over(doc.sheet, s.frames, text), line)
     if isinstance(cmd, c.Unfold):
         if not 1 <= cmd.step <= len(doc.steps):
-            raise OrigamiError(f"step {cmd.step} does not exist; there are {len(doc.steps)} steps", subject=str(cmd.step))
+            n = len(doc.steps)
+            there = "there are no steps yet" if n == 0 else ("there is 1 step" if n == 1 else f"there are {n} steps")
+            raise OrigamiError(f"step {cmd.step} does not exist; {there}", subject=str(cmd.step))
         step = unfold_step(doc.sheet, doc.steps[cmd.step - 1], cmd.step, s.frames, text)
         return _with_step(doc, step, line)
     if isinstance(cmd, c.Compound):

@@ -16,7 +16,7 @@ from typing import Callable
 import numpy as np
 
 from ..document import Document
-from ..errors import CommandError, OrigamiError, ParseError, SessionFileError
+from ..errors import CommandError, FileExistsRefusal, OrigamiError, ParseError, SessionFileError
 from . import commands as c
 from .apply import FOLD_COMMANDS, MODEL_COMMANDS, apply
 from .messages import suggest_name
@@ -95,6 +95,8 @@ class Interpreter:
                         break
             if where is not None:
                 col, width = where
+        if isinstance(e, FileExistsRefusal):
+            message += " (add 'force' to replace it)"
         if type(e).__name__ == "UnknownPointError" and e.subject:
             message = suggest_name(e.subject, self.document.points)
         if isinstance(e, SessionFileError):
@@ -137,11 +139,12 @@ class Interpreter:
             try:
                 ref = resolve(doc, cmd.step, cmd.frame)
             except IndexError as e:
-                raise OrigamiError(str(e), subject=str(cmd.step)) from None
+                where = next((s.text for s in cmd.spans[1:]), None)  # the STEP[.FRAME] as typed
+                raise OrigamiError(str(e), subject=where) from None
             return Outcome(show=ref, command=cmd)
         if isinstance(cmd, c.Play):
             if cmd.step is not None and not 1 <= cmd.step <= len(doc.steps):
-                raise OrigamiError(f"step {cmd.step} does not exist; there are {len(doc.steps)} steps", subject=str(cmd.step))
+                raise OrigamiError(f"step {cmd.step} does not exist; {_there_are(len(doc.steps))}", subject=str(cmd.step))
             return Outcome(play=cmd.step or 0, command=cmd)
         if isinstance(cmd, c.Steps):
             return Outcome(text=steps_text(doc), command=cmd)
@@ -236,6 +239,10 @@ class Interpreter:
             except (CommandError, ParseError) as e:
                 raise SessionFileError(e.message, path=str(path), line=sl.number, column=e.column) from None
         return sub.document
+
+
+def _there_are(n: int) -> str:
+    return "there are no steps yet" if n == 0 else ("there is 1 step" if n == 1 else f"there are {n} steps")
 
 
 def _written_text(paths: list[Path]) -> str:

@@ -20,7 +20,7 @@ from .registry import COMMANDS
 def check_report(doc: Document) -> dict:
     """Per step and overall: frames, the largest relative adjacent-distance error and its pair,
     adjacent faces folded over one another (the paper's 5.5 sign test), interpolation mode."""
-    view = view_of(doc) if not doc.settings.fit else None
+    view = view_of(doc)
     rows = []
     worst, worst_pair, worst_step = 0.0, None, None
     for i, step in enumerate(doc.steps, start=1):
@@ -33,7 +33,7 @@ def check_report(doc: Document) -> dict:
         names = vertex_names(step.start, doc.points)
         pair = [names.get(int(v), f"v{int(v)}") for v in pairs[p]] if err.size else []
         scene = scene_for(step.start, step.end.layer)
-        over = [int((adjacent_overlap(scene, fr, view or view_of(doc)) < 0).sum()) for fr in frames]
+        over = [int((adjacent_overlap(scene, fr, view) < 0).sum()) for fr in frames]
         rows.append(
             {
                 "step": i,

@@ -162,22 +162,20 @@ def compound_fold(sheet: Sheet, points: Mapping[str, PaperPoint], spec: Compound
         return path.at(t, posed) if path is not None else posed
 
     end_pos = solver(None, known(np.array([1.0])), np.array([1.0]))[0]
-    moved = np.linalg.norm(end_pos - start, axis=0) > sheet.eps
-    trial = known(np.array([0.5, 0.99]))
-    trial = solver(None, trial, np.array([0.5, 0.99]))
-    moving = np.array([any(moved[v] or np.linalg.norm(trial[0][:, v] - start[:, v]) > sheet.eps for v in cyc) for cyc in sheet.faces])
-    layer = order_from_approach(sheet, end_pos, trial[1])
+    # Just before the end: which way each face arrives (layer order) and each crease's sense.
+    approach = solver(None, known(np.array([0.99])), np.array([0.99]))[0]
+    layer = order_from_approach(sheet, end_pos, approach)
     creases = dict(sheet.creases)
     end_angles = sheet.fold_angles(end_pos)
     # At +-180 degrees the sign of a fold angle is rounding; just before the end it is not.
-    near_end = sheet.fold_angles(trial[1])
+    near_end = sheet.fold_angles(approach)
     for e, ang in end_angles.items():
         if abs(ang) > 1e-6:
             creases[e] = "V" if near_end[e] > 0 else "M"
     end = Sheet(sheet.size, sheet.paper, end_pos, sheet.faces, layer, creases)
     step = Step("compound", text, sheet, end, tuple(turns), frames, solver=solver if path is not None else None)
     rep = report(sheet, step.all_frames())
-    step.info.update(isometry=rep, naive=not solved, names=names, moving_faces=int(moving.sum()))
+    step.info.update(isometry=rep, naive=not solved, names=names)
     if path is not None:
         step.info["residual"] = path.worst_residual
         if rep.max_rel_err > 1e-9:

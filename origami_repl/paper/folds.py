@@ -24,7 +24,7 @@ from typing import Mapping
 import numpy as np
 
 from ..errors import FoldError
-from .geometry import rotate, unit
+from .geometry import rotate, unit, viewer_facing
 from .layers import settle
 from .motion import Step, Turn
 from .points import PaperPoint, faces_holding, lookup, position
@@ -68,14 +68,6 @@ class Crease:
         return np.linalg.norm(rel - np.outer(self.direction, along), axis=0)
 
 
-def _viewer_facing(n: np.ndarray) -> np.ndarray:
-    """Orient a plane normal toward the viewer (+z), or +y / +x when the plane is edge-on."""
-    for k in (2, 1, 0):
-        if abs(n[k]) > 1e-9:
-            return n if n[k] > 0 else -n
-    return n
-
-
 def _paper_plane_normal(sheet: Sheet, held: PaperPoint, others: list[np.ndarray], what: str) -> np.ndarray:
     """Normal of a face holding `held` whose plane also contains `others`."""
     eps = sheet.eps * 10
@@ -84,7 +76,7 @@ def _paper_plane_normal(sheet: Sheet, held: PaperPoint, others: list[np.ndarray]
     for f in candidates + list(range(sheet.face_count)):
         x0 = sheet.positions[:, sheet.faces[f][0]]
         if all(abs(normals[f] @ (o - x0)) <= eps for o in others):
-            return _viewer_facing(normals[f])
+            return viewer_facing(normals[f])
     raise FoldError(f"{what} does not lie in the plane of the paper")
 
 

@@ -30,6 +30,14 @@ def unit(v: np.ndarray) -> np.ndarray:
     return v / np.linalg.norm(v)
 
 
+def viewer_facing(n: np.ndarray) -> np.ndarray:
+    """Orient a plane normal toward the viewer (+z), or +y / +x when the plane is edge-on."""
+    for k in (2, 1, 0):
+        if abs(n[k]) > 1e-9:
+            return n if n[k] > 0 else -n
+    return n
+
+
 def rotation_matrices(axis: np.ndarray, angles: np.ndarray) -> np.ndarray:
     """Rodrigues' formula: (F, 3, 3) rotations by `angles` (F,) radians about unit `axis` (3,).
 

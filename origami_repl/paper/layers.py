@@ -45,7 +45,7 @@ def settle(sheet: Sheet, end_positions: np.ndarray, moving: np.ndarray, approach
     arrived from.
     """
     layer = sheet.layer.copy()
-    normals = face_normals(sheet.faces, end_positions)
+    normals = face_normals(sheet.faces, end_positions, sheet.cycles)
     for members, gn in plane_groups(sheet, end_positions, normals):
         mov = members[moving[members]]
         still = members[~moving[members]]
@@ -151,7 +151,7 @@ def order_from_approach(sheet: Sheet, end_positions: np.ndarray, approach_positi
     Within each plane the pairwise orders are sorted into levels (a topological sort).
     """
     layer = sheet.layer.copy()
-    normals = face_normals(sheet.faces, end_positions)
+    normals = face_normals(sheet.faces, end_positions, sheet.cycles)
     eps = sheet.eps * 10
     for members, gn in plane_groups(sheet, end_positions, normals):
         if len(members) < 2:

@@ -14,7 +14,7 @@ from typing import Mapping
 import numpy as np
 
 from ..errors import FoldError, UnknownPointError
-from .geometry import line_intersection_2d, point_in_convex
+from .geometry import line_intersection_2d, point_in_convex, viewer_facing
 from .sheet import Sheet
 
 
@@ -32,8 +32,7 @@ class PaperPoint:
 
 def faces_holding(sheet: Sheet, uv: np.ndarray) -> list[int]:
     """Faces (by index) whose flat-sheet polygon contains uv (more than one on a shared edge)."""
-    eps = sheet.eps
-    return [f for f, c in enumerate(sheet.faces) if point_in_convex(sheet.paper[list(c)], uv, eps)]
+    return [int(f) for f in sheet.faces_holding(np.asarray(uv, dtype=float))]
 
 
 def anchor(sheet: Sheet, uv: np.ndarray, face: int | None = None) -> tuple[np.ndarray, np.ndarray]:
@@ -108,7 +107,8 @@ def _paper_point_at(sheet: Sheet, target3d: np.ndarray, preferred_uv: np.ndarray
         uv = p[0] + s * (p[1] - p[0]) + t * (p[2] - p[0])
         if not point_in_convex(sheet.paper[list(cyc)], uv, sheet.eps):
             continue
-        height = sheet.layer[f] * n[2]
+        # Heights along the plane's viewer-facing normal: the layer a person looking sees on top.
+        height = sheet.layer[f] * float(n @ viewer_facing(n))
         if best is None or height > best[0]:
             best = (height, uv)
     if best is None:

@@ -95,17 +95,30 @@ class Sheet:
     @cached_property
     def face_normals(self) -> np.ndarray:
         """(f, 3) unit front normals in this state (the front is +z on the unfolded sheet)."""
-        return face_normals(self.faces, self.positions)
+        return face_normals(self.faces, self.positions, self.cycles)
+
+    @cached_property
+    def cycles(self) -> tuple[np.ndarray, np.ndarray, np.ndarray]:
+        """Every face edge as flat arrays (vertex, next vertex, face), so per-face sums are one
+        bincount instead of a Python loop over faces."""
+        return face_cycles(self.faces)
 
     @cached_property
     def face_areas(self) -> np.ndarray:
         """(f,) true areas from the flat sheet (paper section 5.4's S1)."""
-        out = []
-        for c in self.faces:
-            uv = self.paper[list(c)]
-            x, y = uv[:, 0], uv[:, 1]
-            out.append(0.5 * (np.dot(x, np.roll(y, -1)) - np.dot(y, np.roll(x, -1))))
-        return np.array(out)
+        cur, nxt, owner = self.cycles
+        a, b = self.paper[cur], self.paper[nxt]
+        return 0.5 * np.bincount(owner, a[:, 0] * b[:, 1] - a[:, 1] * b[:, 0], minlength=self.face_count)
+
+    def faces_holding(self, uv: np.ndarray) -> np.ndarray:
+        """Face indices whose flat polygon contains the flat point uv (border included)."""
+        cur, nxt, owner = self.cycles
+        a = self.paper[cur]
+        edge = self.paper[nxt] - a
+        rel = uv[None, :] - a
+        cross = edge[:, 0] * rel[:, 1] - edge[:, 1] * rel[:, 0]
+        outside = cross < -self.eps * np.hypot(edge[:, 0], edge[:, 1])
+        return np.flatnonzero(np.bincount(owner, outside, minlength=self.face_count) == 0)
 
     def fold_angles(self, positions: np.ndarray | None = None) -> dict[tuple[int, int], float]:
         """Signed fold angle in degrees of every interior edge, valley positive (FOLD's sign).
@@ -132,9 +145,25 @@ class Sheet:
         return FLAT if e in self.creases else UNCREASED
 
 
-def face_normals(faces, positions: np.ndarray) -> np.ndarray:
-    """(f, 3) unit front normals of `faces` at `positions` (3, n)."""
-    return np.array([_unit_normal(positions[:, list(c)]) for c in faces]).reshape(-1, 3)
+def face_cycles(faces) -> tuple[np.ndarray, np.ndarray, np.ndarray]:
+    """(vertex, next vertex around its face, face) for every face edge, as int arrays."""
+    counts = np.fromiter((len(c) for c in faces), dtype=int, count=len(faces))
+    cur = np.fromiter((v for c in faces for v in c), dtype=int, count=int(counts.sum()))
+    owner = np.repeat(np.arange(len(faces)), counts)
+    starts = np.cumsum(counts) - counts
+    k = np.arange(len(cur))
+    last = k == (starts + counts - 1)[owner]
+    nxt = cur[np.where(last, starts[owner], k + 1)]
+    return cur, nxt, owner
+
+
+def face_normals(faces, positions: np.ndarray, cycles=None) -> np.ndarray:
+    """(f, 3) unit front normals of `faces` at `positions` (3, n): Newell's formula, summed
+    over every face at once (exact for planar polygons)."""
+    cur, nxt, owner = face_cycles(faces) if cycles is None else cycles
+    cross = np.cross(positions[:, cur].T, positions[:, nxt].T)
+    n = np.stack([np.bincount(owner, cross[:, k], minlength=len(faces)) for k in range(3)], axis=1)
+    return n / np.linalg.norm(n, axis=1, keepdims=True)
 
 
 def _unit_normal(xyz: np.ndarray) -> np.ndarray:

@@ -17,7 +17,7 @@ from pathlib import Path
 import click
 
 from .. import __version__
-from ..errors import OrigamiError, ParseError, SessionFileError
+from ..errors import FileExistsRefusal, OrigamiError, ParseError, SessionFileError
 from ..exporting import FORMATS
 from ..language.registry import DELAY_MAX, FRAMES_MAX, FRAMES_MIN, SCALE_MAX
 
@@ -99,7 +99,7 @@ def replay(session, out, fmt, view, frames, scale, delay, force):
 
                 written = export(doc, out, fmt, scale=scale, delay=delay, overwrite=force, progress=progress)
     except OrigamiError as e:
-        hint = " (--force overwrites)" if "already exists" in str(e) else ""
+        hint = " (--force overwrites)" if isinstance(e, FileExistsRefusal) else ""
         click.echo(f"origami-repl: {e}{hint}", err=True)
         sys.exit(1)
     frames_text = f"{doc.frame_count} frame{'' if doc.frame_count == 1 else 's'}"

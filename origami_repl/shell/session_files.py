@@ -23,8 +23,6 @@ from ..language.interpreter import Interpreter
 from ..language.tokens import lex
 
 DEFAULT_SESSION = "preliminary_base.ori"
-# Replayed instead of DEFAULT_SESSION once a session of that name ships with the package.
-PREFERRED_SESSION = "crane.ori"
 
 
 @contextlib.contextmanager
@@ -37,13 +35,11 @@ def default_session() -> Iterator[Path]:
         # Run from a checkout (python -m pytest in the repository), the source package shadows
         # the installed one and has no sessions subpackage: the top-level folder is the same data.
         root = Path(__file__).resolve().parents[2] / "sessions"
-    for name in (PREFERRED_SESSION, DEFAULT_SESSION):
-        resource = root / name
-        if resource.is_file():
-            with importlib.resources.as_file(resource) as path:
-                yield path
-            return
-    raise OrigamiError(f"the default session {DEFAULT_SESSION} is not installed; name a session file")
+    resource = root / DEFAULT_SESSION
+    if not resource.is_file():
+        raise OrigamiError(f"the default session {DEFAULT_SESSION} is not installed; name a session file")
+    with importlib.resources.as_file(resource) as path:
+        yield path
 
 
 def load_session(path: Path, name: str | None = None, *, frames: int | None = None,

@@ -74,7 +74,7 @@ def test_png_refuses_to_overwrite_unless_told(tmp_path):
     """An existing file is kept; the message names it and how to force it."""
     path = tmp_path / "frame.png"
     path.write_bytes(b"precious")
-    with pytest.raises(OrigamiError, match="frame.png already exists.*add 'force'"):
+    with pytest.raises(OrigamiError, match="frame.png already exists; not overwriting it"):
         write_png(FrameStore.blank((0, 0, 0)), path)
     assert path.read_bytes() == b"precious"
     write_png(FrameStore.blank((0, 0, 0)), path, overwrite=True)
