@@ -384,6 +384,10 @@ def fold_document(doc: Document, interp: str | None = None) -> dict:
                     j = lo + k
                     if j == last:
                         layer, now = end_layer, _key_orders(final, x[k], normals[k].T, end_layer)
+                    elif step.mid_layer is not None and step.layer_at(t[j]) is step.mid_layer:
+                        # A fold-and-unfold lying folded mid-step: the folded state's order.
+                        layer = step.mid_layer[parent]
+                        now = _key_orders(final, x[k], normals[k].T, layer)
                     else:
                         layer, now = start_layer, [o for o, kept in zip(orders, keep[k]) if kept]
                     final_angles = emit(x[k], ang[k], ok[k], layer, now, i + 1, j + 1, step.text)

@@ -486,3 +486,18 @@ def test_fold_and_rabbit_ear_load_the_file_and_fold_it_the_same_way(npm_modules,
     path = write_fold(doc, tmp_path / "model.fold")
     done = subprocess.run([node, str(script), str(path), str(root)], cwd=where, capture_output=True, text=True, timeout=60)
     assert done.returncode == 0 and done.stdout.strip().endswith("OK"), done.stdout + done.stderr
+
+
+def test_fold_and_unfold_mid_step_has_face_orders():
+    """Mid-way through `diag A C unfold` the flap lies on the sheet: the frame says which is on top."""
+    from origami_repl import Origami
+    from origami_repl.fold_export import fold_document
+
+    o = Origami().run("diag A C unfold")
+    data = fold_document(o.document)
+    frames = data["file_frames"]
+    mid = frames[len(frames) // 2]
+    assert mid.get("faceOrders"), "the folded middle frame should order the flap and the sheet"
+    (f, g, s), = mid["faceOrders"]
+    # The flap lies on the front of the sheet, and the sheet on the (turned) front of the flap.
+    assert {f, g} == {0, 1} and s == 1
