@@ -29,6 +29,7 @@ from .commands import (
     New,
     Outlines,
     Parallel,
+    Petal,
     Play,
     PointCross,
     PointMid,

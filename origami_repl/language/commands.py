@@ -158,6 +158,14 @@ class Squash(Command):
 
 
 @dataclass(frozen=True)
+class Petal(Command):
+    """The petal fold: the front flap's corner lifted over the crease through two points."""
+
+    corner: str
+    segment: Names
+
+
+@dataclass(frozen=True)
 class Flip(Command):
     pass
 

@@ -242,6 +242,24 @@ _SPECS: tuple[CommandSpec, ...] = (
         (Pair("pair", doc="the end of the flap's spine, then the point it lands on"),),
     ),
     CommandSpec(
+        "petal",
+        "Petal-fold a flap: lift its corner over a crease, its sides coming in to the middle.",
+        "The front flap whose bottom corner is the first point (a preliminary base's front "
+        "layer) is lifted up over the crease through the two points of SEG, which lie on the "
+        "flap's two folded edges; the flap's sides fold in along the creases from those points "
+        "to the corner, their side corners meeting on the middle line, and the layer behind "
+        "each side comes forward with it: the bird base's front. With rigid paper the flap "
+        "goes up in 3-D on the way (at each crease point four creases flex together), so the "
+        "motion passes through key states of that motion; every frame is solved so the paper "
+        "never stretches.\nExample: petal B PQ",
+        "petal B PQ",
+        c.Petal,
+        (
+            Point("corner", needs="the flap's bottom corner", doc="the corner of the front flap that is lifted"),
+            Segment("segment", doc="two points on the crease the corner is lifted over, one on each folded edge"),
+        ),
+    ),
+    CommandSpec(
         "flip",
         "Turn the model over.",
         "Turns the whole model over as a step of its own (the paper's turn-over).\nExample: flip",

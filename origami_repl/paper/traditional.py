@@ -262,3 +262,219 @@ def _split_ray(sheet: Sheet, c, ray, g, layer: np.ndarray) -> Sheet:
         if min(ahead) >= -sheet.eps * 10:
             only.add(int(f))
     return split_faces(sheet, c, normal, only=only).sheet
+
+
+def _merge_coincident(sheet: Sheet) -> Sheet:
+    """The sheet with vertices at one paper point made one (a crease split in one layer and then
+    in the layer folded against it adds the point where they meet twice)."""
+    n = sheet.vertex_count
+    keep = np.arange(n)
+    for v in range(n):
+        d = np.linalg.norm(sheet.paper[:v] - sheet.paper[v], axis=1) if v else np.array([])
+        close = np.flatnonzero(d <= sheet.eps)
+        if close.size:
+            keep[v] = keep[close[0]]
+    used = sorted(set(int(k) for k in keep))
+    if len(used) == n:
+        return sheet
+    new_id = {old: i for i, old in enumerate(used)}
+    remap = [new_id[int(keep[v])] for v in range(n)]
+    faces = []
+    for cyc in sheet.faces:
+        out = []
+        for v in cyc:
+            if not out or out[-1] != remap[v]:
+                out.append(remap[v])
+        faces.append(tuple(out))
+    creases = {edge_key(remap[i], remap[j]): s for (i, j), s in sheet.creases.items()}
+    # A face that kept an edge whose middle is now a vertex of its neighbour takes that vertex.
+    faces = [_with_points_on_edges(sheet.paper[used], cyc, sheet.eps) for cyc in faces]
+    return Sheet(sheet.size, sheet.paper[used], sheet.positions[:, used], tuple(faces), sheet.layer, creases)
+
+
+def _with_points_on_edges(paper: np.ndarray, cyc: tuple[int, ...], eps: float) -> tuple[int, ...]:
+    out = []
+    for a, b in zip(cyc, cyc[1:] + cyc[:1]):
+        out.append(a)
+        pa, pb = paper[a], paper[b]
+        d = pb - pa
+        length = float(np.linalg.norm(d))
+        inner = []
+        for v in range(len(paper)):
+            if v in cyc:
+                continue
+            t = float((paper[v] - pa) @ d) / length**2
+            if 0.0 < t < 1.0 and np.linalg.norm(pa + t * d - paper[v]) <= eps:
+                inner.append((t, v))
+        out.extend(v for _, v in sorted(inner))
+    return tuple(out)
+
+
+def _in_plane_normal(g: np.ndarray, a: np.ndarray, b: np.ndarray, toward: np.ndarray) -> np.ndarray:
+    """Unit normal, in the paper's plane, of the line through a and b, on the side of `toward`."""
+    n = unit(np.cross(g, b - a))
+    return n if (toward - a) @ n > 0 else -n
+
+
+def petal_fold(sheet: Sheet, points: Mapping[str, PaperPoint], corner: str, p: str, q: str, frames: int, text: str = "") -> Step:
+    """`petal B P Q`: the petal fold of the front flap whose bottom corner is B (a preliminary
+    base's front layer): B is lifted up over the crease PQ while the flap's sides come in along
+    the creases PB and QB and the side corners meet on the middle line. P and Q lie on the flap's
+    two folded edges; in the layer behind each side the crease runs from P (or Q) to the corner
+    lying under B, and the part of that layer beyond it comes forward with the side.
+
+    Where the flap ends: the petal (triangle PBQ of the front layer) turned over about PQ, B on
+    the far side of it; each side triangle of the front layer on top of the petal, its raw edge on
+    the middle line; the folded edge between P and the side corner opened flat; the side layer's
+    part beyond the crease from P folded forward onto the rest of that layer."""
+    what = f"the petal fold of {corner} along {p}{q}"
+    xb = position(sheet, lookup(points, corner))
+    xp, xq = position(sheet, lookup(points, p)), position(sheet, lookup(points, q))
+    vb = vertex_of(sheet, points, corner)
+    faces_b = [f for f, cyc in enumerate(sheet.faces) if vb in cyc]
+    g = _viewer(sheet.face_normals[faces_b[0]])
+    height = _world_height(sheet, g)
+    front_face = max(faces_b, key=lambda f: height[f])
+    front = _flat_layer(sheet, front_face)
+    angles = sheet.fold_angles()
+    npq = _in_plane_normal(g, xp, xq, xb)
+    if (xb - xp) @ npq <= sheet.eps * 10:
+        raise FoldError(f"{what}: {corner} must lie beyond the crease {p}{q}", subject=corner)
+
+    def side_layer(x: np.ndarray, name: str) -> np.ndarray:
+        # The layer behind the front one across its folded edge through x, on B's side of PQ.
+        for e, fs in sheet.edge_faces.items():
+            if len(fs) != 2 or abs(abs(angles[e]) - FLAT) > 1e-6 or front[fs[0]] == front[fs[1]]:
+                continue
+            a, b = sheet.positions[:, e[0]], sheet.positions[:, e[1]]
+            d = b - a
+            t = float((x - a) @ d) / float(d @ d)
+            if -1e-9 <= t <= 1 + 1e-9 and np.linalg.norm(a + t * d - x) <= sheet.eps * 10:
+                if max((a - xp) @ npq, (b - xp) @ npq) > sheet.eps * 10:
+                    other = fs[0] if not front[fs[0]] else fs[1]
+                    return _flat_layer(sheet, other)
+        raise FoldError(f"{what}: {name} must lie on a folded edge of the flap with B", subject=name)
+
+    side_p, side_q = side_layer(xp, p), side_layer(xq, q)
+    start = sheet
+    origin_of = np.arange(sheet.face_count)
+
+    def split(s: Sheet, orig: np.ndarray, layer_old: np.ndarray, a: np.ndarray, b: np.ndarray):
+        normal = unit(np.cross(g, b - a))
+        only = {int(k) for k in np.flatnonzero(layer_old[orig])}
+        res = split_faces(s, a, normal, only=only)
+        return res.sheet, orig[res.origin]
+
+    for layer_old, a, b in ((front, xp, xq), (front, xp, xb), (front, xq, xb), (side_p, xp, xb), (side_q, xq, xb)):
+        start, origin_of = split(start, origin_of, layer_old, a, b)
+    start = _merge_coincident(start)
+    centre = np.array([start.positions[:, list(c)].mean(axis=1) for c in start.faces])
+    in_front, in_p, in_q = front[origin_of], side_p[origin_of], side_q[origin_of]
+    beyond = (centre - xp) @ npq > sheet.eps * 10
+    out_p = (centre - xp) @ _in_plane_normal(g, xp, xb, 2 * xp - xq) > sheet.eps * 10
+    out_q = (centre - xq) @ _in_plane_normal(g, xq, xb, 2 * xq - xp) > sheet.eps * 10
+    petal = in_front & beyond & ~out_p & ~out_q
+    wing_p, wing_q = in_front & beyond & out_p, in_front & beyond & out_q
+    leg_p, leg_q = in_p & out_p, in_q & out_q
+    normals = start.face_normals
+    final: dict = {}
+    for e, fs in start.edge_faces.items():
+        if len(fs) != 2:
+            continue
+        f0, f1 = fs
+        pair = lambda a, b: (a[f0] and b[f1]) or (a[f1] and b[f0])
+        rest = in_front & ~beyond
+        if pair(petal, rest):
+            s = f0 if rest[f0] else f1
+            final[e] = FLAT if normals[s] @ g > 0 else -FLAT  # the petal turns up toward the viewer
+        elif pair(petal, wing_p) or pair(petal, wing_q):
+            s = f0 if petal[f0] else f1
+            final[e] = FLAT if -normals[s] @ g > 0 else -FLAT  # each side on top of the turned petal
+        elif pair(wing_p, leg_p) or pair(wing_q, leg_q):
+            final[e] = 0.0  # the folded edge below P (or Q) opens flat
+        elif pair(leg_p, in_p & ~out_p) or pair(leg_q, in_q & ~out_q):
+            s = f0 if not (leg_p[f0] or leg_q[f0]) else f1
+            final[e] = FLAT if normals[s] @ g > 0 else -FLAT  # the layer behind comes forward
+    if not petal.any() or not (wing_p.any() and wing_q.any() and leg_p.any() and leg_q.any()):
+        raise FoldError(f"{what}: the creases do not cut the flap into a petal and two sides")
+    moving = petal | wing_p | wing_q | leg_p | leg_q
+    root = _root(start, ~moving)
+    # Rigid paper has one way there: the petal turns up about PQ and at P (and Q) the four
+    # creases round the folded pair OPQ|OAP flex as a spherical rhombus, the side corner found
+    # from its distances to P, B and the corner behind. Keys along that motion keep Newton on it.
+    now = start.fold_angles()
+    keys = []
+    for pose in _petal_poses(start, g, xp, xq, xb, petal, (wing_p, leg_p, xp), (wing_q, leg_q, xq)):
+        key = start.fold_angles(pose)
+        # A fold lying flat reads as +-180 either way: one the petal leaves alone keeps its sense.
+        keys.append({e: (now[e] if abs(abs(a) - FLAT) < 1e-6 and abs(abs(now[e]) - FLAT) < 1e-6 else a) for e, a in key.items()})
+    step = keyed_fold(start, points, keys + [final], root, frames, text, "petal", what)
+    step.info.update(crease=f"{p}{q}")
+    return step
+
+
+PETAL_KEYS = (30.0, 60.0, 90.0, 120.0, 150.0)
+
+
+def _kabsch(src: np.ndarray, dst: np.ndarray):
+    """Proper rigid motion (R, t) taking the columns of src (3, k) onto dst."""
+    sc, dc = src.mean(axis=1, keepdims=True), dst.mean(axis=1, keepdims=True)
+    u, _, vt = np.linalg.svd((src - sc) @ (dst - dc).T)
+    d = np.sign(np.linalg.det(vt.T @ u.T))
+    r = vt.T @ np.diag([1.0, 1.0, d]) @ u.T
+    return r, dc - r @ sc
+
+
+def _trilaterate(c: np.ndarray, r: np.ndarray, near: np.ndarray) -> np.ndarray:
+    """The point at distances r (3,) from the columns of c (3, 3) nearest `near`."""
+    ex = unit(c[:, 1] - c[:, 0])
+    i = ex @ (c[:, 2] - c[:, 0])
+    ey = unit(c[:, 2] - c[:, 0] - i * ex)
+    ez = np.cross(ex, ey)
+    d = np.linalg.norm(c[:, 1] - c[:, 0])
+    j = ey @ (c[:, 2] - c[:, 0])
+    x = (r[0] ** 2 - r[1] ** 2 + d**2) / (2 * d)
+    y = (r[0] ** 2 - r[2] ** 2 + i**2 + j**2 - 2 * i * x) / (2 * j)
+    z = np.sqrt(max(r[0] ** 2 - x**2 - y**2, 0.0))
+    roots = [c[:, 0] + x * ex + y * ey + s * z * ez for s in (1.0, -1.0)]
+    return min(roots, key=lambda v: np.linalg.norm(v - near))
+
+
+def _petal_poses(sheet: Sheet, g, xp, xq, xb, petal, *sides) -> list[np.ndarray]:
+    """Positions of the petal fold part way (at each of PETAL_KEYS degrees of the petal's turn)."""
+    from .geometry import rotation_matrices
+
+    pos0 = sheet.positions
+    verts = lambda faces: sorted({v for f in np.flatnonzero(faces) for v in sheet.faces[f]})
+    petal_v = verts(petal)
+    axis = unit(xq - xp)
+    sign = 1.0 if np.cross(axis, xb - xp) @ g > 0 else -1.0  # turns B up toward the viewer
+    near = lambda x: int(np.argmin(np.linalg.norm(pos0 - x[:, None], axis=0)))
+    vb = near(xb)
+    info = []
+    for wing, leg, x in sides:
+        vp = near(x)
+        shared = set(verts(wing)) & set(verts(leg))
+        ve = max(shared - {vp}, key=lambda v: np.linalg.norm(pos0[:, v] - x))
+        corner = [v for v in verts(leg) if v != vp and np.linalg.norm(np.cross(pos0[:, v] - x, xb - x)) <= sheet.eps * 10 and v != ve]
+        va = max(corner, key=lambda v: np.linalg.norm(pos0[:, v] - x))
+        info.append((wing, leg, vp, ve, va, pos0[:, ve].copy()))
+    out = []
+    steps = np.linspace(0.0, max(PETAL_KEYS), 181)
+    for theta in steps[1:]:
+        r = rotation_matrices(axis, np.array([np.radians(sign * theta)]))[0]
+        pos = pos0.copy()
+        pos[:, petal_v] = r @ (pos0[:, petal_v] - xp[:, None]) + xp[:, None]
+        for k, (wing, leg, vp, ve, va, e_prev) in enumerate(info):
+            dist = [np.linalg.norm(sheet.paper[ve] - sheet.paper[w]) for w in (vp, vb, va)]
+            e = _trilaterate(pos[:, [vp, vb, va]], np.array(dist), e_prev)
+            info[k] = (wing, leg, vp, ve, va, e)
+            for group, ref in ((wing, (vp, vb, ve)), (leg, (vp, va, ve))):
+                target = pos[:, list(ref)].copy()
+                target[:, 2 if ref[2] == ve else 0] = e
+                rr, tt = _kabsch(pos0[:, list(ref)], target)
+                gv = verts(group)
+                pos[:, gv] = rr @ pos0[:, gv] + tt
+        if any(abs(theta - t) < 1e-9 for t in PETAL_KEYS):
+            out.append(pos)
+    return out

@@ -29,6 +29,7 @@ USAGES = {
     "collapse": "collapse [SEG [valley|mountain]]... [fix P]",
     "reverse": "reverse inside|outside SEG",
     "squash": "squash PAIR",
+    "petal": "petal P SEG",
     "flip": "flip",
     "unfold": "unfold STEP",
     "frames": "frames N",
@@ -89,7 +90,7 @@ def test_every_command_class_belongs_to_one_spec():
         for _, cls in inspect.getmembers(commands, inspect.isclass)
         if issubclass(cls, Command) and cls is not Command and cls.__module__ == commands.__name__
     ]
-    assert len(classes) == 32  # 30 commands; point has three forms
+    assert len(classes) == 33  # 31 commands; point has three forms
     for cls in classes:
         assert cls in spec_of(cls).classes
     assert sum(len(s.classes) for s in COMMANDS.values()) == len(classes)

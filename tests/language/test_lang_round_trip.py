@@ -39,6 +39,8 @@ CANONICAL = [
     "reverse outside P1 Q",
     "squash B F",
     "squash B1 F2",
+    "petal B PQ",
+    "petal B1 P2 Q",
     "creases",
     "creases cp.png scale 2 force",
     "flip",

@@ -111,3 +111,60 @@ def test_squash_needs_the_end_of_a_spine():
     o = Origami().run(*GRID)
     with pytest.raises(OrigamiError, match="must be the end of a flap's folded edge"):
         o.run("squash I F")
+
+
+# The pre-creased preliminary base (front layer EBFO, corners at B's place), P and Q on its
+# folded edges OE and OF where the kite creases from B meet them (|EP| = (sqrt 2 - 1) |EO|).
+KITE = "0.41421356237309504880"
+PRELIMINARY = (
+    "point E mid A B", "point F mid B C", "point G mid C D", "point H mid D A", "point O cross AC BD",
+    "diag B D unfold", "parallel EG mountain unfold", "parallel FH mountain unfold", "collapse fix E",
+    f"point P on E O {KITE}", f"point Q on F O {KITE}",
+)
+
+
+def _stack_at(sheet, x):
+    """The paper points lying at the flat model's point x (2,), top (nearest +z) first."""
+    out = []
+    for f, cyc in enumerate(sheet.faces):
+        pos, uv = sheet.positions[:2, list(cyc)].T, sheet.paper[list(cyc)]
+        d = np.roll(pos, -1, axis=0) - pos
+        cross = d[:, 0] * (x[1] - pos[:, 1]) - d[:, 1] * (x[0] - pos[:, 0])
+        if not ((cross > 1e-6).all() or (cross < -1e-6).all()):
+            continue
+        m = np.linalg.lstsq(np.c_[pos[:3], np.ones(3)], np.c_[uv[:3]], rcond=None)[0]
+        out.append((float(sheet.layer[f] * sheet.face_normals[f, 2]), np.array([*x, 1.0]) @ m))
+    return [uv for _, uv in sorted(out, key=lambda t: -t[0])]
+
+
+def test_petal_fold_of_a_preliminary_bases_front_flap():
+    o = Origami().run(*PRELIMINARY, "petal B P Q")
+    r2 = np.sqrt(2.0)
+    m = (200 - 100 / r2, 100 / r2)  # where the kite fold puts E: on the middle line, |BM| = |BE|
+    # By hand: B turns over the crease PQ to the far side of O (its mirror in PQ); the side
+    # corners E and F meet at M on the middle line; the corners behind stay where they were.
+    for names, where in (("B", (200 - 100 * r2, 100 * r2)), ("EF", m), ("ACD", (200, 0)), ("O", (100, 100)),
+                         ("H", (100, 0)), ("G", (200, 100)), ("P", (100, 100 * (r2 - 1))), ("Q", (300 - 100 * r2, 100))):
+        for n in names:
+            assert np.allclose(o.point(n), [*where, 0], atol=1e-9), n
+    end = o.document.sheet
+    assert ties(end) == []
+    # Above the middle (between O and M, left of the middle line): the side triangle PEB of the
+    # front layer on top, its raw edge EB on the middle line, then the petal PBQ turned over, the
+    # front layer's top OPQ where it was, and the layer behind (OAE), its part PEA gone forward.
+    x = np.array([105.0, 80.0])
+    top = _stack_at(end, x)
+    def inside(uv, *tri):  # uv strictly inside the counter-clockwise triangle tri
+        edges = [(np.subtract(tri[(k + 1) % 3], tri[k]), np.subtract(uv, tri[k])) for k in range(3)]
+        return all(a[0] * b[1] - a[1] * b[0] > 0 for a, b in edges)
+
+    p, q = (100, 100 * (r2 - 1)), (300 - 100 * r2, 100)
+    assert inside(top[0], p, (100, 0), (200, 0))  # PEB
+    assert inside(top[1], p, (200, 0), q)  # the petal PBQ
+    assert np.allclose(top[2], x)  # OPQ, unmoved
+    assert inside(top[3], (100, 100), (0, 0), (100, 0))  # OAE's part OAP
+    # Below the middle: the side layer's part PEA came forward over the rest of that layer.
+    low = _stack_at(end, np.array([140.0, 40.0]))
+    assert inside(low[0], p, (0, 0), (100, 0)) and inside(low[1], (100, 100), (0, 0), p)
+    step = _unstretched(o)
+    assert step.info["residual"] <= 1e-10 and step.info["keys"] == 6

@@ -22,7 +22,7 @@ TABLE = [
     # commands
     ("", command_names()),
     ("di", ["diag"]),
-    ("p", ["point", "parallel", "preview", "play", "points"]),
+    ("p", ["point", "parallel", "petal", "preview", "play", "points"]),
     ("zz", []),
     ("help d", ["diag"]),
     # keywords
