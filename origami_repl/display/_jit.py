@@ -76,7 +76,8 @@ def _clip_int(v, low, high):
 
 
 @njit(cache=True, nogil=True)
-def rasterise(X, Y, depth, tri, tri_id, tri_offset_face, face_offset, ids, zbuf):
+def rasterise(X, Y, depth, tri, tri_id, tri_offset_face, face_offset, ids, zbuf, row_lo,
+              row_hi):
     """Z-buffer the triangles into flat (65536,) ids (int32) and zbuf (float64), in place.
 
     Reference: raster.rasterise and raster._samples. tri_offset_face[t] indexes face_offset
@@ -86,9 +87,17 @@ def rasterise(X, Y, depth, tri, tri_id, tri_offset_face, face_offset, ids, zbuf)
     zbuf is only meaningful where ids >= 0 (it is never cleared); `depth_at` reads it as -inf
     elsewhere, as the reference's buffer holds it. The inner loop has no branches, so it is
     vectorised; it computes every sample exactly as the reference does.
+
+    row_lo, row_hi (256,) int64: on entry the columns (0-based, inclusive) of each row the
+    previous frame may have drawn in (ids is -1 everywhere else), which are cleared; on return
+    the same for this frame, so later passes skip what no triangle reached. An empty row has
+    lo > hi.
     """
-    for i in range(SIZE * SIZE):
-        ids[i] = -1
+    for r in range(SIZE):
+        for i in range(np.uint64(r * SIZE + row_lo[r]), np.uint64(r * SIZE + row_hi[r] + 1)):
+            ids[i] = -1
+        row_lo[r] = SIZE
+        row_hi[r] = -1
     xs = np.empty(3)
     ys = np.empty(3)
     for t in range(tri.shape[0]):
@@ -148,6 +157,11 @@ def rasterise(X, Y, depth, tri, tri_id, tri_offset_face, face_offset, ids, zbuf)
                 right = xmax
             col0 = _clip_int(np.ceil(left), 1.0, SIZE + 1.0)
             col1 = _clip_int(np.floor(right), 0.0, float(SIZE))
+            if col0 <= col1:
+                if col0 - 1 < row_lo[r - 1]:
+                    row_lo[r - 1] = col0 - 1
+                if col1 - 1 > row_hi[r - 1]:
+                    row_hi[r - 1] = col1 - 1
             dyr = row - k1
             k3d = k3 * dyr  # the same product for every sample of the row
             k5d = k5 * dyr
@@ -258,17 +272,17 @@ def _lowest_byte(w):
 
 @njit(cache=True, nogil=True)
 def outlines(ids, zbuf, face_count, slot_key, slot_start, bits, keys, key_edge, coplanar,
-             edge_v, edge_creased, X, Y, line):
+             edge_v, edge_creased, X, Y, line, row_lo, row_hi):
     """Mark outline (bit 1) and crease-line (bit 2) pixels in line (65536,) uint8, zeroed here.
 
     Reference: outline.outline_masks. Between two 4-neighbours showing different faces the
     nearer pixel carries the mark (on an exact tie the larger id); a boundary on a flat interior
     edge of the two faces is no outline, but a crease line if the edge is creased. Each row's
     boundaries are found with a vectorised comparison into a row of flags, then visited eight
-    flags at a time.
+    flags at a time. Only the words of each row that rasterise's row_lo..row_hi reach are
+    looked at (ids is -1 beyond them, so no face changes there); line must be zero in the
+    groups of eight pixels those spans touch (`clear_lines`).
     """
-    for i in range(SIZE * SIZE):
-        line[i] = 0
     flags = np.zeros(SIZE, dtype=np.uint8)
     words = flags.view(np.uint64)
     for half in range(2):
@@ -277,13 +291,30 @@ def outlines(ids, zbuf, face_count, slot_key, slot_start, bits, keys, key_edge, 
         for r in range(rows):
             base = r * SIZE
             if half == 0:
-                for c in range(SIZE - 1):
-                    flags[c] = ids[base + c] != ids[base + c + 1]
+                lo = row_lo[r] - 1 if row_lo[r] > 0 else 0
+                hi = row_hi[r]
+            else:
+                lo = min(row_lo[r], row_lo[r + 1])
+                hi = max(row_hi[r], row_hi[r + 1])
+            if lo > hi:
+                continue
+            w0 = lo // 8
+            w1 = hi // 8
+            # unsigned indices: no wraparound test, so the comparisons are vectorised
+            c0 = np.uint64(8 * w0)
+            if half == 0:
+                c1 = np.uint64(min(8 * w1 + 8, SIZE - 1))
+                ub = np.uint64(base)
+                for c in range(c0, c1):
+                    flags[c] = ids[ub + c] != ids[ub + c + np.uint64(1)]
                 flags[SIZE - 1] = 0
             else:
-                for c in range(SIZE):
-                    flags[c] = ids[base + c] != ids[base + SIZE + c]
-            for wj in range(SIZE // 8):
+                c1 = np.uint64(8 * w1 + 8)
+                ub = np.uint64(base)
+                ub2 = np.uint64(base + SIZE)
+                for c in range(c0, c1):
+                    flags[c] = ids[ub + c] != ids[ub2 + c]
+            for wj in range(w0, w1 + 1):
                 w = words[wj]
                 while w != 0:
                     b = _lowest_byte(w)
@@ -379,13 +410,24 @@ def spread_table(table, uniform_low, uniform_high):
 
 
 @njit(cache=True, nogil=True)
-def compose(ids, line, table, face_count, low, high):
+def clear_lines(line, row_lo, row_hi):
+    """Zero line in the groups of eight pixels each row's span touches."""
+    for r in range(SIZE):
+        if row_lo[r] <= row_hi[r]:
+            for i in range(np.uint64(r * SIZE + 8 * (row_lo[r] // 8)),
+                           np.uint64(r * SIZE + 8 * (row_hi[r] // 8) + 8)):
+                line[i] = 0
+
+
+@njit(cache=True, nogil=True)
+def compose(ids, line, table, face_count, low, high, row_lo, row_hi):
     """Per pixel colour from the face id and the line marks, packed into the planes.
 
     Reference: render.render: the face's shade (table row id), its crease shade (id + f) on a
     crease line, the background (2f) where no face is, the outline colour (2f + 1) on an
     outline whatever else. low (8192,) uint64 and high (8192,) uint8 are the planes' groups.
-    A group of eight pixels of one face and no line (most of them) is one table look-up.
+    A group of eight pixels of one face and no line (most of them) is one table look-up;
+    groups beyond a row's span (row_lo..row_hi, see rasterise) are background without a look.
     """
     n = table.shape[0]
     uniform_low = np.empty(n, dtype=np.uint64)
@@ -396,11 +438,37 @@ def compose(ids, line, table, face_count, low, high):
     iw = ids.view(np.uint64)
     lw = line.view(np.uint64)
     c = np.empty(8, dtype=np.uint16)
-    for g in range(SIZE * SIZE // 8):
-        w0 = iw[4 * g]
-        if (lw[g] == 0 and iw[4 * g + 1] == w0 and iw[4 * g + 2] == w0 and iw[4 * g + 3] == w0
+    bg_low = uniform_low[background]
+    bg_high = uniform_high[background]
+    groups = SIZE // 8
+    for r in range(SIZE):
+        if row_lo[r] <= row_hi[r]:
+            g0 = row_lo[r] // 8
+            g1 = row_hi[r] // 8
+        else:
+            g0 = groups
+            g1 = groups - 1
+        for g in range(np.uint64(r * groups), np.uint64(r * groups + g0)):
+            low[g] = bg_low
+            high[g] = bg_high
+        for g in range(np.uint64(r * groups + g1 + 1), np.uint64((r + 1) * groups)):
+            low[g] = bg_low
+            high[g] = bg_high
+        _compose_groups(ids, line, table, face_count, low, high, iw, lw, uniform_low,
+                        uniform_high, background, outline, c, np.uint64(r * groups + g0),
+                        np.uint64(r * groups + g1 + 1))
+
+
+@njit(cache=True, nogil=True, inline="always")
+def _compose_groups(ids, line, table, face_count, low, high, iw, lw, uniform_low, uniform_high,
+                    background, outline, c, g_start, g_stop):
+    for gu in range(g_start, g_stop):
+        g = np.int64(gu)
+        w0 = iw[4 * gu]
+        if (lw[gu] == 0 and iw[4 * gu + np.uint64(1)] == w0 and iw[4 * gu + np.uint64(2)] == w0
+                and iw[4 * gu + np.uint64(3)] == w0
                 and (w0 >> np.uint64(32)) == (w0 & np.uint64(0xFFFFFFFF))):
-            k = np.int64(ids[8 * g])
+            k = np.int64(ids[8 * gu])
             index = k if k >= 0 else background
             low[g] = uniform_low[index]
             high[g] = uniform_high[index]
@@ -508,17 +576,81 @@ def face_quantities(face_cross, length, half_scale2, scale2, face_area, face_lay
 @njit(cache=True, nogil=True)
 def draw(X, Y, depth, tri, tri_face, face_offset, face_count, slot_key, slot_start, bits, keys,
          key_edge, coplanar, edge_v, edge_creased, table, with_outlines, ids, zbuf, line, low,
-         high):
+         high, row_lo, row_hi):
     """One frame into the planes: rasterise, outline, look up colours, pack.
 
-    ids (65536,) int32, zbuf (65536,) float64 and line (65536,) uint8 are work buffers,
-    overwritten whole; low (8192,) uint64 and high (8192,) uint8 receive the planes.
+    ids (65536,) int32, zbuf (65536,) float64 and line (65536,) uint8 are work buffers kept
+    from frame to frame with row_lo, row_hi (256,) int64 (see rasterise: ids must be -1
+    outside the spans they give); low (8192,) uint64 and high (8192,) uint8 receive the planes.
     """
-    rasterise(X, Y, depth, tri, tri_face, tri_face, face_offset, ids, zbuf)
+    rasterise(X, Y, depth, tri, tri_face, tri_face, face_offset, ids, zbuf, row_lo, row_hi)
+    clear_lines(line, row_lo, row_hi)
     if with_outlines:
         outlines(ids, zbuf, face_count, slot_key, slot_start, bits, keys, key_edge, coplanar,
-                 edge_v, edge_creased, X, Y, line)
-    else:
-        for i in range(SIZE * SIZE):
-            line[i] = 0
-    compose(ids, line, table, face_count, low, high)
+                 edge_v, edge_creased, X, Y, line, row_lo, row_hi)
+    compose(ids, line, table, face_count, low, high, row_lo, row_hi)
+
+
+@njit(cache=True, nogil=True)
+def frame(p, scale, cx, cy, half_scale2, scale2, tri, tri_face, face_count, face_area,
+          face_layer, layer_eps, nudge, coplanar_limit, edge_a, edge_b, slot_key, slot_start, bits, keys, key_edge, edge_v,
+          edge_creased, colours, with_outlines, ids, zbuf, line, low, high, row_lo, row_hi):
+    """One whole frame from view-space positions p (3, n): everything `fast.draw_packed` did
+    around `draw` (face_cross, the norms, face_quantities, the coplanarity dot products,
+    colour_table), then `draw`, in one call.
+
+    The two reductions numpy does in its own order are done here in the order numpy does them
+    for these shapes, which `fast` checks against numpy itself before using this kernel
+    (`reduction_orders`): np.linalg.norm(a, axis=1) of (f, 3) as sqrt((a0 a0 + a1 a1) + a2 a2),
+    np.einsum("ij,ij->i", a, b) of (k, 3) as (a0 b0 + a2 b2) + a1 b1.
+    half_scale2, scale2: 0.5 * scale**2 and scale**2 as Python computes them.
+    colours (5, 3) int64: front, back, background, outline, crease (-1s: none).
+    Returns 0 when the frame is drawn; 1 when some brightness left the range where the kernel
+    and numpy agree on turning it into an int, 2 when p is not all finite: nothing is drawn
+    then, and the caller takes the numpy-assisted path.
+    """
+    n = p.shape[1]
+    for i in range(3):
+        for v in range(n):
+            if not np.isfinite(p[i, v]):
+                return 2
+    f = face_count
+    X = np.empty(n)
+    Y = np.empty(n)
+    depth = np.empty(n)
+    fc = np.empty((f, 3))
+    face_cross(p, scale, cx, cy, tri, tri_face, f, X, Y, depth, fc)
+    length = np.empty(f)
+    for i in range(f):
+        length[i] = math.sqrt((fc[i, 0] * fc[i, 0] + fc[i, 1] * fc[i, 1]) + fc[i, 2] * fc[i, 2])
+    normals = np.empty((f, 3))
+    brightness = np.empty(f, dtype=np.int64)
+    offset = np.empty(f)
+    front = np.empty(f, dtype=np.bool_)
+    if not face_quantities(fc, length, half_scale2, scale2, face_area, face_layer,
+                           layer_eps, nudge, normals, brightness, offset, front):
+        return 1
+    k = edge_a.shape[0]
+    coplanar = np.zeros(k, dtype=np.bool_)
+    if with_outlines:
+        for e in range(k):
+            a = edge_a[e]
+            b = edge_b[e]
+            d = (normals[a, 0] * normals[b, 0] + normals[a, 2] * normals[b, 2]) \
+                + normals[a, 1] * normals[b, 1]
+            coplanar[e] = abs(d) > coplanar_limit
+    table = np.empty(2 * f + 2, dtype=np.uint16)
+    colour_table(front, brightness, colours[0], colours[1], colours[2], colours[3], colours[4],
+                 table)
+    draw(X, Y, depth, tri, tri_face, offset, f, slot_key, slot_start, bits, keys, key_edge,
+         coplanar, edge_v, edge_creased, table, with_outlines, ids, zbuf, line, low, high,
+         row_lo, row_hi)
+    return 0
+
+
+@njit(cache=True, nogil=True)
+def reduction_orders(a, b, norm_out, dot_out):
+    """The two reductions `frame` does itself, for comparing with numpy's on a probe."""
+    for i in range(a.shape[0]):
+        norm_out[i] = math.sqrt((a[i, 0] * a[i, 0] + a[i, 1] * a[i, 1]) + a[i, 2] * a[i, 2])
+        dot_out[i] = (a[i, 0] * b[i, 0] + a[i, 2] * b[i, 2]) + a[i, 1] * b[i, 1]

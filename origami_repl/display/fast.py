@@ -36,7 +36,30 @@ def kernels():
                 _kernels = False
             else:
                 _kernels = _jit
+                _check_reduction_orders(_jit)
     return _kernels or None
+
+
+_fused = False  # whether `_jit.frame` may do the norms and dot products itself
+
+
+def _check_reduction_orders(K) -> None:
+    """Let `_jit.frame` sum the norms and coplanarity dot products itself only if it sums them
+    exactly as this numpy does (np.linalg.norm and np.einsum choose their own order)."""
+    global _fused
+    rng = np.random.default_rng(12345)
+    ok = True
+    for count in (1, 2, 3, 4, 5, 7, 8, 9, 16, 17, 31, 64, 100, 257, 1000, 4099):
+        a = rng.normal(size=(count, 3)) * np.exp(rng.normal(size=(count, 3)) * 4)
+        b = rng.normal(size=(count, 3))
+        norm = np.empty(count)
+        dot = np.empty(count)
+        K.reduction_orders(a, b, norm, dot)
+        if not (np.array_equal(norm, np.linalg.norm(a, axis=1))
+                and np.array_equal(dot, np.einsum("ij,ij->i", a, b))):
+            ok = False
+            break
+    _fused = ok
 
 
 def use_kernels(enabled: bool) -> None:
@@ -64,6 +87,7 @@ class SceneArrays:
     slot_key: np.ndarray  # hash of the distinct keys: the key in each slot, -1 if empty
     slot_start: np.ndarray  # the slot's key's first index in keys
     bits: int  # slot count = 2 ** bits
+    face_count: int
 
 
 _prepared: weakref.WeakKeyDictionary = weakref.WeakKeyDictionary()
@@ -98,6 +122,7 @@ def scene_arrays(scene: Scene) -> SceneArrays:
             slot_key=slot_key,
             slot_start=slot_start,
             bits=bits,
+            face_count=f,
         )
         _prepared[scene] = got
     return got
@@ -121,12 +146,88 @@ class _Buffers(threading.local):
     """Per-thread work buffers, reused between frames (the kernels overwrite them whole)."""
 
     def __init__(self):
-        self.ids = np.empty(SIZE * SIZE, dtype=np.int32)
+        # ids is -1 outside the columns row_lo..row_hi of each row (see _jit.rasterise), which
+        # the kernels keep true from frame to frame; zbuf and line need no initial values.
+        self.ids = np.full(SIZE * SIZE, -1, dtype=np.int32)
         self.zbuf = np.empty(SIZE * SIZE, dtype=float)
         self.line = np.empty(SIZE * SIZE, dtype=np.uint8)
+        self.row_lo = np.full(SIZE, SIZE, dtype=np.int64)
+        self.row_hi = np.full(SIZE, -1, dtype=np.int64)
 
 
 _buffers = _Buffers()
+
+
+_palettes: dict = {}
+_views: dict = {}
+_consts = None
+
+
+def _constants():
+    """The reference's constants (imported late: render and projection import this module)."""
+    global _consts
+    if _consts is None:
+        from origami_repl.display.outline import COPLANAR
+        from origami_repl.display.projection import BRIGHTNESS_NUDGE, rotation_x
+        from origami_repl.display.render import LAYER_EPS
+
+        _consts = (LAYER_EPS, BRIGHTNESS_NUDGE, COPLANAR, rotation_x)
+    return _consts
+
+
+def _palette_colours(palette) -> np.ndarray:
+    """(5, 3) int64 front, back, background, outline, crease (-1s for none) of a palette."""
+    key = (palette.front, palette.back, palette.background, palette.outline, palette.crease)
+    got = _palettes.get(key)
+    if got is None:
+        got = np.ascontiguousarray(np.stack([_colours(v) for v in key]).astype(np.int64))
+        if len(_palettes) > 256:
+            _palettes.clear()
+        _palettes[key] = got
+    return got
+
+
+def _view_of(view):
+    """(R_x(theta) (3, 3), pivot (3, 1), scale, centre X, centre Y, 0.5 scale**2, scale**2) as
+    view_space and draw_packed compute them."""
+    key = (view.theta_deg, view.pivot, view.scale, view.centre)
+    got = _views.get(key)
+    if got is None:
+        rotation_x = _constants()[3]
+        got = (rotation_x(view.theta_deg), np.asarray(view.pivot)[:, None], view.scale,
+               view.centre[0], view.centre[1], 0.5 * view.scale**2, view.scale**2)
+        if len(_views) > 256:
+            _views.clear()
+        _views[key] = got
+    return got
+
+
+def draw_frame(scene: Scene, positions, view, palette, outlines: bool):
+    """One frame's stored form (low, high) with one kernel call (`_jit.frame`), or None when
+    this frame needs `draw_packed` (the reductions' order not confirmed, unusual positions,
+    a brightness out of the kernel's range): the same bits either way."""
+    if not _fused or type(positions) is not np.ndarray or positions.dtype != np.float64 \
+            or positions.ndim != 2 or positions.shape[0] != 3:
+        return None
+    K = kernels()
+    if K is None:
+        return None
+    arrays = scene_arrays(scene)
+    rotation, pivot, scale, cx, cy, half_scale2, scale2 = _view_of(view)
+    layer_eps, nudge, coplanar, _ = _constants()
+    p = rotation @ (positions - pivot)  # view_space, as the reference computes it
+    low = np.empty(SIZE * SIZE // 8, dtype=np.uint64)
+    high = np.empty(SIZE * SIZE // 8, dtype=np.uint8)
+    buf = _buffers
+    status = K.frame(p, scale, cx, cy, half_scale2, scale2, arrays.tri, arrays.tri_face, arrays.face_count,
+                     arrays.face_area, arrays.face_layer, layer_eps, nudge, coplanar,
+                     arrays.edge_a, arrays.edge_b, arrays.slot_key, arrays.slot_start,
+                     arrays.bits, arrays.keys, arrays.key_edge, arrays.edge_v,
+                     arrays.edge_creased, _palette_colours(palette), bool(outlines), buf.ids,
+                     buf.zbuf, buf.line, low, high, buf.row_lo, buf.row_hi)
+    if status:
+        return None
+    return low, high
 
 
 def draw_packed(scene: Scene, positions: np.ndarray, view, palette, outlines: bool,
@@ -184,7 +285,8 @@ def draw_packed(scene: Scene, positions: np.ndarray, view, palette, outlines: bo
     buf = _buffers
     K.draw(X, Y, depth, arrays.tri, arrays.tri_face, face_offset, f, arrays.slot_key,
            arrays.slot_start, arrays.bits, arrays.keys, arrays.key_edge, coplanar, arrays.edge_v,
-           arrays.edge_creased, table, bool(outlines), buf.ids, buf.zbuf, buf.line, low, high)
+           arrays.edge_creased, table, bool(outlines), buf.ids, buf.zbuf, buf.line, low, high,
+           buf.row_lo, buf.row_hi)
     if want_buffers:
         zbuf = np.empty(SIZE * SIZE)
         K.depth_at(buf.ids, buf.zbuf, zbuf)

@@ -59,8 +59,10 @@ def render(scene: Scene, positions: np.ndarray, view: View, palette: Palette = P
            outlines: bool = True) -> FrameStore:
     """Draw one frame: positions (3, n) of the scene's vertices, seen through `view`."""
     if fast.kernels() is not None:
-        return FrameStore._from_packed(*fast.draw_packed(scene, positions, view, palette,
-                                                         outlines)[0])
+        packed = fast.draw_frame(scene, positions, view, palette, outlines)
+        if packed is None:
+            packed = fast.draw_packed(scene, positions, view, palette, outlines)[0]
+        return FrameStore._from_packed(*packed)
     return render_reference(scene, positions, view, palette, outlines)
 
 
