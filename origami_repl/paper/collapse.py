@@ -128,7 +128,7 @@ def collapse(
 ) -> Step:
     """Fold edges to target fold angles (degrees, valley positive) at once, the face holding
     `fix` (default: the largest face left flat) staying put."""
-    current = sheet.fold_angles()
+    current = sheet.settled_fold_angles()
     change = {e: targets[e] - current[e] for e in targets if abs(targets[e] - current[e]) > 1e-6}
     if not change:
         raise FoldError(f"{what} are already folded that way; nothing to collapse")

@@ -34,7 +34,7 @@ class _Leg:
     """One leg between two keys: kinematic seed, solved path, end positions."""
 
     def __init__(self, sheet: Sheet, root: int, targets: dict, names: dict, what: str):
-        current = sheet.fold_angles()
+        current = sheet.settled_fold_angles()
         change = {e: targets[e] - current[e] for e in targets if abs(targets[e] - current[e]) > 1e-6}
         self.kin = FoldKinematics(sheet, root, change)
         self.end, disagreement = self.kin.positions_at(1.0)
@@ -137,7 +137,7 @@ def keyed_fold(
     """One step through the key states `keys` (each: edge -> fold angle, others unchanged), the
     face `root` held still. The end layer order is read off a frame just before the end."""
     names = vertex_names(sheet, points)
-    _check_maekawa(sheet, sheet.fold_angles(), keys[-1], names)
+    _check_maekawa(sheet, sheet.settled_fold_angles(), keys[-1], names)
     legs, here = [], sheet
     for targets in keys:
         leg = _Leg(here, root, targets, names, what)

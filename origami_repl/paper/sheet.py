@@ -134,6 +134,23 @@ class Sheet:
             out[e] = signed_fold_angle(pos, self.faces[fs[0]], self.faces[fs[1]], e)
         return out
 
+    def settled_fold_angles(self) -> dict[tuple[int, int], float]:
+        """fold_angles() of this state, each fold lying flat given the sense its layers show.
+
+        Folded flat, the two faces' normals are opposite and the angle reads +180 or -180 by
+        rounding alone. The layer order tells: the fold is a valley when each face lies on the
+        other's front side, that is when the second face's offset along the first's normal
+        (minus its own, the normals being opposite) is above the first's. A tie keeps the
+        reading."""
+        out = self.fold_angles()
+        for e, a in out.items():
+            if abs(abs(a) - 180.0) < 1e-6:
+                f, g = self.edge_faces[e]
+                s = float(self.layer[f] + self.layer[g])
+                if s != 0.0:
+                    out[e] = 180.0 if s < 0 else -180.0
+        return out
+
     def edge_kind(self, e: tuple[int, int], angle: float | None = None) -> str:
         """The kind of edge `e` in this state: B, V, M (folded now), F (a flat crease) or U."""
         fs = self.edge_faces[e]

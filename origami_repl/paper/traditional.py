@@ -74,7 +74,7 @@ def reverse_fold(
     cut = unit(np.cross(crease.normal, crease.direction))
     cut = cut * _lighter_side(sheet, crease, cut)
     start, moving, on_line = _split_flap(sheet, crease.origin, cut, crease, what)
-    angles = start.fold_angles()
+    angles = start.settled_fold_angles()
     g = crease.normal
     normals = start.face_normals
     height = _world_height(start, g)
@@ -121,7 +121,7 @@ def _root(sheet: Sheet, allowed: np.ndarray) -> int:
 
 def _flat_layer(sheet: Sheet, seed: int) -> np.ndarray:
     """bool (f,): the faces joined to `seed` by edges lying unfolded (one layer of a flap)."""
-    angles = sheet.fold_angles()
+    angles = sheet.settled_fold_angles()
     out = np.zeros(sheet.face_count, dtype=bool)
     stack = [seed]
     while stack:
@@ -158,7 +158,7 @@ def squash_fold(sheet: Sheet, points: Mapping[str, PaperPoint], p: str, q: str, 
     what = f"the squash fold of {p} onto {q}"
     xp, xq = position(sheet, lookup(points, p)), position(sheet, lookup(points, q))
     vp = vertex_of(sheet, points, p)
-    angles = sheet.fold_angles()
+    angles = sheet.settled_fold_angles()
     spines = [e for e in sheet.edge_faces if vp in e and len(sheet.edge_faces[e]) == 2 and abs(abs(angles[e]) - FLAT) < 1e-6]
     if len(spines) != 1:
         raise FoldError(f"{what}: {p} must be the end of a flap's folded edge (its spine)", subject=p)
@@ -186,7 +186,7 @@ def squash_fold(sheet: Sheet, points: Mapping[str, PaperPoint], p: str, q: str, 
     w1_up = _wedge(start, up_layer, c, rs, rb, g)
     w2_up = _wedge(start, up_layer, c, rb, rh, g)
     w1_low = _wedge(start, low_layer, c, rs, rb, g)
-    ang = start.fold_angles()
+    ang = start.settled_fold_angles()
     normals = start.face_normals
     on = lambda e, ray: all(np.linalg.norm(np.cross(start.positions[:, v] - c, ray)) <= start.eps * 10 and (start.positions[:, v] - c) @ ray >= -start.eps for v in e)
     final: dict = {}
@@ -336,7 +336,7 @@ def petal_fold(sheet: Sheet, points: Mapping[str, PaperPoint], corner: str, p: s
     height = _world_height(sheet, g)
     front_face = max(faces_b, key=lambda f: height[f])
     front = _flat_layer(sheet, front_face)
-    angles = sheet.fold_angles()
+    angles = sheet.settled_fold_angles()
     npq = _in_plane_normal(g, xp, xq, xb)
     if (xb - xp) @ npq <= sheet.eps * 10:
         raise FoldError(f"{what}: {corner} must lie beyond the crease {p}{q}", subject=corner)
@@ -402,7 +402,7 @@ def petal_fold(sheet: Sheet, points: Mapping[str, PaperPoint], corner: str, p: s
     # Rigid paper has one way there: the petal turns up about PQ and at P (and Q) the four
     # creases round the folded pair OPQ|OAP flex as a spherical rhombus, the side corner found
     # from its distances to P, B and the corner behind. Keys along that motion keep Newton on it.
-    now = start.fold_angles()
+    now = start.settled_fold_angles()
     keys = []
     for pose in _petal_poses(start, g, xp, xq, xb, petal, (wing_p, leg_p, xp), (wing_q, leg_q, xq)):
         key = start.fold_angles(pose)

@@ -168,3 +168,18 @@ def test_petal_fold_of_a_preliminary_bases_front_flap():
     assert inside(low[0], p, (0, 0), (100, 0)) and inside(low[1], (100, 100), (0, 0), p)
     step = _unstretched(o)
     assert step.info["residual"] <= 1e-10 and step.info["keys"] == 6
+
+
+def test_a_flat_folds_sense_is_read_off_the_layers_not_the_rounding():
+    # After the petal fold, four folded-flat creases meet at P. Their normals are opposite, so
+    # the angle alone reads +180 or -180 by rounding (here two and two, which Maekawa refuses
+    # and which sent the next fold's seed the long way round); the layers say which it is.
+    o = Origami().run(*PRELIMINARY, "petal B P Q", "flip")
+    sheet, pts = o.document.sheet, o.document.points
+    vp = vertex_of(sheet, pts, "P")
+    settled = sheet.settled_fold_angles()
+    flat = [e for e in settled if vp in e and abs(abs(settled[e]) - 180) < 1e-6]
+    assert len(flat) == 4
+    for e in flat:
+        assert ("V" if settled[e] > 0 else "M") == dict(sheet.creases)[e]
+    assert sorted(np.sign(settled[e]) for e in flat) == [-1, -1, -1, 1]
