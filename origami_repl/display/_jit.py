@@ -285,6 +285,8 @@ def outlines(ids, zbuf, face_count, slot_key, slot_start, bits, keys, key_edge, 
     """
     flags = np.zeros(SIZE, dtype=np.uint8)
     words = flags.view(np.uint64)
+    last_want = np.int64(-1)
+    last_start = np.int64(-1)
     for half in range(2):
         step = 1 if half == 0 else SIZE
         rows = SIZE if half == 0 else SIZE - 1
@@ -329,7 +331,10 @@ def outlines(ids, zbuf, face_count, slot_key, slot_start, bits, keys, key_edge, 
                     found = 0
                     if ip >= 0 and iq >= 0:
                         want = min(ip, iq) * np.int64(face_count) + max(ip, iq)
-                        start = _pair_start(slot_key, slot_start, bits, want)
+                        if want != last_want:  # boundaries come in runs of one pair
+                            last_want = want
+                            last_start = _pair_start(slot_key, slot_start, bits, want)
+                        start = last_start
                         if start >= 0:
                             mid_x = c + 1.5 if half == 0 else c + 1.0
                             mid_y = r + 1.0 if half == 0 else r + 1.5
@@ -465,9 +470,10 @@ def _compose_groups(ids, line, table, face_count, low, high, iw, lw, uniform_low
     for gu in range(g_start, g_stop):
         g = np.int64(gu)
         w0 = iw[4 * gu]
-        if (lw[gu] == 0 and iw[4 * gu + np.uint64(1)] == w0 and iw[4 * gu + np.uint64(2)] == w0
-                and iw[4 * gu + np.uint64(3)] == w0
-                and (w0 >> np.uint64(32)) == (w0 & np.uint64(0xFFFFFFFF))):
+        # one test, no short-circuit branches: no line, and all eight ids equal
+        if (lw[gu] | (iw[4 * gu + np.uint64(1)] ^ w0) | (iw[4 * gu + np.uint64(2)] ^ w0)
+                | (iw[4 * gu + np.uint64(3)] ^ w0)
+                | ((w0 >> np.uint64(32)) ^ (w0 & np.uint64(0xFFFFFFFF)))) == 0:
             k = np.int64(ids[8 * gu])
             index = k if k >= 0 else background
             low[g] = uniform_low[index]

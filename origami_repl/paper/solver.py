@@ -12,6 +12,7 @@ always gives the same answer.
 
 from __future__ import annotations
 
+import os
 from dataclasses import dataclass
 
 import numpy as np
@@ -66,6 +67,14 @@ class _Plan:
     b_rows: np.ndarray
     b_flat: np.ndarray
     eye: np.ndarray  # (3k, 3k)
+    # the compiled Newton's blocks: groups of solved points that share equations
+    comp_start: np.ndarray  # (groups + 1,) into comp_members
+    comp_members: np.ndarray  # solved indices, group by group
+    comp_of: np.ndarray  # (k,) group of each solved index
+    local: np.ndarray  # (n,) a solved vertex's place in its group, -1 for known vertices
+    row_start: np.ndarray  # (groups + 1,) into rows
+    rows: np.ndarray  # the equations touching each group, group by group
+    block_off: np.ndarray  # (groups + 1,) offsets of the (3 size)^2 blocks
 
 
 _plans: dict[int, tuple[Constraints, _Plan]] = {}
@@ -82,16 +91,230 @@ def _plan(c: Constraints, n: int) -> _Plan:
     rows = np.arange(m)
     a_rows, b_rows = rows[ca >= 0], rows[cb >= 0]
     axes = np.arange(3)[:, None]
+    # groups: solved points joined by an equation between two of them (union-find)
+    parent = list(range(k))
+
+    def root(i):
+        while parent[i] != i:
+            parent[i] = parent[parent[i]]
+            i = parent[i]
+        return i
+
+    for i, j in zip(ca.tolist(), cb.tolist()):
+        if i >= 0 and j >= 0:
+            parent[root(i)] = root(j)
+    roots = [root(i) for i in range(k)]
+    order = sorted(set(roots), key=roots.index)
+    comp_of = np.array([order.index(r) for r in roots], dtype=np.int64)
+    members = [[i for i in range(k) if comp_of[i] == q] for q in range(len(order))]
+    local = -np.ones(n, dtype=np.int64)
+    for group in members:
+        for place, i in enumerate(group):
+            local[c.solved[i]] = place
+    group_rows = [[] for _ in order]
+    for j in range(m):
+        i = ca[j] if ca[j] >= 0 else cb[j]
+        if i >= 0:
+            group_rows[comp_of[i]].append(j)
+    sizes = [9 * len(group) ** 2 for group in members]
     plan = _Plan(
         k, m,
         a_rows, a_rows[None] * (3 * k) + 3 * ca[ca >= 0][None] + axes,
         b_rows, b_rows[None] * (3 * k) + 3 * cb[cb >= 0][None] + axes,
         np.eye(3 * k),
+        np.cumsum([0] + [len(g) for g in members]).astype(np.int64),
+        np.array([i for g in members for i in g], dtype=np.int64),
+        comp_of,
+        local,
+        np.cumsum([0] + [len(r) for r in group_rows]).astype(np.int64),
+        np.array([j for r in group_rows for j in r], dtype=np.int64),
+        np.cumsum([0] + sizes).astype(np.int64),
     )
     if len(_plans) > 64:
         _plans.clear()
     _plans[id(c)] = (c, plan)
     return plan
+
+
+_kernel = None  # None: not decided; False: numpy only; else the compiled Newton
+
+
+def _compiled():
+    """The compiled Newton (numba), or None: numba missing, or ORIGAMI_NO_JIT set. numba is
+    imported on the first solve, not with the package."""
+    global _kernel
+    if _kernel is None:
+        _kernel = False
+        if os.environ.get("ORIGAMI_NO_JIT", "") in ("", "0"):
+            try:
+                _kernel = _build_kernel()
+            except ImportError:
+                _kernel = False
+    return _kernel or None
+
+
+def _build_kernel():
+    from numba import njit
+
+    @njit(cache=True, nogil=True, error_model="numpy")
+    def gauss(A, n, rhs):
+        """Solve the (n, n) row-major A z = rhs in place (rhs becomes z): Gaussian elimination
+        with partial pivoting, as LAPACK's dgesv chooses its pivots."""
+        for col in range(n):
+            piv = col
+            best = abs(A[col * n + col])
+            for i in range(col + 1, n):
+                v = abs(A[i * n + col])
+                if v > best:
+                    best = v
+                    piv = i
+            if piv != col:
+                for j in range(n):
+                    t = A[col * n + j]
+                    A[col * n + j] = A[piv * n + j]
+                    A[piv * n + j] = t
+                t = rhs[col]
+                rhs[col] = rhs[piv]
+                rhs[piv] = t
+            p = A[col * n + col]
+            if p == 0.0:
+                return False  # singular: np.linalg.solve would raise; the caller falls back
+            for i in range(col + 1, n):
+                l = A[i * n + col] / p
+                if l != 0.0:
+                    for j in range(col + 1, n):
+                        A[i * n + j] -= l * A[col * n + j]
+                    rhs[i] -= l * rhs[col]
+        for i in range(n - 1, -1, -1):
+            t = rhs[i]
+            for j in range(i + 1, n):
+                t -= A[i * n + j] * rhs[j]
+            rhs[i] = t / A[i * n + i]
+        return True
+
+    @njit(cache=True, nogil=True, error_model="numpy")
+    def solve_blocks(x, a, b, d, solved, comp_start, comp_members, comp_of, local, row_start,
+                     rows, block_off, tol, max_iter, iterations):
+        """newton_batch's iteration for every system of x (F, 3, n), in place.
+
+        The normal equations J^T J + damp I are block diagonal over the groups of solved
+        points that share equations (comp_members[comp_start[g]:comp_start[g+1]], rows the
+        equations touching each group): every block is assembled from its rows' nonzeros only
+        and solved by Gaussian elimination with partial pivoting. Damping, acceptance and
+        stopping are as in newton_batch, for the whole system.
+        """
+        F = x.shape[0]
+        m = d.shape[0]
+        k = solved.shape[0]
+        groups = comp_start.shape[0] - 1
+        scale = np.empty(m)
+        for j in range(m):
+            scale[j] = d[j] * d[j]
+        r = np.empty(m)
+        r_new = np.empty(m)
+        diff = np.empty((3, m))
+        work = np.empty(block_off[groups])
+        g = np.empty(3 * k)
+        step = np.empty(3 * k)
+        trial = np.empty((3, x.shape[2]))
+        rhs_buf = np.empty(3 * k)
+        for f in range(F):
+            for j in range(m):
+                u0 = x[f, 0, a[j]] - x[f, 0, b[j]]
+                u1 = x[f, 1, a[j]] - x[f, 1, b[j]]
+                u2 = x[f, 2, a[j]] - x[f, 2, b[j]]
+                r[j] = ((u0 * u0 + u1 * u1) + u2 * u2 - scale[j]) / scale[j]
+            lam = 1e-6
+            iterations[f] = 0
+            for it in range(1, max_iter + 1):
+                for j in range(m):
+                    for ax in range(3):
+                        diff[ax, j] = (x[f, ax, a[j]] - x[f, ax, b[j]]) / scale[j]
+                # assemble each block and its part of g = J^T r
+                for i in range(block_off[groups]):
+                    work[i] = 0.0
+                for i in range(3 * k):
+                    g[i] = 0.0
+                for q in range(groups):
+                    size = 3 * (comp_start[q + 1] - comp_start[q])
+                    base = block_off[q]
+                    for t in range(row_start[q], row_start[q + 1]):
+                        j = rows[t]
+                        la = local[a[j]]
+                        lb = local[b[j]]
+                        for p1 in range(2):
+                            l1 = la if p1 == 0 else lb
+                            if l1 < 0:
+                                continue
+                            s1 = 2.0 if p1 == 0 else -2.0
+                            for ax1 in range(3):
+                                v1 = s1 * diff[ax1, j] + 0.0
+                                row = 3 * l1 + ax1
+                                for p2 in range(2):
+                                    l2 = la if p2 == 0 else lb
+                                    if l2 < 0:
+                                        continue
+                                    s2 = 2.0 if p2 == 0 else -2.0
+                                    for ax2 in range(3):
+                                        v2 = s2 * diff[ax2, j] + 0.0
+                                        work[base + row * size + 3 * l2 + ax2] += v1 * v2
+                                gi = 3 * comp_members[comp_start[q] + l1] + ax1
+                                g[gi] += v1 * r[j]
+                trace = 0.0  # the diagonal summed in order of the unknowns, as newton_batch
+                for i in range(3 * k):
+                    q = comp_of[i // 3]
+                    size = 3 * (comp_start[q + 1] - comp_start[q])
+                    li = 3 * local[solved[i // 3]] + i % 3
+                    trace += work[block_off[q] + li * size + li]
+                damp = lam * (trace / (3 * k) + 1e-30)
+                for q in range(groups):
+                    size = 3 * (comp_start[q + 1] - comp_start[q])
+                    base = block_off[q]
+                    rhs = rhs_buf[:size]
+                    for l in range(size // 3):
+                        for ax in range(3):
+                            rhs[3 * l + ax] = -g[3 * comp_members[comp_start[q] + l] + ax]
+                    for i in range(size):
+                        work[base + i * size + i] += damp
+                    if not gauss(work[base:base + size * size], size, rhs):
+                        return False
+                    for l in range(size // 3):
+                        for ax in range(3):
+                            step[3 * comp_members[comp_start[q] + l] + ax] = rhs[3 * l + ax]
+                for ax in range(3):
+                    for v in range(x.shape[2]):
+                        trial[ax, v] = x[f, ax, v]
+                for i in range(k):
+                    for ax in range(3):
+                        trial[ax, solved[i]] += step[3 * i + ax]
+                for j in range(m):
+                    u0 = trial[0, a[j]] - trial[0, b[j]]
+                    u1 = trial[1, a[j]] - trial[1, b[j]]
+                    u2 = trial[2, a[j]] - trial[2, b[j]]
+                    r_new[j] = ((u0 * u0 + u1 * u1) + u2 * u2 - scale[j]) / scale[j]
+                s_new = 0.0
+                s_old = 0.0
+                for j in range(m):
+                    s_new += r_new[j] * r_new[j]
+                    s_old += r[j] * r[j]
+                if s_new < s_old:
+                    for i in range(k):
+                        for ax in range(3):
+                            x[f, ax, solved[i]] = trial[ax, solved[i]]
+                    for j in range(m):
+                        r[j] = r_new[j]
+                    lam = max(lam * 0.1, 1e-15)
+                else:
+                    lam = lam * 10.0
+                iterations[f] = it
+                worst = 0.0
+                for j in range(m):
+                    worst = max(worst, abs(r[j]))
+                if worst < tol:
+                    break
+        return True
+
+    return solve_blocks
 
 
 def newton_batch(x: np.ndarray, c: Constraints,
@@ -107,6 +330,16 @@ def newton_batch(x: np.ndarray, c: Constraints,
     x = np.array(x, dtype=float)
     F = x.shape[0]
     plan = _plan(c, x.shape[2])
+    kernel = _compiled() if plan.k and plan.m else None
+    if kernel is not None:
+        start = x.copy()
+        iterations = np.zeros(F, dtype=np.int64)
+        a, b, d, solved = _int_arrays(c)
+        if kernel(x, a, b, d, solved, plan.comp_start, plan.comp_members, plan.comp_of,
+                  plan.local, plan.row_start, plan.rows, plan.block_off, float(tol), MAX_ITER,
+                  iterations):
+            return x, iterations.astype(int), _relative_batch(x, c)
+        x = start  # a singular block: numpy's solve says what happens
     k, m = plan.k, plan.m
     scale = c.d**2
     lam = np.full(F, 1e-6)
@@ -144,6 +377,23 @@ def newton_batch(x: np.ndarray, c: Constraints,
         iterations[act] = it
         done[act] = np.abs(r[act]).max(axis=1) < tol
     return x, iterations, _relative_batch(x, c)
+
+
+_typed: dict[int, tuple] = {}
+
+
+def _int_arrays(c: Constraints) -> tuple:
+    """c's arrays as the compiled Newton takes them (int64, float64, contiguous), per c."""
+    got = _typed.get(id(c))
+    if got is not None and got[0] is c:
+        return got[1]
+    arrays = (np.ascontiguousarray(c.a, dtype=np.int64), np.ascontiguousarray(c.b, dtype=np.int64),
+              np.ascontiguousarray(c.d, dtype=float),
+              np.ascontiguousarray(c.solved, dtype=np.int64))
+    if len(_typed) > 64:
+        _typed.clear()
+    _typed[id(c)] = (c, arrays)
+    return arrays
 
 
 def newton(x: np.ndarray, c: Constraints, tol: float = 1e-13) -> tuple[np.ndarray, SolveStats]:
@@ -220,8 +470,27 @@ class CompoundPath:
         indices = list(indices)
         # Every first attempt starts from its own seed: solve them all in one batch.
         first, first_it, first_res = newton_batch(guesses[indices], c)
+        # The loop below replaces a first attempt only after a jump; find the first jump among
+        # the first attempts all at once, take every attempt before it as the loop would, and
+        # run the loop from there (usually there is none).
+        solved = first[:, :, c.solved]
+        start = 0
+        if len(indices) > 1:
+            idx = np.asarray(indices)
+            jumps = self._jumps_batch(solved[:-1], solved[1:], guesses, idx[1:])
+            start = int(np.argmax(jumps)) + 1 if jumps.any() else len(indices)
+            for n in range(start - 1):
+                i = indices[n]
+                self._check(SolveStats(int(first_it[n]), float(first_res[n])), self.grid_t[i],
+                            first[n])
+                self.worst = max(self.worst, float(first_res[n]))
+                path[i] = solved[n]
+            start = max(start - 1, 0)
         prev = before = None
-        for n, i in enumerate(indices):
+        if start > 0:  # the loop's `before` when it reaches n = start
+            before = path[indices[start] - 2]
+        for n in range(start, len(indices)):
+            i = indices[n]
             prev = path[i - 1]
             x, stats = first[n], SolveStats(int(first_it[n]), float(first_res[n]))
             if before is not None and self._jumps(prev, x[:, c.solved], guesses, i):
@@ -242,10 +511,22 @@ class CompoundPath:
         move = np.linalg.norm(b - a, axis=0)
         return bool(np.any(move > 3.0 * seed_move + 1e-3 * (1.0 + np.abs(a).max())))
 
+    def _jumps_batch(self, a: np.ndarray, b: np.ndarray, guesses: np.ndarray,
+                     idx: np.ndarray) -> np.ndarray:
+        """`_jumps(a[n], b[n], guesses, idx[n])` for every n at once: (N,) bool."""
+        c = self.constraints
+        seeds = guesses[:, :, c.solved]
+        seed_move = np.linalg.norm(seeds[idx] - seeds[idx - 1], axis=1)
+        move = np.linalg.norm(b - a, axis=1)
+        slack = 1e-3 * (1.0 + np.abs(a).max(axis=(1, 2)))
+        return np.any(move > 3.0 * seed_move + slack[:, None], axis=1)
+
     def _continuous(self, path: np.ndarray, guesses: np.ndarray, grid: int) -> None:
         """Refuse a path that jumps (to a mirror root) anywhere between the keys."""
         c = self.constraints
-        for i in range(1, grid + 1):
+        idx = np.arange(1, grid + 1)
+        jumps = self._jumps_batch(path[:-1], path[1:], guesses, idx)
+        for i in idx[jumps][:1].tolist():
             if self._jumps(path[i - 1], path[i], guesses, i):
                 k = int(np.argmax(np.linalg.norm(path[i] - path[i - 1], axis=0)))
                 name = self.names.get(int(c.solved[k]), f"vertex {c.solved[k]}")
