@@ -261,13 +261,18 @@ def _flat_edge(start, want, mid_x, mid_y, keys, key_edge, coplanar, edge_v, edge
     return result
 
 
+_DEBRUIJN = np.uint64(0x03F79D71B4CB0A89)
+_DEBRUIJN_INDEX = np.array([0, 1, 48, 2, 57, 49, 28, 3, 61, 58, 50, 42, 38, 29, 17, 4, 62, 55,
+                            59, 36, 53, 51, 43, 22, 45, 39, 33, 30, 24, 18, 12, 5, 63, 47, 56,
+                            27, 60, 41, 37, 16, 54, 35, 52, 21, 44, 32, 23, 11, 46, 26, 40, 15,
+                            34, 20, 31, 10, 25, 14, 19, 9, 13, 8, 7, 6], dtype=np.int64)
+
+
 @njit(cache=True, nogil=True, inline="always")
 def _lowest_byte(w):
-    """Index 0..7 of the lowest non-zero byte of a non-zero uint64."""
-    b = 0
-    while (w & (_BYTE << np.uint64(8 * b))) == 0:
-        b += 1
-    return b
+    """Index 0..7 of the lowest non-zero byte of a non-zero uint64 (de Bruijn, no loop)."""
+    low = w & (~w + np.uint64(1))
+    return _DEBRUIJN_INDEX[np.int64((low * _DEBRUIJN) >> np.uint64(58))] >> 3
 
 
 @njit(cache=True, nogil=True)
