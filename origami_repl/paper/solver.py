@@ -154,167 +154,174 @@ def _compiled():
 
 
 def _build_kernel():
+    """Compile (or load from numba's cache beside this file) the Newton kernels. They are
+    plain module functions, compiled here, so numba is imported only on the first solve."""
+    global _gauss_jit
     from numba import njit
 
-    @njit(cache=True, nogil=True, error_model="numpy")
-    def gauss(A, n, rhs):
-        """Solve the (n, n) row-major A z = rhs in place (rhs becomes z): Gaussian elimination
-        with partial pivoting, as LAPACK's dgesv chooses its pivots."""
-        for col in range(n):
-            piv = col
-            best = abs(A[col * n + col])
-            for i in range(col + 1, n):
-                v = abs(A[i * n + col])
-                if v > best:
-                    best = v
-                    piv = i
-            if piv != col:
-                for j in range(n):
-                    t = A[col * n + j]
-                    A[col * n + j] = A[piv * n + j]
-                    A[piv * n + j] = t
-                t = rhs[col]
-                rhs[col] = rhs[piv]
-                rhs[piv] = t
-            p = A[col * n + col]
-            if p == 0.0:
-                return False  # singular: np.linalg.solve would raise; the caller falls back
-            for i in range(col + 1, n):
-                l = A[i * n + col] / p
-                if l != 0.0:
-                    for j in range(col + 1, n):
-                        A[i * n + j] -= l * A[col * n + j]
-                    rhs[i] -= l * rhs[col]
-        for i in range(n - 1, -1, -1):
-            t = rhs[i]
-            for j in range(i + 1, n):
-                t -= A[i * n + j] * rhs[j]
-            rhs[i] = t / A[i * n + i]
-        return True
+    _gauss_jit = njit(cache=True, nogil=True, error_model="numpy")(_gauss)
+    return njit(cache=True, nogil=True, error_model="numpy")(_solve_blocks)
 
-    @njit(cache=True, nogil=True, error_model="numpy")
-    def solve_blocks(x, a, b, d, solved, comp_start, comp_members, comp_of, local, row_start,
-                     rows, block_off, tol, max_iter, iterations):
-        """newton_batch's iteration for every system of x (F, 3, n), in place.
 
-        The normal equations J^T J + damp I are block diagonal over the groups of solved
-        points that share equations (comp_members[comp_start[g]:comp_start[g+1]], rows the
-        equations touching each group): every block is assembled from its rows' nonzeros only
-        and solved by Gaussian elimination with partial pivoting. Damping, acceptance and
-        stopping are as in newton_batch, for the whole system.
-        """
-        F = x.shape[0]
-        m = d.shape[0]
-        k = solved.shape[0]
-        groups = comp_start.shape[0] - 1
-        scale = np.empty(m)
+_gauss_jit = None  # _gauss compiled, which _solve_blocks calls
+
+
+def _gauss(A, n, rhs):
+    """Solve the (n, n) row-major A z = rhs in place (rhs becomes z): Gaussian elimination
+    with partial pivoting, as LAPACK's dgesv chooses its pivots."""
+    for col in range(n):
+        piv = col
+        best = abs(A[col * n + col])
+        for i in range(col + 1, n):
+            v = abs(A[i * n + col])
+            if v > best:
+                best = v
+                piv = i
+        if piv != col:
+            for j in range(n):
+                t = A[col * n + j]
+                A[col * n + j] = A[piv * n + j]
+                A[piv * n + j] = t
+            t = rhs[col]
+            rhs[col] = rhs[piv]
+            rhs[piv] = t
+        p = A[col * n + col]
+        if p == 0.0:
+            return False  # singular: np.linalg.solve would raise; the caller falls back
+        for i in range(col + 1, n):
+            l = A[i * n + col] / p
+            if l != 0.0:
+                for j in range(col + 1, n):
+                    A[i * n + j] -= l * A[col * n + j]
+                rhs[i] -= l * rhs[col]
+    for i in range(n - 1, -1, -1):
+        t = rhs[i]
+        for j in range(i + 1, n):
+            t -= A[i * n + j] * rhs[j]
+        rhs[i] = t / A[i * n + i]
+    return True
+
+
+def _solve_blocks(x, a, b, d, solved, comp_start, comp_members, comp_of, local, row_start,
+                 rows, block_off, tol, max_iter, iterations):
+    """newton_batch's iteration for every system of x (F, 3, n), in place.
+
+    The normal equations J^T J + damp I are block diagonal over the groups of solved
+    points that share equations (comp_members[comp_start[g]:comp_start[g+1]], rows the
+    equations touching each group): every block is assembled from its rows' nonzeros only
+    and solved by Gaussian elimination with partial pivoting. Damping, acceptance and
+    stopping are as in newton_batch, for the whole system.
+    """
+    F = x.shape[0]
+    m = d.shape[0]
+    k = solved.shape[0]
+    groups = comp_start.shape[0] - 1
+    scale = np.empty(m)
+    for j in range(m):
+        scale[j] = d[j] * d[j]
+    r = np.empty(m)
+    r_new = np.empty(m)
+    diff = np.empty((3, m))
+    work = np.empty(block_off[groups])
+    g = np.empty(3 * k)
+    step = np.empty(3 * k)
+    trial = np.empty((3, x.shape[2]))
+    rhs_buf = np.empty(3 * k)
+    for f in range(F):
         for j in range(m):
-            scale[j] = d[j] * d[j]
-        r = np.empty(m)
-        r_new = np.empty(m)
-        diff = np.empty((3, m))
-        work = np.empty(block_off[groups])
-        g = np.empty(3 * k)
-        step = np.empty(3 * k)
-        trial = np.empty((3, x.shape[2]))
-        rhs_buf = np.empty(3 * k)
-        for f in range(F):
+            u0 = x[f, 0, a[j]] - x[f, 0, b[j]]
+            u1 = x[f, 1, a[j]] - x[f, 1, b[j]]
+            u2 = x[f, 2, a[j]] - x[f, 2, b[j]]
+            r[j] = ((u0 * u0 + u1 * u1) + u2 * u2 - scale[j]) / scale[j]
+        lam = 1e-6
+        iterations[f] = 0
+        for it in range(1, max_iter + 1):
             for j in range(m):
-                u0 = x[f, 0, a[j]] - x[f, 0, b[j]]
-                u1 = x[f, 1, a[j]] - x[f, 1, b[j]]
-                u2 = x[f, 2, a[j]] - x[f, 2, b[j]]
-                r[j] = ((u0 * u0 + u1 * u1) + u2 * u2 - scale[j]) / scale[j]
-            lam = 1e-6
-            iterations[f] = 0
-            for it in range(1, max_iter + 1):
-                for j in range(m):
-                    for ax in range(3):
-                        diff[ax, j] = (x[f, ax, a[j]] - x[f, ax, b[j]]) / scale[j]
-                # assemble each block and its part of g = J^T r
-                for i in range(block_off[groups]):
-                    work[i] = 0.0
-                for i in range(3 * k):
-                    g[i] = 0.0
-                for q in range(groups):
-                    size = 3 * (comp_start[q + 1] - comp_start[q])
-                    base = block_off[q]
-                    for t in range(row_start[q], row_start[q + 1]):
-                        j = rows[t]
-                        la = local[a[j]]
-                        lb = local[b[j]]
-                        for p1 in range(2):
-                            l1 = la if p1 == 0 else lb
-                            if l1 < 0:
-                                continue
-                            s1 = 2.0 if p1 == 0 else -2.0
-                            for ax1 in range(3):
-                                v1 = s1 * diff[ax1, j] + 0.0
-                                row = 3 * l1 + ax1
-                                for p2 in range(2):
-                                    l2 = la if p2 == 0 else lb
-                                    if l2 < 0:
-                                        continue
-                                    s2 = 2.0 if p2 == 0 else -2.0
-                                    for ax2 in range(3):
-                                        v2 = s2 * diff[ax2, j] + 0.0
-                                        work[base + row * size + 3 * l2 + ax2] += v1 * v2
-                                gi = 3 * comp_members[comp_start[q] + l1] + ax1
-                                g[gi] += v1 * r[j]
-                trace = 0.0  # the diagonal summed in order of the unknowns, as newton_batch
-                for i in range(3 * k):
-                    q = comp_of[i // 3]
-                    size = 3 * (comp_start[q + 1] - comp_start[q])
-                    li = 3 * local[solved[i // 3]] + i % 3
-                    trace += work[block_off[q] + li * size + li]
-                damp = lam * (trace / (3 * k) + 1e-30)
-                for q in range(groups):
-                    size = 3 * (comp_start[q + 1] - comp_start[q])
-                    base = block_off[q]
-                    rhs = rhs_buf[:size]
-                    for l in range(size // 3):
-                        for ax in range(3):
-                            rhs[3 * l + ax] = -g[3 * comp_members[comp_start[q] + l] + ax]
-                    for i in range(size):
-                        work[base + i * size + i] += damp
-                    if not gauss(work[base:base + size * size], size, rhs):
-                        return False
-                    for l in range(size // 3):
-                        for ax in range(3):
-                            step[3 * comp_members[comp_start[q] + l] + ax] = rhs[3 * l + ax]
                 for ax in range(3):
-                    for v in range(x.shape[2]):
-                        trial[ax, v] = x[f, ax, v]
+                    diff[ax, j] = (x[f, ax, a[j]] - x[f, ax, b[j]]) / scale[j]
+            # assemble each block and its part of g = J^T r
+            for i in range(block_off[groups]):
+                work[i] = 0.0
+            for i in range(3 * k):
+                g[i] = 0.0
+            for q in range(groups):
+                size = 3 * (comp_start[q + 1] - comp_start[q])
+                base = block_off[q]
+                for t in range(row_start[q], row_start[q + 1]):
+                    j = rows[t]
+                    la = local[a[j]]
+                    lb = local[b[j]]
+                    for p1 in range(2):
+                        l1 = la if p1 == 0 else lb
+                        if l1 < 0:
+                            continue
+                        s1 = 2.0 if p1 == 0 else -2.0
+                        for ax1 in range(3):
+                            v1 = s1 * diff[ax1, j] + 0.0
+                            row = 3 * l1 + ax1
+                            for p2 in range(2):
+                                l2 = la if p2 == 0 else lb
+                                if l2 < 0:
+                                    continue
+                                s2 = 2.0 if p2 == 0 else -2.0
+                                for ax2 in range(3):
+                                    v2 = s2 * diff[ax2, j] + 0.0
+                                    work[base + row * size + 3 * l2 + ax2] += v1 * v2
+                            gi = 3 * comp_members[comp_start[q] + l1] + ax1
+                            g[gi] += v1 * r[j]
+            trace = 0.0  # the diagonal summed in order of the unknowns, as newton_batch
+            for i in range(3 * k):
+                q = comp_of[i // 3]
+                size = 3 * (comp_start[q + 1] - comp_start[q])
+                li = 3 * local[solved[i // 3]] + i % 3
+                trace += work[block_off[q] + li * size + li]
+            damp = lam * (trace / (3 * k) + 1e-30)
+            for q in range(groups):
+                size = 3 * (comp_start[q + 1] - comp_start[q])
+                base = block_off[q]
+                rhs = rhs_buf[:size]
+                for l in range(size // 3):
+                    for ax in range(3):
+                        rhs[3 * l + ax] = -g[3 * comp_members[comp_start[q] + l] + ax]
+                for i in range(size):
+                    work[base + i * size + i] += damp
+                if not _gauss_jit(work[base:base + size * size], size, rhs):
+                    return False
+                for l in range(size // 3):
+                    for ax in range(3):
+                        step[3 * comp_members[comp_start[q] + l] + ax] = rhs[3 * l + ax]
+            for ax in range(3):
+                for v in range(x.shape[2]):
+                    trial[ax, v] = x[f, ax, v]
+            for i in range(k):
+                for ax in range(3):
+                    trial[ax, solved[i]] += step[3 * i + ax]
+            for j in range(m):
+                u0 = trial[0, a[j]] - trial[0, b[j]]
+                u1 = trial[1, a[j]] - trial[1, b[j]]
+                u2 = trial[2, a[j]] - trial[2, b[j]]
+                r_new[j] = ((u0 * u0 + u1 * u1) + u2 * u2 - scale[j]) / scale[j]
+            s_new = 0.0
+            s_old = 0.0
+            for j in range(m):
+                s_new += r_new[j] * r_new[j]
+                s_old += r[j] * r[j]
+            if s_new < s_old:
                 for i in range(k):
                     for ax in range(3):
-                        trial[ax, solved[i]] += step[3 * i + ax]
+                        x[f, ax, solved[i]] = trial[ax, solved[i]]
                 for j in range(m):
-                    u0 = trial[0, a[j]] - trial[0, b[j]]
-                    u1 = trial[1, a[j]] - trial[1, b[j]]
-                    u2 = trial[2, a[j]] - trial[2, b[j]]
-                    r_new[j] = ((u0 * u0 + u1 * u1) + u2 * u2 - scale[j]) / scale[j]
-                s_new = 0.0
-                s_old = 0.0
-                for j in range(m):
-                    s_new += r_new[j] * r_new[j]
-                    s_old += r[j] * r[j]
-                if s_new < s_old:
-                    for i in range(k):
-                        for ax in range(3):
-                            x[f, ax, solved[i]] = trial[ax, solved[i]]
-                    for j in range(m):
-                        r[j] = r_new[j]
-                    lam = max(lam * 0.1, 1e-15)
-                else:
-                    lam = lam * 10.0
-                iterations[f] = it
-                worst = 0.0
-                for j in range(m):
-                    worst = max(worst, abs(r[j]))
-                if worst < tol:
-                    break
-        return True
-
-    return solve_blocks
+                    r[j] = r_new[j]
+                lam = max(lam * 0.1, 1e-15)
+            else:
+                lam = lam * 10.0
+            iterations[f] = it
+            worst = 0.0
+            for j in range(m):
+                worst = max(worst, abs(r[j]))
+            if worst < tol:
+                break
+    return True
 
 
 def newton_batch(x: np.ndarray, c: Constraints,
