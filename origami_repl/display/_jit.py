@@ -276,7 +276,7 @@ def _lowest_byte(w):
 
 
 @njit(cache=True, nogil=True)
-def outlines(ids, zbuf, face_count, slot_key, slot_start, bits, keys, key_edge, coplanar,
+def outlines(ids, zbuf, face_count, slot_key, slot_start, bits, dense, keys, key_edge, coplanar,
              edge_v, edge_creased, X, Y, line, row_lo, row_hi):
     """Mark outline (bit 1) and crease-line (bit 2) pixels in line (65536,) uint8, zeroed here.
 
@@ -287,6 +287,8 @@ def outlines(ids, zbuf, face_count, slot_key, slot_start, bits, keys, key_edge, 
     flags at a time. Only the words of each row that rasterise's row_lo..row_hi reach are
     looked at (ids is -1 beyond them, so no face changes there); line must be zero in the
     groups of eight pixels those spans touch (`clear_lines`).
+    bits == 0: the pairs are looked up in dense (f * f,) int32 instead of the hash, the first
+    index in keys of face pair (a, b) at a f + b and b f + a, -1 where the pair has no edge.
     """
     flags = np.zeros(SIZE, dtype=np.uint8)
     words = flags.view(np.uint64)
@@ -336,10 +338,13 @@ def outlines(ids, zbuf, face_count, slot_key, slot_start, bits, keys, key_edge, 
                     found = 0
                     if ip >= 0 and iq >= 0:
                         want = min(ip, iq) * np.int64(face_count) + max(ip, iq)
-                        if want != last_want:  # boundaries come in runs of one pair
-                            last_want = want
-                            last_start = _pair_start(slot_key, slot_start, bits, want)
-                        start = last_start
+                        if bits == 0:  # a dense table: one load, no branch on the pair
+                            start = np.int64(dense[np.uint64(ip * np.int64(face_count) + iq)])
+                        else:
+                            if want != last_want:  # boundaries come in runs of one pair
+                                last_want = want
+                                last_start = _pair_start(slot_key, slot_start, bits, want)
+                            start = last_start
                         if start >= 0:
                             mid_x = c + 1.5 if half == 0 else c + 1.0
                             mid_y = r + 1.0 if half == 0 else r + 1.5
@@ -585,7 +590,7 @@ def face_quantities(face_cross, length, half_scale2, scale2, face_area, face_lay
 
 
 @njit(cache=True, nogil=True)
-def draw(X, Y, depth, tri, tri_face, face_offset, face_count, slot_key, slot_start, bits, keys,
+def draw(X, Y, depth, tri, tri_face, face_offset, face_count, slot_key, slot_start, bits, dense, keys,
          key_edge, coplanar, edge_v, edge_creased, table, with_outlines, ids, zbuf, line, low,
          high, row_lo, row_hi):
     """One frame into the planes: rasterise, outline, look up colours, pack.
@@ -597,14 +602,14 @@ def draw(X, Y, depth, tri, tri_face, face_offset, face_count, slot_key, slot_sta
     rasterise(X, Y, depth, tri, tri_face, tri_face, face_offset, ids, zbuf, row_lo, row_hi)
     clear_lines(line, row_lo, row_hi)
     if with_outlines:
-        outlines(ids, zbuf, face_count, slot_key, slot_start, bits, keys, key_edge, coplanar,
+        outlines(ids, zbuf, face_count, slot_key, slot_start, bits, dense, keys, key_edge, coplanar,
                  edge_v, edge_creased, X, Y, line, row_lo, row_hi)
     compose(ids, line, table, face_count, low, high, row_lo, row_hi)
 
 
 @njit(cache=True, nogil=True)
 def frame(p, scale, cx, cy, half_scale2, scale2, tri, tri_face, face_count, face_area,
-          face_layer, layer_eps, nudge, coplanar_limit, edge_a, edge_b, slot_key, slot_start, bits, keys, key_edge, edge_v,
+          face_layer, layer_eps, nudge, coplanar_limit, edge_a, edge_b, slot_key, slot_start, bits, dense, keys, key_edge, edge_v,
           edge_creased, colours, with_outlines, ids, zbuf, line, low, high, row_lo, row_hi):
     """One whole frame from view-space positions p (3, n): everything `fast.draw_packed` did
     around `draw` (face_cross, the norms, face_quantities, the coplanarity dot products,
@@ -653,7 +658,7 @@ def frame(p, scale, cx, cy, half_scale2, scale2, tri, tri_face, face_count, face
     table = np.empty(2 * f + 2, dtype=np.uint16)
     colour_table(front, brightness, colours[0], colours[1], colours[2], colours[3], colours[4],
                  table)
-    draw(X, Y, depth, tri, tri_face, offset, f, slot_key, slot_start, bits, keys, key_edge,
+    draw(X, Y, depth, tri, tri_face, offset, f, slot_key, slot_start, bits, dense, keys, key_edge,
          coplanar, edge_v, edge_creased, table, with_outlines, ids, zbuf, line, low, high,
          row_lo, row_hi)
     return 0

@@ -86,9 +86,14 @@ class SceneArrays:
     key_edge: np.ndarray  # (k,) int64: the edge of each sorted key
     slot_key: np.ndarray  # hash of the distinct keys: the key in each slot, -1 if empty
     slot_start: np.ndarray  # the slot's key's first index in keys
-    bits: int  # slot count = 2 ** bits
+    bits: int  # slot count = 2 ** bits; 0: no hash, the dense table instead
+    dense: np.ndarray  # (f * f,) int32 when bits == 0: pair (a, b)'s first index in keys, or -1
     face_count: int
 
+
+# Up to this many faces the face pairs are a dense (f, f) int32 table (at most 1 MB), above
+# it the hash.
+DENSE_FACES = 512
 
 _prepared: weakref.WeakKeyDictionary = weakref.WeakKeyDictionary()
 
@@ -100,12 +105,24 @@ def scene_arrays(scene: Scene) -> SceneArrays:
         faces = np.ascontiguousarray(np.asarray(scene.edge_faces, dtype=np.int64).reshape(-1, 2))
         keys = faces.min(axis=1) * f + faces.max(axis=1)
         order = np.argsort(keys, kind="stable")
-        bits = 3
-        while (1 << bits) < 2 * keys.size:
-            bits += 1
-        slot_key = np.empty(1 << bits, dtype=np.int64)
-        slot_start = np.empty(1 << bits, dtype=np.int64)
-        kernels().pair_table(np.ascontiguousarray(keys[order]), bits, slot_key, slot_start)
+        sorted_keys = np.ascontiguousarray(keys[order])
+        if f <= DENSE_FACES:
+            # few faces: a dense (f, f) table of each pair's first index in the sorted keys
+            bits = 0
+            slot_key = slot_start = np.empty(0, dtype=np.int64)
+            dense = np.full(f * f, -1, dtype=np.int32)
+            distinct, first = np.unique(sorted_keys, return_index=True)
+            a, b = distinct // max(f, 1), distinct % max(f, 1)
+            dense[a * f + b] = first
+            dense[b * f + a] = first
+        else:
+            bits = 3
+            while (1 << bits) < 2 * keys.size:
+                bits += 1
+            slot_key = np.empty(1 << bits, dtype=np.int64)
+            slot_start = np.empty(1 << bits, dtype=np.int64)
+            kernels().pair_table(sorted_keys, bits, slot_key, slot_start)
+            dense = np.empty(0, dtype=np.int32)
         got = SceneArrays(
             tri=np.ascontiguousarray(np.asarray(scene.triangles, dtype=np.int64).reshape(-1, 3)),
             tri_face=np.ascontiguousarray(scene.triangle_face, dtype=np.int64),
@@ -117,11 +134,12 @@ def scene_arrays(scene: Scene) -> SceneArrays:
                 np.asarray(scene.edge_vertices, dtype=np.int64).reshape(-1, 2)),
             edge_creased=np.ascontiguousarray(
                 np.asarray(scene.edge_creased, dtype=bool).reshape(-1)),
-            keys=np.ascontiguousarray(keys[order]),
+            keys=sorted_keys,
             key_edge=np.ascontiguousarray(order.astype(np.int64)),
             slot_key=slot_key,
             slot_start=slot_start,
             bits=bits,
+            dense=dense,
             face_count=f,
         )
         _prepared[scene] = got
@@ -222,7 +240,7 @@ def draw_frame(scene: Scene, positions, view, palette, outlines: bool):
     status = K.frame(p, scale, cx, cy, half_scale2, scale2, arrays.tri, arrays.tri_face, arrays.face_count,
                      arrays.face_area, arrays.face_layer, layer_eps, nudge, coplanar,
                      arrays.edge_a, arrays.edge_b, arrays.slot_key, arrays.slot_start,
-                     arrays.bits, arrays.keys, arrays.key_edge, arrays.edge_v,
+                     arrays.bits, arrays.dense, arrays.keys, arrays.key_edge, arrays.edge_v,
                      arrays.edge_creased, _palette_colours(palette), bool(outlines), buf.ids,
                      buf.zbuf, buf.line, low, high, buf.row_lo, buf.row_hi)
     if status:
@@ -284,7 +302,7 @@ def draw_packed(scene: Scene, positions: np.ndarray, view, palette, outlines: bo
     high = np.empty(SIZE * SIZE // 8, dtype=np.uint8)
     buf = _buffers
     K.draw(X, Y, depth, arrays.tri, arrays.tri_face, face_offset, f, arrays.slot_key,
-           arrays.slot_start, arrays.bits, arrays.keys, arrays.key_edge, coplanar, arrays.edge_v,
+           arrays.slot_start, arrays.bits, arrays.dense, arrays.keys, arrays.key_edge, coplanar, arrays.edge_v,
            arrays.edge_creased, table, bool(outlines), buf.ids, buf.zbuf, buf.line, low, high,
            buf.row_lo, buf.row_hi)
     if want_buffers:
