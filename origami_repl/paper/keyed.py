@@ -123,6 +123,28 @@ class _Leg:
         return out
 
 
+class Path:
+    """A leg given as its motion instead of fold angles: positions(t) (3, n) for t in [0, 1],
+    exact because it moves rigid pieces (a leg Newton would follow only near a branch point).
+    `targets` are its end's fold angles."""
+
+    def __init__(self, positions, targets: dict[tuple[int, int], float]):
+        self.positions = positions
+        self.targets = targets
+
+
+class _PathLeg:
+    rigid = True
+    worst_residual = 0.0
+
+    def __init__(self, path: Path):
+        self.path = path
+        self.end = path.positions(1.0)
+
+    def frames(self, t: np.ndarray) -> np.ndarray:
+        return np.stack([self.path.positions(float(ti)) for ti in np.asarray(t, dtype=float)])
+
+
 def keyed_fold(
     sheet: Sheet,
     points: Mapping[str, PaperPoint],
@@ -134,21 +156,21 @@ def keyed_fold(
     what: str,
     crease_senses: dict[tuple[int, int], str] | None = None,
 ) -> Step:
-    """One step through the key states `keys` (each: edge -> fold angle, others unchanged), the
-    face `root` held still. The end layer order is read off a frame just before the end."""
+    """One step through the key states `keys` (each: edge -> fold angle, others unchanged, or a
+    Path), the face `root` held still. The end layer order is read off a frame just before the end."""
     names = vertex_names(sheet, points)
-    _check_maekawa(sheet, sheet.settled_fold_angles(), keys[-1], names)
+    last = keys[-1].targets if isinstance(keys[-1], Path) else keys[-1]
+    _check_maekawa(sheet, sheet.settled_fold_angles(), last, names)
     legs, here = [], sheet
     for targets in keys:
-        leg = _Leg(here, root, targets, names, what)
+        leg = _PathLeg(targets) if isinstance(targets, Path) else _Leg(here, root, targets, names, what)
         # Every key's order is read off its own approach: the next leg starts from it.
         approach = leg.frames(np.array([APPROACH]))[0]
         layer = order_from_approach(here, leg.end, approach)
         legs.append(leg)
         here = Sheet(sheet.size, sheet.paper, leg.end, sheet.faces, layer, sheet.creases)
     creases = dict(sheet.creases)
-    angles = keys[-1]
-    for e, a in angles.items():
+    for e, a in last.items():
         if abs(a) > 1e-6:
             creases[e] = "V" if a > 0 else "M"
     if crease_senses:

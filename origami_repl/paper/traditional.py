@@ -27,7 +27,8 @@ from ..errors import FoldError
 from .folds import FoldSpec, _components, _lighter_side, _touching, resolve_crease
 from .compound import vertex_of
 from .geometry import unit
-from .keyed import keyed_fold
+from .collapse import FoldKinematics
+from .keyed import Path, keyed_fold
 from .motion import Step
 from .points import PaperPoint, lookup, position
 from .sheet import Sheet, edge_key
@@ -36,12 +37,29 @@ from .split import split_faces
 FLAT = 180.0
 
 
-def _split_flap(sheet: Sheet, origin, cut_normal, crease, what: str):
+def _touching_span(sheet: Sheet, crease, span) -> np.ndarray:
+    """bool (f,): faces with an edge on the crease line between the two points of `span` (3,)
+    each: the flap the crease is drawn across, not every flap its line runs on into."""
+    on_line = crease.distance(sheet.positions) <= sheet.eps * 10
+    along = crease.direction @ (sheet.positions - crease.origin[:, None])
+    lo, hi = sorted(float(crease.direction @ (x - crease.origin)) for x in span)
+    tol = sheet.eps * 10
+    inside = (along >= lo - tol) & (along <= hi + tol)
+    out = np.zeros(sheet.face_count, dtype=bool)
+    for (i, j), fs in sheet.edge_faces.items():
+        if on_line[i] and on_line[j] and inside[i] and inside[j]:
+            out[list(fs)] = True
+    return out
+
+
+def _split_flap(sheet: Sheet, origin, cut_normal, crease, what: str, span=None):
     """Split the layers the crease crosses; (sheet, moving faces bool) for the side cut_normal
-    points to, the faces joined to the crease on that side."""
+    points to, the faces joined to the crease on that side (with `span`, to the crease between
+    those two points)."""
     trial = split_faces(sheet, origin, cut_normal)
     plus = trial.side > 0
-    seeds = list(np.flatnonzero(_touching(trial.sheet, crease) & plus))
+    touching = _touching(trial.sheet, crease) if span is None else _touching_span(trial.sheet, crease, span)
+    seeds = list(np.flatnonzero(touching & plus))
     chosen = _components(trial.sheet, plus, seeds)
     if not chosen.any() or not (trial.side < 0).any():
         raise FoldError(f"the crease of {what} does not cross the paper")
@@ -73,7 +91,8 @@ def reverse_fold(
     crease, _ = resolve_crease(sheet, points, FoldSpec("parallel", a, b))
     cut = unit(np.cross(crease.normal, crease.direction))
     cut = cut * _lighter_side(sheet, crease, cut)
-    start, moving, on_line = _split_flap(sheet, crease.origin, cut, crease, what)
+    span = [position(sheet, lookup(points, n)) for n in (a, b)]
+    start, moving, on_line = _split_flap(sheet, crease.origin, cut, crease, what, span)
     angles = start.settled_fold_angles()
     g = crease.normal
     normals = start.face_normals
@@ -81,16 +100,24 @@ def reverse_fold(
     crossed = [f for f in range(start.face_count) if any(on_line[v] for v in start.faces[f]) and
                sum(on_line[v] for v in start.faces[f]) >= 2]
     mid = float(np.mean(height[crossed]))
+    half = {f: np.sign(mid - height[f]) for f in range(start.face_count)}
     final: dict[tuple[int, int], float] = {}
     opened: dict[tuple[int, int], float] = {}
     crease_vertices = set()
+    inner = False  # folds inside one half of the tip (a narrowed flap's layers)
     for e, fs in start.edge_faces.items():
         if len(fs) != 2:
             continue
         m0, m1 = moving[fs[0]], moving[fs[1]]
         if m0 and m1 and abs(angles[e]) > 1e-6:
-            final[e] = -angles[e]  # the tip is mirrored: every fold in it changes sense
-            opened[e] = 0.0
+            if half[fs[0]] != half[fs[1]]:
+                final[e] = -angles[e]  # the spine: the halves' tips pass each other, it changes sense
+                opened[e] = 0.0
+            else:
+                # A fold within one half turns over with it, rigidly, and keeps its sense.
+                final[e] = angles[e]
+                opened[e] = 0.0
+                inner = True
         elif m0 != m1 and on_line[e[0]] and on_line[e[1]]:
             still = fs[0] if not m0 else fs[1]
             side = np.sign(mid - height[still])
@@ -108,9 +135,136 @@ def reverse_fold(
     if not any(abs(abs(angles[e]) - FLAT) < 1e-6 for e in opened):
         raise FoldError(f"{what}: the crease crosses no folded edge; a reverse fold needs a flap with a spine")
     root = _root(start, ~moving)
-    step = keyed_fold(start, points, [opened, final], root, frames, text, "reverse", what)
+    if not inner:
+        step = keyed_fold(start, points, [opened, final], root, frames, text, "reverse", what)
+    else:
+        # A narrowed flap: its halves hold folds of their own, and the spine between them runs on
+        # up through the model. Rigid faces open that spine flat only by opening the whole model
+        # about it, like a book, every layer keeping its own folds; the tip, opened with it, turns
+        # over and the book closes on it.
+        book, part, x0, d = _book_opening(start, moving, half, on_line, angles, root, what)
+        kin = FoldKinematics(start, root, {e: book[e] - angles[e] for e in book})
+        opened_at = kin.positions_at(1.0)[0]
+        opened_sheet = Sheet(start.size, start.paper, opened_at, start.faces, start.layer, start.creases)
+        closed = FoldKinematics(opened_sheet, root, {e: final[e] - v for e, v in opened_sheet.settled_fold_angles().items() if e in final})
+        end, disagreement = closed.positions_at(1.0)
+        if disagreement > start.eps * 1e3:
+            raise FoldError(f"{what}: the paper cannot take the fold angles asked for (it would tear or stretch)")
+        pose = _closing(start, opened_at, kin.positions_at(0.5)[0], moving, part, root, crease, inside, x0, d)
+        keys = [book, Path(lambda t: end if t >= 1.0 else (opened_at if t <= 0.0 else pose(FLAT * t)), final)]
+        step = keyed_fold(start, points, keys, root, frames, text, "reverse", what)
     step.info.update(crease=f"{a}{b}")
     return step
+
+
+def _book_opening(start: Sheet, moving, half, on_line, angles, root: int, what: str) -> dict:
+    """Fold angles of the model opened flat about the flap's spine line: the flat folds lying on
+    that line between the tip's two halves (and every layer joined to them across it) open, the
+    rest keep theirs. Refused unless the line parts the model in two."""
+    spine = [e for e, fs in start.edge_faces.items() if len(fs) == 2 and moving[fs[0]] and moving[fs[1]]
+             and half[fs[0]] != half[fs[1]] and abs(abs(angles[e]) - FLAT) < 1e-6]
+    if not spine:
+        raise FoldError(f"{what}: the flap has no spine between its halves")
+    i, j = spine[0]
+    x0 = start.positions[:, i]
+    d = unit(start.positions[:, j] - x0)
+    rel = start.positions - x0[:, None]
+    on_spine = np.linalg.norm(rel - np.outer(d, d @ rel), axis=0) <= start.eps * 10
+    hinge = {e for e, fs in start.edge_faces.items() if len(fs) == 2 and on_spine[e[0]] and on_spine[e[1]]
+             and abs(abs(angles[e]) - FLAT) < 1e-6}
+    neighbours: dict[int, list[int]] = {}
+    for e, fs in start.edge_faces.items():
+        if len(fs) == 2 and e not in hinge:
+            neighbours.setdefault(fs[0], []).append(fs[1])
+            neighbours.setdefault(fs[1], []).append(fs[0])
+    comp = -np.ones(start.face_count, dtype=int)
+    for seed in range(start.face_count):
+        if comp[seed] >= 0:
+            continue
+        stack = [seed]
+        while stack:
+            f = stack.pop()
+            if comp[f] >= 0:
+                continue
+            comp[f] = seed
+            stack.extend(g for g in neighbours.get(f, []) if comp[g] < 0)
+    parts = set(int(c) for c in comp)
+    if len(parts) != 2:
+        raise FoldError(f"{what}: the flap's spine does not part the model in two; it cannot open to let the tip through")
+    held = comp == comp[root]
+    # The half that turns must lie on one side of the spine line: one lying on both (the bird
+    # base's front layers round two legs' spines on one line) would have to pass through the rest.
+    n = start.face_normals[root]
+    across = np.cross(n, d) @ rel
+    turning = sorted({v for f in np.flatnonzero(~held) for v in start.faces[f]})
+    if across[turning].min() < -start.eps * 10 and across[turning].max() > start.eps * 10:
+        raise FoldError(
+            f"{what}: the flap's spine runs on through the model, whose layers wrap that line on both sides; "
+            "rigid paper cannot open there to let the tip through"
+        )
+    opened = {e: 0.0 for e in hinge if comp[start.edge_faces[e][0]] != comp[start.edge_faces[e][1]]}
+    return opened, held, x0, d
+
+
+def _closing(sheet: Sheet, opened: np.ndarray, half_open: np.ndarray, moving, held, root: int, crease, inside: bool, x0, d):
+    """pose(psi): positions (3, n) of the opened book closed again by psi degrees with the tip
+    reversed: the half holding the fixed face stays, the other turns back about the spine line;
+    each half's tip turns about its crease so that the tip's spine, where the halves' tips meet,
+    keeps its angle to both creases (the one rigid way: a degree-4 vertex's other mode)."""
+    from .geometry import rotation_matrices
+
+    n0 = sheet.face_normals[root]
+    verts = lambda faces: sorted({v for f in np.flatnonzero(faces) for v in sheet.faces[f]})
+    # The crease meets the spine line at V (the crease of the held half lies where it was).
+    a, u = crease.origin, crease.direction
+    m = np.array([u, -d]).T
+    tau = np.linalg.lstsq(m, x0 - a, rcond=None)[0]
+    v = a + tau[0] * u
+    centre = lambda faces, pos: pos[:, verts(faces)].mean(axis=1)
+    tip_c = centre(moving, opened)
+    b = d if (tip_c - v) @ d < 0 else -d  # along the spine away from the tip
+    perp = lambda x: (x - v) - ((x - v) @ b) * b
+    xdir = unit(perp(centre(held & ~moving, opened)))
+    cx0 = u if u @ xdir > 0 else -u
+    cy0 = 2 * (cx0 @ b) * b - cx0
+    t0 = -b
+    cosb = float(cx0 @ t0)
+    y_half = unit(perp(centre(~held & ~moving, half_open)))
+    y_open = -xdir
+    rot = lambda ang: rotation_matrices(b, np.array([np.radians(ang)]))[0]
+    sign = 1.0 if (rot(90.0) @ y_open) @ y_half > (rot(-90.0) @ y_open) @ y_half else -1.0
+
+    def frame(c, t):
+        e2 = unit(t - (t @ c) * c)
+        return np.array([c, e2, np.cross(c, e2)]).T
+
+    groups = [(held & ~moving, None), (held & moving, "x"), (~held & ~moving, "ybody"), (~held & moving, "y")]
+    def pose(psi: float) -> np.ndarray:
+        r = rot(sign * psi)
+        cx, cy = cx0, r @ cy0
+        k = float(cx @ cy)
+        alpha = cosb / (1.0 + k)
+        w = np.cross(cx, cy)
+        rest = 1.0 - (alpha * cx + alpha * cy) @ (alpha * cx + alpha * cy)
+        delta = np.sqrt(max(rest, 0.0)) / np.linalg.norm(w)
+        mid = unit(xdir + r @ y_open)
+        roots = [alpha * (cx + cy) + s * delta * w for s in (1.0, -1.0)]
+        t = max(roots, key=lambda x: (x @ mid) * (1.0 if inside else -1.0))
+        pos = opened.copy()
+        for faces, kind in groups:
+            idx = verts(faces)
+            if kind is None or not idx:
+                continue
+            if kind == "ybody":
+                q = r
+            elif kind == "x":
+                q = frame(cx, t) @ frame(cx0, t0).T
+            else:
+                q = frame(cy, t) @ frame(cy0, t0).T
+            pos[:, idx] = q @ (opened[:, idx] - v[:, None]) + v[:, None]
+        return pos
+
+    return pose
 
 
 def _root(sheet: Sheet, allowed: np.ndarray) -> int:

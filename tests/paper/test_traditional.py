@@ -183,3 +183,75 @@ def test_a_flat_folds_sense_is_read_off_the_layers_not_the_rounding():
     for e in flat:
         assert ("V" if settled[e] > 0 else "M") == dict(sheet.creases)[e]
     assert sorted(np.sign(settled[e]) for e in flat) == [-1, -1, -1, 1]
+
+
+# The kite: the square's edges AB and AD folded to the diagonal AC, then the kite folded in half
+# along AC (mountain). A narrow four-layer flap, tip A: in each half the kite flap lies folded
+# on the layer it came from, the spine AC joins the halves.
+KITE = (
+    "new 200", "diag B D unfold", "point X on B C 0.41421356237309504880", "point Y on D C 0.41421356237309504880",
+    "parallel A X move B", "parallel A Y move D", "parallel A C mountain move X",
+    "point K on A C 0.35", "point L on A Y 0.4301",
+)
+
+
+def test_inside_reverse_fold_of_a_narrowed_flap_keeps_its_narrowing_folds():
+    o = Origami().run(*KITE)
+    before = o.document.sheet
+    pts = o.document.points
+    narrowing = [edge_key(vertex_of(before, pts, "A"), vertex_of(before, pts, n)) for n in "XY"]
+    senses = {e: before.settled_fold_angles()[e] for e in narrowing}
+    xk, xl, xa = (o.point(n) for n in "KLA")
+    o.run("frames 24", "reverse inside K L")
+    step = _unstretched(o)
+    # By hand: the tip turns over the crease KL, so A lands at its mirror image in that line.
+    u = (xl - xk) / np.linalg.norm(xl - xk)
+    r = xa - xk
+    want = xk + 2 * (r @ u) * u - r
+    assert np.allclose(o.point("A"), want, atol=1e-9)
+    assert abs(o.point("A")[2]) < 1e-9 and abs(o.point("B")[2]) < 1e-9
+    # The kite flaps turn over with their halves: the folds along AX and AY (split by the crease,
+    # the part beyond it is still on A's line) keep their sense; the spine beyond the crease is reversed.
+    end = step.end
+    va = vertex_of(end, pts, "A")
+    cross = lambda p, q: p[0] * q[1] - p[1] * q[0]
+    checked = 0
+    for e, a in end.settled_fold_angles().items():
+        if va in e and abs(abs(a) - 180) < 1e-6:
+            other = e[0] if e[1] == va else e[1]
+            for n, key in zip("XY", narrowing):
+                if abs(cross(end.paper[other] - end.paper[va], pts[n].uv - end.paper[va])) < 1e-6:
+                    assert np.sign(a) == np.sign(senses[key])
+                    checked += 1
+    assert checked == 2
+    # Rigid faces open the flap's spine flat on the way (the whole kite opens about AC, keeping
+    # its flaps), then close it with the tip reversed; no frame jumps.
+    frames = step.all_frames(frames=97)
+    jumps = np.max(np.linalg.norm(np.diff(frames, axis=0), axis=1))
+    assert jumps < 25.0
+    # The tip lies between the halves: inside, not wrapped round them.
+    z = _z(end)
+    tip = [f for f, c in enumerate(end.faces) if va in c]
+    others = [f for f in range(end.face_count) if f not in tip]
+    body_at_k = [f for f in others if vertex_of(end, pts, "K") in end.faces[f]]
+    assert min(z[body_at_k]) < min(z[tip]) and max(z[tip]) < max(z[body_at_k])
+
+
+def test_reverse_fold_of_the_narrowed_bird_bases_leg_is_refused_with_the_reason():
+    # The leg's spine (the diagonal AO) runs on to the paper's centre on the model's middle line,
+    # where the other leg's spine lies too; the front layers wrap that line on both sides, so
+    # rigid faces cannot open the spine to let the tip through. Refused, the model unchanged.
+    t = "0.259891532474145"  # PX/PQ: the lower edge TP folded onto the centre line TM
+    o = Origami.from_session(SESSIONS / "bird_base.ori").run(
+        f"point X on R S {t}", f"point Y on S R {t}", f"point U on P Q {t}", f"point V on Q P {t}",
+        "parallel A X flap R", "parallel A Y flap S", "flip", "parallel A U flap P", "parallel A V flap Q",
+        "point K on A P 0.831491579260158", "point L on A U 0.8392405134440681",
+    )
+    assert o.check()["max_edge_rel_err"] <= 1e-9
+    for n in "PQRS":  # the narrowing folds bring the side corners to the centre line
+        x = o.point(n)
+        assert abs(x[0] + x[1] - 200.0) < 1e-9
+    steps = o.steps
+    with pytest.raises(OrigamiError, match="layers wrap that line on both sides"):
+        o.run("reverse inside K L")
+    assert o.steps == steps
