@@ -151,7 +151,7 @@ def reverse_fold(
         if disagreement > start.eps * 1e3:
             raise FoldError(f"{what}: the paper cannot take the fold angles asked for (it would tear or stretch)")
         pose = _closing(start, opened_at, kin.positions_at(0.5)[0], moving, part, root, crease, inside, x0, d)
-        keys = [book, Path(lambda t: end if t >= 1.0 else (opened_at if t <= 0.0 else pose(FLAT * t)), final)]
+        keys = [book, Path(lambda t: end if t >= 1.0 else (opened_at if t <= 0.0 else pose(FLAT * (1.0 - np.cos(np.pi * t)) / 2.0)), final)]
         step = keyed_fold(start, points, keys, root, frames, text, "reverse", what)
     step.info.update(crease=f"{a}{b}")
     return step
