@@ -164,15 +164,21 @@ def collapse(
         creases[e] = "V" if targets[e] > 0 else "M"
     end_sheet = Sheet(sheet.size, sheet.paper, end, sheet.faces, layer, creases)
     step = Step("collapse", text, sheet, end_sheet, (), frames, solver=solver, info={"names": names})
-    rep = report(sheet, step.all_frames())
+    rep = refuse_stretching(step, names, what)
+    step.info.update(isometry=rep, residual=path.worst_residual, moving_faces=sheet.face_count - 1)
+    return step
+
+
+def refuse_stretching(step: Step, names: dict, what: str):
+    """The step's isometry report, or a FoldError naming the pair the motion would stretch."""
+    rep = report(step.start, step.all_frames())
     if rep.max_rel_err > 1e-9:
         i, j = rep.pair
         raise FoldError(
             f"{what} cannot fold without stretching the paper between {names.get(i, i)} and {names.get(j, j)} "
             f"(by {rep.max_rel_err:.2%})"
         )
-    step.info.update(isometry=rep, residual=path.worst_residual, moving_faces=sheet.face_count - 1)
-    return step
+    return rep
 
 
 def _check_maekawa(sheet: Sheet, current, targets, names) -> None:

@@ -16,9 +16,9 @@ from typing import Mapping
 import numpy as np
 
 from ..errors import FoldError, SolveError
-from .collapse import FoldKinematics, _check_maekawa
+from .collapse import FoldKinematics, _check_maekawa, refuse_stretching
 from .compound import vertex_names
-from .isometry import face_pairs, report
+from .isometry import face_pairs
 from .layers import order_from_approach
 from .motion import Step
 from .points import PaperPoint
@@ -188,13 +188,7 @@ def keyed_fold(
         return out
 
     step = Step(kind, text, sheet, end, (), frames, solver=solver, info={"names": names})
-    rep = report(sheet, step.all_frames())
-    if rep.max_rel_err > 1e-9:
-        i, j = rep.pair
-        raise FoldError(
-            f"{what} cannot fold without stretching the paper between {names.get(i, i)} and {names.get(j, j)} "
-            f"(by {rep.max_rel_err:.2%})"
-        )
+    rep = refuse_stretching(step, names, what)
     step.info.update(
         isometry=rep,
         residual=max(leg.worst_residual for leg in legs),

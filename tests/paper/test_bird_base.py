@@ -11,6 +11,7 @@ import pytest
 from origami_repl import Origami
 from origami_repl.paper.isometry import report
 from origami_repl.paper.layers import ties
+from stacks import stack_at
 
 SESSION = Path(__file__).resolve().parents[2] / "sessions" / "bird_base.ori"
 R2 = np.sqrt(2.0)
@@ -22,18 +23,6 @@ def bird():
     return Origami.from_session(SESSION)
 
 
-def _stack_at(sheet, x):
-    """The paper points lying at the flat model's point x (2,), top (nearest +z) first."""
-    out = []
-    for f, cyc in enumerate(sheet.faces):
-        pos, uv = sheet.positions[:2, list(cyc)].T, sheet.paper[list(cyc)]
-        d = np.roll(pos, -1, axis=0) - pos
-        cross = d[:, 0] * (x[1] - pos[:, 1]) - d[:, 1] * (x[0] - pos[:, 0])
-        if not ((cross > 1e-6).all() or (cross < -1e-6).all()):
-            continue
-        m = np.linalg.lstsq(np.c_[pos[:3], np.ones(3)], np.c_[uv[:3]], rcond=None)[0]
-        out.append((float(sheet.layer[f] * sheet.face_normals[f, 2]), np.array([*x, 1.0]) @ m))
-    return [uv for _, uv in sorted(out, key=lambda t: -t[0])]
 
 
 def _inside(uv, *tri):
@@ -85,13 +74,13 @@ def test_the_bird_bases_layers(bird):
     # Halfway from O to the petal tips, P's side: on top the second flap's side triangle RHD
     # (turned in, its raw edge HD on the middle line), its petal RDS turned up, then, from the
     # back, the first petal PBQ and the first side triangle EBP, the model's back.
-    top = _stack_at(end, o + 0.5 * (b - o) + 5 * across)
+    top = stack_at(end, o + 0.5 * (b - o) + 5 * across)
     assert len(top) == 4
     assert _inside(top[0], Rr, H, D) and _inside(top[1], Rr, D, S)
     assert _inside(top[2], P, B, Q) and _inside(top[3], E, B, P)
     # Toward the legs, P's side: the second side layer's part ARH that came forward, the rest of
     # that layer AOR, then the first side layer's rest APO and its part AEP that came forward.
-    low = _stack_at(end, o + 0.4 * (a - o) + 8 * across)
+    low = stack_at(end, o + 0.4 * (a - o) + 8 * across)
     assert len(low) == 4
     assert _inside(low[0], A, Rr, H) and _inside(low[1], A, O, Rr)
     assert _inside(low[2], A, P, O) and _inside(low[3], A, E, P)

@@ -12,6 +12,7 @@ from origami_repl.paper.compound import vertex_of
 from origami_repl.paper.isometry import report
 from origami_repl.paper.layers import ties
 from origami_repl.paper.sheet import edge_key
+from stacks import stack_at
 
 SESSIONS = Path(__file__).resolve().parents[2] / "sessions"
 
@@ -123,18 +124,6 @@ PRELIMINARY = (
 )
 
 
-def _stack_at(sheet, x):
-    """The paper points lying at the flat model's point x (2,), top (nearest +z) first."""
-    out = []
-    for f, cyc in enumerate(sheet.faces):
-        pos, uv = sheet.positions[:2, list(cyc)].T, sheet.paper[list(cyc)]
-        d = np.roll(pos, -1, axis=0) - pos
-        cross = d[:, 0] * (x[1] - pos[:, 1]) - d[:, 1] * (x[0] - pos[:, 0])
-        if not ((cross > 1e-6).all() or (cross < -1e-6).all()):
-            continue
-        m = np.linalg.lstsq(np.c_[pos[:3], np.ones(3)], np.c_[uv[:3]], rcond=None)[0]
-        out.append((float(sheet.layer[f] * sheet.face_normals[f, 2]), np.array([*x, 1.0]) @ m))
-    return [uv for _, uv in sorted(out, key=lambda t: -t[0])]
 
 
 def test_petal_fold_of_a_preliminary_bases_front_flap():
@@ -153,7 +142,7 @@ def test_petal_fold_of_a_preliminary_bases_front_flap():
     # front layer on top, its raw edge EB on the middle line, then the petal PBQ turned over, the
     # front layer's top OPQ where it was, and the layer behind (OAE), its part PEA gone forward.
     x = np.array([105.0, 80.0])
-    top = _stack_at(end, x)
+    top = stack_at(end, x)
     def inside(uv, *tri):  # uv strictly inside the counter-clockwise triangle tri
         edges = [(np.subtract(tri[(k + 1) % 3], tri[k]), np.subtract(uv, tri[k])) for k in range(3)]
         return all(a[0] * b[1] - a[1] * b[0] > 0 for a, b in edges)
@@ -164,7 +153,7 @@ def test_petal_fold_of_a_preliminary_bases_front_flap():
     assert np.allclose(top[2], x)  # OPQ, unmoved
     assert inside(top[3], (100, 100), (0, 0), (100, 0))  # OAE's part OAP
     # Below the middle: the side layer's part PEA came forward over the rest of that layer.
-    low = _stack_at(end, np.array([140.0, 40.0]))
+    low = stack_at(end, np.array([140.0, 40.0]))
     assert inside(low[0], p, (0, 0), (100, 0)) and inside(low[1], (100, 100), (0, 0), p)
     step = _unstretched(o)
     assert step.info["residual"] <= 1e-10 and step.info["keys"] == 6
