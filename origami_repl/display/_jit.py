@@ -489,19 +489,21 @@ def _compose_groups(ids, line, table, face_count, low, high, iw, lw, uniform_low
             low[g] = uniform_low[index]
             high[g] = uniform_high[index]
             continue
+        x = np.uint64(0)
+        h = np.uint64(0)
         for i in range(8):
-            m = line[8 * g + i]
+            m = np.int64(line[8 * g + i])
             k = np.int64(ids[8 * g + i])
-            if m & 1:
-                index = outline
-            elif k < 0:
-                index = background
-            elif m & 2:
-                index = k + face_count
-            else:
-                index = k
-            c[i] = table[index]
-        _pack_group(c[0], c[1], c[2], c[3], c[4], c[5], c[6], c[7], low, high, g)
+            # selects, not branches: outline, else background, else crease shade, else shade
+            index = k + (face_count if m & 2 else 0)
+            index = background if k < 0 else index
+            index = outline if m & 1 else index
+            code = np.uint64(table[index])
+            # packed as _pack_group does: pixel i in byte 7 - i, its bit 8 at bit 7 - i
+            x |= (code & _BYTE) << np.uint64(56 - 8 * i)
+            h |= (code >> np.uint64(8)) << np.uint64(7 - i)
+        low[g] = _transpose8(x)
+        high[g] = np.uint8(h & _BYTE)
 
 
 @njit(cache=True, nogil=True)
