@@ -244,3 +244,20 @@ def test_reverse_fold_of_the_narrowed_bird_bases_leg_is_refused_with_the_reason(
     with pytest.raises(OrigamiError, match="layers wrap that line on both sides"):
         o.run("reverse inside K L")
     assert o.steps == steps
+
+
+def test_petal_fold_along_pre_made_kite_creases_ends_as_without_them():
+    """The book's way (issue 8): kite-fold the front flap's edges to the centre line and unfold,
+    fold the top down and unfold, then petal-fold along those creases: the same flat state."""
+    kites = ("parallel B P flap E unfold", "parallel B Q flap F unfold", "parallel P Q flap O unfold")
+    base = Origami().run(*PRELIMINARY)
+    pre_creased = Origami().run(*PRELIMINARY, *kites)
+    before, after = base.document.sheet.creases, pre_creased.document.sheet.creases
+    assert len(after) > len(before)  # the kite and top creases are in the paper now ...
+    assert np.allclose(pre_creased.positions()[:, : base.document.sheet.vertex_count], base.positions())  # ... lying flat
+    pre_creased.run("petal B P Q")
+    plain = Origami().run(*PRELIMINARY, "petal B P Q")
+    for n in "ABCDEFGHOPQ":
+        assert np.allclose(pre_creased.point(n), plain.point(n), atol=1e-9), n
+    assert ties(pre_creased.document.sheet) == []
+    assert pre_creased.check()["max_edge_rel_err"] <= 1e-9
