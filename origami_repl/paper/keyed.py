@@ -23,7 +23,7 @@ from .layers import order_from_approach
 from .motion import Step
 from .points import PaperPoint
 from .sheet import Sheet
-from .solver import Constraints, newton
+from .solver import Constraints, newton_batch
 
 GRID = 64  # solved points per leg, as solver.py's continuation uses
 
@@ -77,17 +77,17 @@ class _Leg:
         path = np.empty((len(self.grid_t), 3, len(c.solved)))
         path[0] = sheet.positions[:, c.solved]
         path[-1] = self.end[:, c.solved]
-        worst = 0.0
-        for i in range(1, len(self.grid_t) - 1):
-            x, stats = newton(seeds[i], c)
-            if stats.residual > 1e-10:
+        # The grid points are independent systems: one batch (each runs alone inside it).
+        inner = slice(1, len(self.grid_t) - 1)
+        solved, _, residual = newton_batch(seeds[inner], c)
+        for i, r in enumerate(residual, start=1):
+            if r > 1e-10:
                 raise SolveError(
                     f"{what}: no unstretched position of the paper near the interpolated fold angles "
-                    f"at {self.grid_t[i]:.0%} of the fold (residual {stats.residual:.2g})"
+                    f"at {self.grid_t[i]:.0%} of the fold (residual {r:.2g})"
                 )
-            worst = max(worst, stats.residual)
-            path[i] = x[:, c.solved]
-        self.worst_residual = worst
+        path[inner] = solved[:, :, c.solved]
+        self.worst_residual = float(residual.max()) if len(residual) else 0.0
         strides = np.max(np.linalg.norm(np.diff(path, axis=0), axis=1), axis=1)
         typical = float(np.median(strides))
         k = int(np.argmax(strides))
@@ -110,16 +110,23 @@ class _Leg:
             return self.seeded(t)
         out = self.seeded(t)
         c, n = self.c, len(self.grid_t) - 1
-        for i, ti in enumerate(np.asarray(t, dtype=float)):
+        t = np.asarray(t, dtype=float)
+        polish = []
+        for i, ti in enumerate(t):
             g = min(int(np.floor(ti * n + 1e-12)), n)
             if abs(self.grid_t[g] - ti) < 1e-15:
                 out[i][:, c.solved] = self.path[g]
                 continue
             w = (ti - self.grid_t[g]) / (self.grid_t[g + 1] - self.grid_t[g])
             out[i][:, c.solved] = (1 - w) * self.path[g] + w * self.path[g + 1]
-            out[i], stats = newton(out[i], c)
-            if stats.residual > 1e-10:
-                raise SolveError(f"no unstretched frame at {ti:.0%} of the fold (residual {stats.residual:.2g})")
+            polish.append(i)
+        if polish:
+            # One batch: each frame's Newton runs alone inside it, so the answer is the same.
+            solved, _, residual = newton_batch(out[polish], c)
+            for i, r in zip(polish, residual):
+                if r > 1e-10:
+                    raise SolveError(f"no unstretched frame at {t[i]:.0%} of the fold (residual {r:.2g})")
+            out[polish] = solved
         return out
 
 
