@@ -29,6 +29,7 @@ if str(ROOT) not in sys.path:  # `python bench/run.py` as well as `python -m ben
     sys.path.insert(0, str(ROOT))
 
 from bench import baselines, scenes  # noqa: E402
+from bench.timing import rate  # noqa: E402
 from origami_repl.display.export import to_image  # noqa: E402
 from origami_repl.display.render import render  # noqa: E402
 
@@ -36,19 +37,6 @@ SESSIONS = sorted((ROOT / "sessions").glob("*.ori"))
 
 
 # ---- measuring ---------------------------------------------------------------------------------
-def rate(work, items: int, seconds: float) -> float:
-    """items/s of `work()` (which handles `items` items), called until `seconds` have passed."""
-    work()  # warm
-    calls = 0
-    start = time.perf_counter()
-    while True:
-        work()
-        calls += 1
-        elapsed = time.perf_counter() - start
-        if elapsed >= seconds:
-            return calls * items / elapsed
-
-
 def spread(values: list[float]) -> dict:
     return {"median": statistics.median(values), "min": min(values), "max": max(values),
             "runs": len(values)}

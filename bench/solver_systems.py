@@ -10,11 +10,11 @@ of a step in one call; fsolve (MINPACK's hybrd, given the analytic Jacobian) one
 
 from __future__ import annotations
 
-import time
 from pathlib import Path
 
 import numpy as np
 
+from bench.timing import rate
 from origami_repl.paper import solver as S
 
 ROOT = Path(__file__).resolve().parent.parent
@@ -71,21 +71,10 @@ def batched(base, frames: int, copies: int) -> dict:
     return {"starts": big, "constraints": cc, "frames": frames, "copies": copies}
 
 
-def _rate(work, items: int, seconds: float) -> float:
-    work()
-    calls, start = 0, time.perf_counter()
-    while True:
-        work()
-        calls += 1
-        elapsed = time.perf_counter() - start
-        if elapsed >= seconds:
-            return calls * items / elapsed
-
-
 def time_ours(system: dict, seconds: float) -> float:
     """Microseconds per solved point per frame: every frame in one newton_batch call."""
     items = system["frames"] * system["copies"]
-    return 1e6 / _rate(lambda: S.newton_batch(system["starts"], system["constraints"]), items,
+    return 1e6 / rate(lambda: S.newton_batch(system["starts"], system["constraints"]), items,
                        seconds)
 
 
@@ -125,7 +114,7 @@ def time_fsolve(system: dict, seconds: float) -> float:
     """Microseconds per solved point per frame: fsolve called once per frame."""
     starts, c = system["starts"], system["constraints"]
     items = system["frames"] * system["copies"]
-    return 1e6 / _rate(lambda: [_fsolve_frame(x0, c) for x0 in starts], items, seconds)
+    return 1e6 / rate(lambda: [_fsolve_frame(x0, c) for x0 in starts], items, seconds)
 
 
 def agreement(system: dict) -> float:
@@ -152,8 +141,8 @@ def path_build(cfg) -> dict:
             _fsolve_frame(guesses[i], c)
 
     points = (grid - 1) * len(c.solved)
-    o = [1e6 / _rate(ours, points, cfg.seconds) for _ in range(cfg.runs)]
-    f = [1e6 / _rate(theirs, points, cfg.seconds) for _ in range(cfg.runs)]
+    o = [1e6 / rate(ours, points, cfg.seconds) for _ in range(cfg.runs)]
+    f = [1e6 / rate(theirs, points, cfg.seconds) for _ in range(cfg.runs)]
     import statistics
 
     def spread(v):
