@@ -31,6 +31,7 @@ from .collapse import FoldKinematics
 from .keyed import Path, keyed_fold
 from .motion import Step
 from .points import PaperPoint, lookup, position
+from .reverse_bend import bent_reverse
 from .sheet import Sheet, edge_key
 from .split import split_faces
 
@@ -99,7 +100,11 @@ def reverse_fold(
     height = _world_height(start, g)
     crossed = [f for f in range(start.face_count) if any(on_line[v] for v in start.faces[f]) and
                sum(on_line[v] for v in start.faces[f]) >= 2]
-    mid = float(np.mean(height[crossed]))
+    # The halves part between the two middle layers of the tip at the crease (a mean of the
+    # heights would not: after earlier folds the layers are not evenly spaced).
+    levels = np.sort(height[[f for f in crossed if moving[f]]])
+    k = len(levels) // 2
+    mid = float(np.mean(height[crossed])) if len(levels) % 2 else float(levels[k - 1] + levels[k]) / 2.0
     half = {f: np.sign(mid - height[f]) for f in range(start.face_count)}
     final: dict[tuple[int, int], float] = {}
     opened: dict[tuple[int, int], float] = {}
@@ -142,7 +147,17 @@ def reverse_fold(
         # up through the model. Rigid faces open that spine flat only by opening the whole model
         # about it, like a book, every layer keeping its own folds; the tip, opened with it, turns
         # over and the book closes on it.
-        book, part, x0, d = _book_opening(start, moving, half, on_line, angles, root, what)
+        try:
+            book, part, x0, d = _book_opening(start, moving, half, on_line, angles, root, what)
+        except _WrappedSpine:
+            if not inside:
+                raise
+            # The model cannot open about the spine: the paper bends beside the crease instead.
+            front = np.array([half[f] < 0 for f in range(start.face_count)])
+            bent, path, tip = bent_reverse(start, moving, front, crease, final, what)
+            step = keyed_fold(bent, points, [path], _root(bent, ~tip), frames, text, "reverse", what)
+            step.info.update(crease=f"{a}{b}", bends=True)
+            return step
         kin = FoldKinematics(start, root, {e: book[e] - angles[e] for e in book})
         opened_at = kin.positions_at(1.0)[0]
         opened_sheet = Sheet(start.size, start.paper, opened_at, start.faces, start.layer, start.creases)
@@ -155,6 +170,11 @@ def reverse_fold(
         step = keyed_fold(start, points, keys, root, frames, text, "reverse", what)
     step.info.update(crease=f"{a}{b}")
     return step
+
+
+class _WrappedSpine(FoldError):
+    """The model cannot open about the flap's spine like a book (its layers wrap that line, or
+    the line does not part it in two)."""
 
 
 def _book_opening(start: Sheet, moving, half, on_line, angles, root: int, what: str) -> dict:
@@ -190,7 +210,7 @@ def _book_opening(start: Sheet, moving, half, on_line, angles, root: int, what: 
             stack.extend(g for g in neighbours.get(f, []) if comp[g] < 0)
     parts = set(int(c) for c in comp)
     if len(parts) != 2:
-        raise FoldError(f"{what}: the flap's spine does not part the model in two; it cannot open to let the tip through")
+        raise _WrappedSpine(f"{what}: the flap's spine does not part the model in two; it cannot open to let the tip through")
     held = comp == comp[root]
     # The half that turns must lie on one side of the spine line: one lying on both (the bird
     # base's front layers round two legs' spines on one line) would have to pass through the rest.
@@ -198,7 +218,7 @@ def _book_opening(start: Sheet, moving, half, on_line, angles, root: int, what: 
     across = np.cross(n, d) @ rel
     turning = sorted({v for f in np.flatnonzero(~held) for v in start.faces[f]})
     if across[turning].min() < -start.eps * 10 and across[turning].max() > start.eps * 10:
-        raise FoldError(
+        raise _WrappedSpine(
             f"{what}: the flap's spine runs on through the model, whose layers wrap that line on both sides; "
             "rigid paper cannot open there to let the tip through"
         )

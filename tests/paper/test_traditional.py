@@ -226,26 +226,6 @@ def test_inside_reverse_fold_of_a_narrowed_flap_keeps_its_narrowing_folds():
     assert min(z[body_at_k]) < min(z[tip]) and max(z[tip]) < max(z[body_at_k])
 
 
-def test_reverse_fold_of_the_narrowed_bird_bases_leg_is_refused_with_the_reason():
-    # The leg's spine (the diagonal AO) runs on to the paper's centre on the model's middle line,
-    # where the other leg's spine lies too; the front layers wrap that line on both sides, so
-    # rigid faces cannot open the spine to let the tip through. Refused, the model unchanged.
-    t = "0.259891532474145"  # PX/PQ: the lower edge TP folded onto the centre line TM
-    o = Origami.from_session(SESSIONS / "bird_base.ori").run(
-        f"point X on R S {t}", f"point Y on S R {t}", f"point U on P Q {t}", f"point V on Q P {t}",
-        "parallel A X flap R", "parallel A Y flap S", "flip", "parallel A U flap P", "parallel A V flap Q",
-        "point K on A P 0.831491579260158", "point L on A U 0.8392405134440681",
-    )
-    assert o.check()["max_edge_rel_err"] <= 1e-9
-    for n in "PQRS":  # the narrowing folds bring the side corners to the centre line
-        x = o.point(n)
-        assert abs(x[0] + x[1] - 200.0) < 1e-9
-    steps = o.steps
-    with pytest.raises(OrigamiError, match="layers wrap that line on both sides"):
-        o.run("reverse inside K L")
-    assert o.steps == steps
-
-
 def test_petal_fold_along_pre_made_kite_creases_ends_as_without_them():
     """The book's way (issue 8): kite-fold the front flap's edges to the centre line and unfold,
     fold the top down and unfold, then petal-fold along those creases: the same flat state."""

@@ -1,0 +1,142 @@
+"""The reverse fold of a flap whose spine runs on into the model: the paper bends beside the crease.
+
+A reverse fold turns a tip inside out. With rigid faces that is only possible through the state
+in which the tip's two halves lie open flat, and where the crease meets the spine (at V) a
+vertex of four creases, two of them the spine, then forces the spine on the body's side of V to
+lie open flat as well: its faces are rigid all the way along it. When that spine runs on into the
+model (a crane's neck and tail: the bird base's legs have their spines on the model's middle
+line, right up to the paper's centre, with the front layers wrapping it on both sides) the whole
+model would have to open, passing layers through each other.
+
+Paper does not do that: it bends in a small region beside the crease. Here that region is a
+wedge of each half between the crease and a second line through V, square to the crease (the
+soft line), cut through every layer of that half. The wedges turn about their soft lines, away
+from each other and back, while each half's tip turns about its crease, so that the tip's spine
+stays in the model's plane (the front and back halves mirror each other in that plane: the only
+symmetric way, one degree of freedom). Halfway the tip stands open flat, square to the model;
+at the end the wedges are closed again (the soft lines lie flat, they never become creases) and
+the tip lies reversed between (inside) the halves. Every face is moved rigidly, so the paper
+never stretches in any frame.
+
+Geometry. With s the tip's spine direction from V, w0 the crease's direction into the flap at
+alpha from s, and l the soft line at delta = 90 degrees from w0 on the body's side (the sector
+alpha < delta < 180 - alpha is where this works): the tip's spine swings in the model's plane
+from s to its mirror image in the crease, a(phi) at phi from s; the crease's new direction u is
+where the cone of half-angle alpha about a meets the cone of half-angle delta about l (the one
+on the front's side); the front wedge turns about l taking w0 to u, the front tip by the rotation
+taking (w0, s) to (u, a), and the back half mirrors the front in the model's plane.
+"""
+
+from __future__ import annotations
+
+import numpy as np
+
+from ..errors import FoldError
+from .folds import _components
+from .geometry import rotation_matrices, unit
+from .keyed import Path
+from .sheet import Sheet, edge_key
+from .split import split_faces
+
+SOFT_ANGLE = np.pi / 2  # the soft line's angle from the crease, always inside (alpha, 180 - alpha)
+
+
+def _frame(c: np.ndarray, t: np.ndarray) -> np.ndarray:
+    """Orthonormal frame (3, 3) with first axis c and second in the plane of c and t."""
+    e2 = unit(t - (t @ c) * c)
+    return np.array([c, e2, np.cross(c, e2)]).T
+
+
+def _vertices(sheet: Sheet, faces: np.ndarray) -> np.ndarray:
+    return np.array(sorted({v for f in np.flatnonzero(faces) for v in sheet.faces[f]}), dtype=int)
+
+
+def bent_reverse(start: Sheet, moving: np.ndarray, front: np.ndarray, crease, final: dict, what: str):
+    """(sheet, Path, tip) for the reverse fold of the tip `moving` (bool (f,), already split along the
+    crease) with the wedges beside the crease bending. `front`: bool (f,), the faces of the half
+    nearer the viewer (along crease.normal). `final`: the end's fold angles on `start`'s edges.
+    The returned sheet is `start` with the wedges cut along their soft lines; the Path's
+    targets are `final` carried over to it; `tip` marks its tip faces."""
+    g = crease.normal
+    pos = start.positions
+    angles = start.settled_fold_angles()
+    spine = [e for e, fs in start.edge_faces.items() if len(fs) == 2 and moving[fs[0]] and moving[fs[1]]
+             and front[fs[0]] != front[fs[1]] and abs(abs(angles[e]) - 180.0) < 1e-6]
+    if not spine:
+        raise FoldError(f"{what}: the flap has no spine between its halves")
+    i, j = spine[0]
+    d = unit(pos[:, j] - pos[:, i])
+    # V: where the crease line meets the spine line.
+    tau = np.linalg.lstsq(np.array([crease.direction, -d]).T, pos[:, i] - crease.origin, rcond=None)[0]
+    v = crease.origin + tau[0] * crease.direction
+    s = d if (pos[:, _vertices(start, moving)].mean(axis=1) - v) @ d > 0 else -d
+    on_crease = crease.distance(pos) <= start.eps * 10
+    crossed = [f for f in range(start.face_count) if moving[f] and sum(on_crease[k] for k in start.faces[f]) >= 2]
+    toward = pos[:, _vertices(start, np.isin(np.arange(start.face_count), crossed))].mean(axis=1) - v
+    w0 = crease.direction if toward @ crease.direction > 0 else -crease.direction
+    alpha = float(np.arccos(np.clip(s @ w0, -1.0, 1.0)))
+    if not alpha < SOFT_ANGLE - 1e-6:
+        raise FoldError(f"{what}: the crease meets the spine square or beyond; the tip would not turn back")
+    turn = float(np.sign(np.cross(s, w0) @ g))  # turning s toward w0 about g has this sign
+    soft = rotation_matrices(g, np.array([turn * SOFT_ANGLE]))[0] @ w0
+
+    # The wedges: each half's faces between the crease and the soft line, joined to the tip's
+    # crease (cut along the soft line first, in those faces only).
+    cut = unit(np.cross(g, soft))
+    cut = cut if cut @ w0 > 0 else -cut
+    trial = split_faces(start, v, cut)
+    ts, tmoving = trial.sheet, moving[trial.origin]
+    rel = ts.positions - v[:, None]
+    rel = rel - np.outer(g, g @ rel)
+
+    def in_wedge(f: int) -> bool:
+        c = rel[:, list(ts.faces[f])].mean(axis=1)
+        ang = np.arctan2(turn * (np.cross(w0, c) @ g), w0 @ c)
+        return -1e-9 <= ang <= SOFT_ANGLE + 1e-9
+
+    allowed = np.array([not tmoving[f] and trial.side[f] >= 0 and in_wedge(f) for f in range(ts.face_count)])
+    t_on = crease.distance(ts.positions) <= ts.eps * 10
+    seeds = [f for (p, q), fs in ts.edge_faces.items() if len(fs) == 2 and t_on[p] and t_on[q]
+             and tmoving[fs[0]] != tmoving[fs[1]] for f in fs if not tmoving[f]]
+    wedge_trial = _components(ts, allowed, seeds)
+    keys = {int(o) for o in trial.origin[wedge_trial]}
+    result = split_faces(start, v, cut, only=keys)
+    sheet = result.sheet
+    tip = moving[result.origin]
+    near = front[result.origin]
+    wedge = np.array([int(o) in keys and int(sd) > 0 for o, sd in zip(result.origin, result.side)])
+    on_soft = np.abs(cut @ (sheet.positions - v[:, None])) <= sheet.eps * 10
+    for (p, q), fs in sheet.edge_faces.items():
+        if len(fs) == 2 and not (tip[fs[0]] or tip[fs[1]]) and wedge[fs[0]] != wedge[fs[1]] and not (on_soft[p] and on_soft[q]):
+            raise FoldError(
+                f"{what}: the paper beside the crease is joined to the rest of the model away from where it "
+                "could bend; rigid paper cannot open there to let the tip through"
+            )
+    groups = [(_vertices(sheet, wedge & near), "wedge", False), (_vertices(sheet, wedge & ~near), "wedge", True),
+              (_vertices(sheet, tip & near), "tip", False), (_vertices(sheet, tip & ~near), "tip", True)]
+    mirror = np.eye(3) - 2.0 * np.outer(g, g)
+    base, home = sheet.positions, _frame(w0, s)
+    cos_a, cos_d = np.cos(alpha), np.cos(SOFT_ANGLE)
+    w0_off = w0 - (w0 @ soft) * soft
+
+    def at(t: float) -> np.ndarray:
+        phi = 2.0 * alpha * (1.0 - np.cos(np.pi * t)) / 2.0
+        a = rotation_matrices(g, np.array([turn * phi]))[0] @ s
+        k = float(a @ soft)
+        den = 1.0 - k * k
+        p_, q_ = (cos_a - cos_d * k) / den, (cos_d - cos_a * k) / den
+        r_ = np.sqrt(max(1.0 - (p_ * p_ + q_ * q_ + 2.0 * p_ * q_ * k), 0.0) / den)
+        lift = np.cross(a, soft)
+        u = p_ * a + q_ * soft + (r_ if lift @ g >= 0 else -r_) * lift  # the front's crease rises
+        u_off = u - (u @ soft) * soft
+        theta = np.arctan2(np.cross(w0_off, u_off) @ soft, w0_off @ u_off)
+        turns = {"wedge": rotation_matrices(soft, np.array([theta]))[0], "tip": _frame(u, a) @ home.T}
+        out = base.copy()
+        for idx, kind, back in groups:
+            if len(idx):
+                r = mirror @ turns[kind] @ mirror if back else turns[kind]
+                out[:, idx] = r @ (base[:, idx] - v[:, None]) + v[:, None]
+        return out
+
+    targets = {e: a for e, a in final.items() if e in sheet.edge_faces}
+    return sheet, Path(at, targets), tip
