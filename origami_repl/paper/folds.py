@@ -103,11 +103,12 @@ def resolve_crease(sheet: Sheet, points: Mapping[str, PaperPoint], spec: FoldSpe
     return Crease(xa, u, n), xa + np.cross(n, u)
 
 
-def _components(sheet: Sheet, allowed: np.ndarray, seeds: list[int]) -> np.ndarray:
-    """bool (f,): faces joined to `seeds` through shared edges, moving only through `allowed`."""
+def _components(sheet: Sheet, allowed: np.ndarray, seeds: list[int], blocked=frozenset()) -> np.ndarray:
+    """bool (f,): faces joined to `seeds` through shared edges (not those in `blocked`), moving
+    only through `allowed`."""
     neighbours: dict[int, list[int]] = {}
-    for fs in sheet.edge_faces.values():
-        if len(fs) == 2:
+    for e, fs in sheet.edge_faces.items():
+        if len(fs) == 2 and e not in blocked:
             neighbours.setdefault(fs[0], []).append(fs[1])
             neighbours.setdefault(fs[1], []).append(fs[0])
     seen = np.zeros(sheet.face_count, dtype=bool)
@@ -161,9 +162,15 @@ def basic_fold(sheet: Sheet, points: Mapping[str, PaperPoint], spec: FoldSpec, f
         if not seeds:
             raise FoldError(f"point {flap_name} is not on the side that moves", subject=flap_name)
         seeds = [max(seeds, key=lambda f: trial.sheet.layer[f] * trial.sheet.face_normals[f] @ crease.normal)]
+        # A flap is what turns about the crease: never what lies beyond its hinge. (Folded over
+        # onto the moving side earlier, the rest of the model is on that side too: a wing spread
+        # again along the line it was folded down on.)
+        on_line = crease.distance(trial.sheet.positions) <= trial.sheet.eps * 10
+        hinge = frozenset(e for e in trial.sheet.edge_faces if on_line[e[0]] and on_line[e[1]])
     else:
         seeds = list(np.flatnonzero(_touching(trial.sheet, crease) & plus))
-    chosen = _components(trial.sheet, plus, seeds)
+        hinge = frozenset()
+    chosen = _components(trial.sheet, plus, seeds, hinge)
     if not chosen.any():
         raise FoldError(f"the crease {_crease_words(spec)} does not cross the paper", subject=spec.b)
 

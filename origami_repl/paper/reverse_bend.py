@@ -119,7 +119,20 @@ def bent_reverse(start: Sheet, moving: np.ndarray, front: np.ndarray, crease, fi
     cos_a, cos_d = np.cos(alpha), np.cos(SOFT_ANGLE)
     w0_off = w0 - (w0 @ soft) * soft
 
+    # The end exactly: the wedges closed, each tip turned over its crease (a half turn about w0;
+    # solving the cones there would leave a square root of rounding, ~1e-8, in the flat result).
+    half_turn = 2.0 * np.outer(w0, w0) - np.eye(3)
+
     def at(t: float) -> np.ndarray:
+        if t <= 0.0:
+            return base.copy()
+        if t >= 1.0:
+            out = base.copy()
+            for idx, kind, back in groups:
+                if kind == "tip" and len(idx):
+                    r = mirror @ half_turn @ mirror if back else half_turn
+                    out[:, idx] = r @ (base[:, idx] - v[:, None]) + v[:, None]
+            return out
         phi = 2.0 * alpha * (1.0 - np.cos(np.pi * t)) / 2.0
         a = rotation_matrices(g, np.array([turn * phi]))[0] @ s
         k = float(a @ soft)
