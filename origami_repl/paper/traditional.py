@@ -558,7 +558,10 @@ def petal_fold(sheet: Sheet, points: Mapping[str, PaperPoint], corner: str, p: s
     # from its distances to P, B and the corner behind. Keys along that motion keep Newton on it.
     now = start.settled_fold_angles()
     keys = []
-    for pose in _petal_poses(start, g, xp, xq, xb, petal, (wing_p, leg_p, xp), (wing_q, leg_q, xq)):
+    # The corners by their paper points, not their places: folded flat, several vertices lie at
+    # B's place (the other flap's corners) and at P's (the other flap's crease ends).
+    ids = [vertex_of(start, points, n) for n in (corner, p, q)]
+    for pose in _petal_poses(start, g, xp, xq, xb, petal, ids[0], (wing_p, leg_p, xp, ids[1]), (wing_q, leg_q, xq, ids[2])):
         key = start.fold_angles(pose)
         # A fold lying flat reads as +-180 either way: one the petal leaves alone keeps its sense.
         keys.append({e: (now[e] if abs(abs(a) - FLAT) < 1e-6 and abs(abs(now[e]) - FLAT) < 1e-6 else a) for e, a in key.items()})
@@ -594,8 +597,9 @@ def _trilaterate(c: np.ndarray, r: np.ndarray, near: np.ndarray) -> np.ndarray:
     return min(roots, key=lambda v: np.linalg.norm(v - near))
 
 
-def _petal_poses(sheet: Sheet, g, xp, xq, xb, petal, *sides) -> list[np.ndarray]:
-    """Positions of the petal fold part way (at each of PETAL_KEYS degrees of the petal's turn)."""
+def _petal_poses(sheet: Sheet, g, xp, xq, xb, petal, vb: int, *sides) -> list[np.ndarray]:
+    """Positions of the petal fold part way (at each of PETAL_KEYS degrees of the petal's turn).
+    vb is the corner's vertex; each side is (wing faces, leg faces, crease end's place, its vertex)."""
     from .geometry import rotation_matrices
 
     pos0 = sheet.positions
@@ -603,11 +607,8 @@ def _petal_poses(sheet: Sheet, g, xp, xq, xb, petal, *sides) -> list[np.ndarray]
     petal_v = verts(petal)
     axis = unit(xq - xp)
     sign = 1.0 if np.cross(axis, xb - xp) @ g > 0 else -1.0  # turns B up toward the viewer
-    near = lambda x: int(np.argmin(np.linalg.norm(pos0 - x[:, None], axis=0)))
-    vb = near(xb)
     info = []
-    for wing, leg, x in sides:
-        vp = near(x)
+    for wing, leg, x, vp in sides:
         shared = set(verts(wing)) & set(verts(leg))
         ve = max(shared - {vp}, key=lambda v: np.linalg.norm(pos0[:, v] - x))
         corner = [v for v in verts(leg) if v != vp and np.linalg.norm(np.cross(pos0[:, v] - x, xb - x)) <= sheet.eps * 10 and v != ve]

@@ -1,0 +1,128 @@
+"""The bird base the books' way (issue 8, sessions/bird_base_precreased.ori): on each side, kite-fold
+the flap's lower edges to the centre line and unfold, fold the top down and unfold, petal-fold.
+It must end, and move, exactly as sessions/bird_base.ori, which petal-folds without the
+pre-creases: the same places of the named points, the same layers everywhere, no ties, and the
+paper unstretched and moving continuously in every frame.
+
+The back petal used to be refused once the front flap had been pre-creased: folded flat, several
+vertices lie at one place (P under R, the corners A, C, D together), and the petal's keys took
+the crease end and the corner as the nearest vertex to that place, which after the pre-creases
+was the other flap's one."""
+
+from pathlib import Path
+
+import numpy as np
+import pytest
+
+from origami_repl import Origami
+from origami_repl.paper.isometry import report
+from origami_repl.paper.layers import ties
+from stacks import stack_at
+
+SESSIONS = Path(__file__).resolve().parents[2] / "sessions"
+NAMES = "ABCDEFGHOPQRS"
+FRONT_CREASES = ("parallel B P flap E unfold", "parallel B Q flap F unfold", "parallel P Q flap O unfold")
+BACK_CREASES = ("parallel D R flap H unfold", "parallel D S flap G unfold", "parallel R S flap O unfold")
+
+
+def _commands(name: str) -> list[str]:
+    lines = (SESSIONS / name).read_text().splitlines()
+    return [l.split("#")[0].strip() for l in lines if l.split("#")[0].strip()]
+
+
+def _plain_with(front: bool, back: bool) -> list[str]:
+    """bird_base.ori's commands with the kite and top creases made before either petal fold."""
+    out = []
+    for line in _commands("bird_base.ori"):
+        if line.startswith("petal B") and front:
+            out.extend(FRONT_CREASES)
+        if line.startswith("petal D") and back:
+            out.extend(BACK_CREASES)
+        out.append(line)
+    return out
+
+
+@pytest.fixture(scope="module")
+def plain():
+    return Origami.from_session(SESSIONS / "bird_base.ori")
+
+
+@pytest.fixture(scope="module")
+def book():
+    return Origami.from_session(SESSIONS / "bird_base_precreased.ori")
+
+
+def _assert_same_flat_state(folded: Origami, plain: Origami) -> None:
+    for n in NAMES:
+        assert np.allclose(folded.point(n), plain.point(n), atol=1e-9), n
+    assert ties(folded.document.sheet) == []
+    # The layers: at 400 points spread over the base (none on a crease, almost surely), the same
+    # paper points lie there, in the same order from the top.
+    pos = plain.positions()
+    lo, hi = pos[:2].min(axis=1), pos[:2].max(axis=1)
+    layers = 0
+    for x in lo + np.random.default_rng(8).random((400, 2)) * (hi - lo):
+        mine, theirs = stack_at(folded.document.sheet, x), stack_at(plain.document.sheet, x)
+        assert len(mine) == len(theirs), x
+        assert all(np.allclose(a, b, atol=1e-6) for a, b in zip(mine, theirs)), x
+        layers += len(theirs)
+    assert layers > 400  # most points lie under several layers: the order was compared
+
+
+def test_the_session_is_the_plain_bird_base_with_the_books_creases():
+    assert _commands("bird_base_precreased.ori") == _plain_with(front=True, back=True)
+
+
+def test_the_books_way_ends_as_the_plain_way(book, plain):
+    # The pre-creases are in the paper (the top fold creased the closed top through all four
+    # layers, so the paper has more creases than the plain way's) ...
+    assert len(book.document.sheet.creases) > len(plain.document.sheet.creases)
+    # ... and the base is the same.
+    _assert_same_flat_state(book, plain)
+
+
+@pytest.mark.parametrize("front, back", [(True, False), (False, True)], ids=["front-creased", "back-creased"])
+def test_either_flap_pre_creased_alone_ends_as_the_plain_way(plain, front, back):
+    # The front flap's creases alone made the back petal fold fail ("the paper cannot take the
+    # fold angles asked for"): its keys turned the wrong flap's crease end.
+    folded = Origami().run(*_plain_with(front, back)[1:])
+    _assert_same_flat_state(folded, plain)
+    assert folded.check()["max_edge_rel_err"] <= 1e-9
+
+
+def test_every_frame_is_unstretched_and_continuous(book):
+    assert book.check()["max_edge_rel_err"] <= 1e-9
+    steps = book.document.steps
+    assert [s.kind for s in steps].count("petal") == 2
+    for s in steps:
+        frames = np.asarray(s.all_frames(frames=97))
+        assert report(s.start, frames).max_rel_err <= 1e-9, s.text
+        # No jumps: the largest move between frames halves when the frames double.
+        stride = lambda f: np.linalg.norm(np.diff(f, axis=0), axis=1).max()
+        finer = np.asarray(s.all_frames(frames=193))
+        assert stride(finer) <= 0.6 * stride(frames), s.text
+        assert stride(frames) <= 2.0 * np.median(np.linalg.norm(np.diff(frames, axis=0), axis=1).max(axis=1)), s.text
+
+
+def _vertex(sheet, o, name):
+    """The vertex at the named point, or None where the mesh has none there yet."""
+    d = np.linalg.norm(sheet.paper - o.document.points[name].uv[None], axis=1)
+    return int(np.argmin(d)) if d.min() <= 1e-9 else None
+
+
+def test_each_petal_moves_as_without_the_pre_creases(book, plain):
+    # Frame for frame, every named point of each petal fold moves as in the plain session: the
+    # pre-creases lie flat and change nothing of the rigid motion.
+    mine = [s for s in book.document.steps if s.kind == "petal"]
+    theirs = [s for s in plain.document.steps if s.kind == "petal"]
+    for a, b, moving in zip(mine, theirs, ("BEF", "DGH")):
+        fa, fb = np.asarray(a.all_frames(frames=25)), np.asarray(b.all_frames(frames=25))
+        compared = ""
+        for n in NAMES:
+            va, vb = _vertex(a.end, book, n), _vertex(b.end, plain, n)
+            if va is None or vb is None:
+                continue  # R and S are no corners yet at the first petal fold of the plain way
+            assert np.allclose(fa[:, :, va], fb[:, :, vb], atol=1e-7), (a.text, n)
+            compared += n
+        assert set(moving) <= set(compared) and len(compared) >= 11, compared
+        assert all(np.ptp(fa[:, :, _vertex(a.end, book, n)], axis=0).max() > 50 for n in moving)
