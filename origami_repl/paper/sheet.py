@@ -142,6 +142,10 @@ class Sheet:
         other's front side, that is when the second face's offset along the first's normal
         (minus its own, the normals being opposite) is above the first's. A tie keeps the
         reading."""
+        return dict(self._settled)
+
+    @cached_property
+    def _settled(self) -> dict[tuple[int, int], float]:
         out = self.fold_angles()
         for e, a in out.items():
             if abs(abs(a) - 180.0) < 1e-6:
@@ -152,11 +156,13 @@ class Sheet:
         return out
 
     def edge_kind(self, e: tuple[int, int], angle: float | None = None) -> str:
-        """The kind of edge `e` in this state: B, V, M (folded now), F (a flat crease) or U."""
+        """The kind of edge `e` in this state: B, V, M (folded now), F (a flat crease) or U.
+        Without `angle`, a fold lying flat is read off the layers (settled_fold_angles), not off
+        the rounding of +-180 (which called half the bird base's flat folds the wrong way)."""
         fs = self.edge_faces[e]
         if len(fs) == 1:
             return BOUNDARY
-        a = self.fold_angles()[e] if angle is None else angle
+        a = self._settled[e] if angle is None else angle
         if abs(a) > 1e-6:
             return VALLEY if a > 0 else MOUNTAIN
         return FLAT if e in self.creases else UNCREASED

@@ -126,3 +126,66 @@ def test_each_petal_moves_as_without_the_pre_creases(book, plain):
             compared += n
         assert set(moving) <= set(compared) and len(compared) >= 11, compared
         assert all(np.ptp(fa[:, :, _vertex(a.end, book, n)], axis=0).max() > 50 for n in moving)
+
+
+# The bird base's crease pattern as books draw it (seen from the paper's front, the preliminary
+# base's diagonal AC a valley): the diagonal AC valley; the midlines from O to the kite points
+# P Q R S mountain; the kite creases from every corner to them mountain (the petal corners' ones
+# reversed from the kite folds' valleys by the petal fold); the petal folds PQ and RS valley;
+# the midlines' outer parts EP FQ GS HR and the diagonal BD lie flat. Maekawa: at O four
+# mountains and two valleys, at P three and one.
+K = 100.0 * (np.sqrt(2.0) - 1.0)
+PAPER = {"A": (0, 0), "B": (200, 0), "C": (200, 200), "D": (0, 200), "E": (100, 0), "F": (200, 100),
+         "G": (100, 200), "H": (0, 100), "O": (100, 100), "P": (100, K), "Q": (200 - K, 100),
+         "R": (K, 100), "S": (100, 200 - K),
+         # where the top crease, through the closed top's four layers, crosses the diagonal AC
+         "X": (100 / np.sqrt(2.0),) * 2, "Y": (200 - 100 / np.sqrt(2.0),) * 2}
+FOLDED = {"V": ("AO", "OC", "PQ", "RS"),
+          "M": ("OP", "OQ", "OR", "OS", "BP", "BQ", "DR", "DS", "AP", "AR", "CQ", "CS")}
+FLAT = ("EP", "FQ", "GS", "HR")
+BOOK_FLAT = ("PX", "XR", "QY", "YS")  # the top creases' parts the petal folds leave flat
+
+
+def _segment_of(sheet, e, segments):
+    """The named segment (of `segments`) the edge e lies on, in paper coordinates, or None."""
+    for seg in segments:
+        a, b = (np.array(PAPER[n], dtype=float) for n in seg)
+        d = (b - a) / np.linalg.norm(b - a)
+        ok = True
+        for v in e:
+            r = sheet.paper[v] - a
+            t = r @ d
+            ok &= abs(r[0] * d[1] - r[1] * d[0]) <= 1e-6 and -1e-6 <= t <= np.linalg.norm(b - a) + 1e-6
+        if ok:
+            return seg
+    return None
+
+
+@pytest.mark.parametrize("session", ["plain", "book"])
+def test_the_crease_kinds_of_the_bird_base_are_the_books(session, request):
+    from origami_repl.display.crease_pattern import sheet_crease_edges
+    from origami_repl.fold_export import fold_document
+
+    o = request.getfixturevalue(session)
+    sheet = o.document.sheet
+    flat = FLAT + (BOOK_FLAT if session == "book" else ())
+    drawn = {(i, j): k for i, j, k in sheet_crease_edges(sheet)}  # what `creases` draws
+    fold = fold_document(o.document)  # the FOLD export's crease pattern (its key frame)
+    exported = {tuple(sorted(e)): (k, a) for e, k, a in zip(fold["edges_vertices"], fold["edges_assignment"], fold["edges_foldAngle"])}
+    seen = set()
+    for e, fs in sheet.edge_faces.items():
+        if len(fs) != 2:
+            continue
+        kind = next((k for k, segs in FOLDED.items() if _segment_of(sheet, e, segs)), None)
+        if kind is not None:
+            seen.add(_segment_of(sheet, e, FOLDED[kind]))
+            assert sheet.edge_kind(e) == kind, e
+            assert drawn[e] == kind, e
+            assert exported[e] == (kind, 180.0 if kind == "V" else -180.0), e
+        elif _segment_of(sheet, e, flat):
+            seen.add(_segment_of(sheet, e, flat))
+            # Unfolded, but remembered: drawn as the crease the paper holds, exported at 0 degrees.
+            assert sheet.edge_kind(e) == "F" and e in drawn and exported[e][1] == 0.0, e
+        else:
+            raise AssertionError(f"an edge off the bird base's crease pattern: {sheet.paper[list(e)].tolist()}")
+    assert seen == set(FOLDED["V"] + FOLDED["M"] + flat)  # every crease of the pattern is there
