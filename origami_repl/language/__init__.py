@@ -37,6 +37,7 @@ from .commands import (
     Points,
     Preview,
     Quit,
+    Rabbit,
     Redo,
     Reverse,
     Save,

@@ -15,6 +15,7 @@ from ..paper.collapse import collapse, crease_edges_on
 from ..paper.compound import CompoundSpec, Drive, compound_fold
 from ..paper.folds import FoldSpec, basic_fold, turn_over
 from ..paper.points import lookup, point_cross, point_mid, point_on
+from ..paper.rabbit_ear import rabbit_fold
 from ..paper.traditional import petal_fold, reverse_fold, squash_fold
 from ..paper.unfold import unfold_step
 from . import commands as c
@@ -109,6 +110,9 @@ def apply(doc: d.Document, cmd: c.Command, line: str) -> d.Document:
         return _with_step(doc, squash_fold(doc.sheet, doc.points, *cmd.pair, s.frames, text), line)
     if isinstance(cmd, c.Petal):
         return _with_step(doc, petal_fold(doc.sheet, doc.points, cmd.corner, *cmd.segment, s.frames, text), line)
+    if isinstance(cmd, c.Rabbit):
+        step = rabbit_fold(doc.sheet, doc.points, cmd.first, cmd.ear, cmd.last, cmd.toward, s.frames, text)
+        return _with_step(doc, step, line)
     if isinstance(cmd, c.Frames):
         return _set(doc, line, frames=cmd.count)
     if isinstance(cmd, c.View):
@@ -150,9 +154,10 @@ MODEL_COMMANDS = (
     c.Reverse,
     c.Squash,
     c.Petal,
+    c.Rabbit,
 )
 
-FOLD_COMMANDS = (c.Diag, c.Parallel, c.Flip, c.Unfold, c.Compound, c.Collapse, c.Reverse, c.Squash, c.Petal)
+FOLD_COMMANDS = (c.Diag, c.Parallel, c.Flip, c.Unfold, c.Compound, c.Collapse, c.Reverse, c.Squash, c.Petal, c.Rabbit)
 
 
 def _collapse(doc: d.Document, cmd: c.Collapse, text: str):

@@ -166,6 +166,17 @@ class Petal(Command):
 
 
 @dataclass(frozen=True)
+class Rabbit(Command):
+    """The rabbit ear of the triangle first-ear-last at its middle point, laid toward `toward`
+    (None: toward the first point)."""
+
+    first: str
+    ear: str
+    last: str
+    toward: str | None = None
+
+
+@dataclass(frozen=True)
 class Flip(Command):
     pass
 

@@ -260,6 +260,34 @@ _SPECS: tuple[CommandSpec, ...] = (
         ),
     ),
     CommandSpec(
+        "rabbit",
+        "Rabbit-ear a triangle: fold the two sides at a corner down together, the corner rising as an ear laid to one side.",
+        "The sides at the middle point's corner of the triangle (the ear) fold down to the "
+        "line through the other two points at once, along the bisectors of their angles; the "
+        "corner rises as a two-layer ear that is flattened toward the first point, or toward "
+        "the point given with `toward`. The creases meet at the triangle's incenter: the two "
+        "bisectors and the ear's spine are valleys, the one from the incenter to the side the "
+        "ear lies on a mountain. Every layer lying wholly inside the triangle folds (a "
+        "two-layer triangle folds both together); every frame is solved so the paper never "
+        "stretches.\nExamples: rabbit A B C    rabbit A B C toward C",
+        "rabbit A B C",
+        c.Rabbit,
+        (
+            Point("first", "P", needs="the triangle's first corner", doc="a corner of the triangle, at the end of one side the ear folds"),
+            Point("ear", "EAR", needs="the corner that becomes the ear", doc="the corner that rises and becomes the ear"),
+            Point("last", "Q", needs="the triangle's third corner", doc="the triangle's third corner; the sides at EAR fold down to PQ"),
+            Options(
+                Keyed(
+                    "toward",
+                    Point("toward", needs="the corner the ear is laid toward"),
+                    example="toward C",
+                    doc="lay the ear toward P or Q (default: P)",
+                ),
+                noun="rabbit option",
+            ),
+        ),
+    ),
+    CommandSpec(
         "flip",
         "Turn the model over.",
         "Turns the whole model over as a step of its own (the paper's turn-over).\nExample: flip",

@@ -44,6 +44,10 @@ ERRORS = [
     ("export out.gif scale", 21, 1, "'scale' needs the scale (from 1 to 16), e.g. 'scale 2'"),
     ("export out.gif delay", 21, 1, "'delay' needs the delay"),
     ("export out.gif loop", 20, 1, "'loop' needs the loop count"),
+    ("rabbit A B", 11, 1, "rabbit needs the triangle's third corner, e.g. 'rabbit A B C'"),
+    ("rabbit A B C toward", 20, 1, "'toward' needs the corner the ear is laid toward, e.g. 'toward C'"),
+    ("rabbit ABC", 8, 3, "'ABC' is 3 points (A B C); expected the triangle's first corner"),
+    ("rabbit A B C towards C", 14, 7, "unknown rabbit option 'towards'; did you mean 'toward'?"),
     # extra tokens
     ("flip x", 6, 1, "unexpected 'x' after 'flip' (flip takes no arguments)"),
     ("steps 3", 7, 1, "unexpected '3' after 'steps'"),

@@ -30,6 +30,7 @@ USAGES = {
     "reverse": "reverse inside|outside SEG",
     "squash": "squash PAIR",
     "petal": "petal P SEG",
+    "rabbit": "rabbit P EAR Q [toward P]",
     "flip": "flip",
     "unfold": "unfold STEP",
     "frames": "frames N",
@@ -90,7 +91,7 @@ def test_every_command_class_belongs_to_one_spec():
         for _, cls in inspect.getmembers(commands, inspect.isclass)
         if issubclass(cls, Command) and cls is not Command and cls.__module__ == commands.__name__
     ]
-    assert len(classes) == 33  # 31 commands; point has three forms
+    assert len(classes) == 34  # 32 commands; point has three forms
     for cls in classes:
         assert cls in spec_of(cls).classes
     assert sum(len(s.classes) for s in COMMANDS.values()) == len(classes)

@@ -41,6 +41,8 @@ CANONICAL = [
     "squash B1 F2",
     "petal B PQ",
     "petal B1 P2 Q",
+    "rabbit A B C",
+    "rabbit A1 B C2 toward C2",
     "creases",
     "creases cp.png scale 2 force",
     "flip",
@@ -107,6 +109,7 @@ def test_canonical_line_prints_back_unchanged(line):
         ("help colours", "help colors"),
         ("point G cross A C B D", "point G cross AC BD"),
         ("new 0.50  # half", "new 0.50"),
+        ("rabbit  A B   C toward   A", "rabbit A B C toward A"),
     ],
 )
 def test_any_spelling_prints_canonically(typed, canonical):
