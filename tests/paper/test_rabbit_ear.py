@@ -160,7 +160,7 @@ def test_toward_c_is_the_mirror_image_in_the_triangles_axis():
 
 def test_rabbit_ear_of_a_two_layer_triangle():
     # The square folded in half along AC, colour outside (D behind onto B), then the rabbit ear
-    # through both layers at once.
+    # through both layers at once: sessions/rabbit_ear.ori.
     o = Origami().run(*TRIANGLE, "diag D B mountain", "rabbit A B C")
     end = o.document.sheet
     for name, where in (("A", A), ("C", C), ("I", I), ("T", F), ("E", F), ("B", B_END), ("D", B_END)):
@@ -196,6 +196,16 @@ def test_rabbit_ear_of_a_two_layer_triangle():
             behind_lines[tuple(np.round(end.paper[other], 6))] = s
     assert behind_lines == {key(A): "M", key(C): "M", key(D): "M", key(behind(T)): "V"}
     _unstretched_and_continuous(o)
+
+
+def test_the_session_is_the_two_layer_example():
+    from pathlib import Path
+
+    session = Path(__file__).resolve().parents[2] / "sessions" / "rabbit_ear.ori"
+    o = Origami.from_session(session)
+    assert [s.kind for s in o.document.steps] == ["fold", "rabbit"]
+    for name, where in (("A", A), ("C", C), ("B", B_END), ("D", B_END)):
+        _at(o, name, where)
 
 
 def test_along_pre_made_bisector_creases_ends_the_same_and_never_bends_them():
