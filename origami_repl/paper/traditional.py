@@ -14,7 +14,9 @@ while the flap stays closed: where the crease meets the spine four creases meet,
 one line, and such a vertex only passes from one folded mode to the other through the flat state.
 So the motion has two keys, as a person's fingers do it: the flap opens flat at the crease, then
 closes with the tip reversed; every vertex off the fixed face is solved in both legs and the
-flap's base returns to its place.
+flap's base returns to its place. On a plain two-layer flap both legs are known in closed form
+instead, and the corner where the crease meets the spine decides whether the tip can go inside
+or outside (reverse_path.py).
 """
 
 from __future__ import annotations
@@ -31,6 +33,7 @@ from .collapse import FoldKinematics
 from .keyed import Path, keyed_fold
 from .motion import Step
 from .points import PaperPoint, lookup, position
+from .reverse_path import check_layers_told, check_reverse_sense, flap_corner, reverse_keys
 from .sheet import Sheet, edge_key
 from .split import split_faces
 
@@ -136,7 +139,17 @@ def reverse_fold(
         raise FoldError(f"{what}: the crease crosses no folded edge; a reverse fold needs a flap with a spine")
     root = _root(start, ~moving)
     if not inner:
-        step = keyed_fold(start, points, [opened, final], root, frames, text, "reverse", what)
+        # A plain flap: the tip can only go the way the corner where the crease meets the spine
+        # allows (reverse_path.py), and then the motion is known in closed form.
+        corner = flap_corner(start, moving, half, crease, root, what)
+        check_reverse_sense(corner, inside, what, f"{a}{b}")
+        try:
+            held = _book_opening(start, moving, half, on_line, angles, root, what)[1]
+        except FoldError:
+            held = None  # the spine line runs on through the model: only Newton's legs can try
+        keys = [opened, final] if held is None else reverse_keys(start, moving, held, corner, inside, opened, final, root, what)
+        step = keyed_fold(start, points, keys, root, frames, text, "reverse", what)
+        check_layers_told(step, corner, what)
     else:
         # A narrowed flap: its halves hold folds of their own, and the spine between them runs on
         # up through the model. Rigid faces open that spine flat only by opening the whole model

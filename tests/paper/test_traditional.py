@@ -65,18 +65,23 @@ def test_inside_reverse_fold_of_a_triangles_corner():
     assert _crease(end, pts, "A", "O") == "M" and _crease(end, pts, "O", "C") == "V"
     assert _crease(end, pts, "O", "H") == "V" and _crease(end, pts, "O", "E") == "V"
     step = _unstretched(o)
-    # The flap opens flat at the crease on the way (rigid paper has no other path), then closes.
-    mid = step.poses(np.array([0.5]))[0]
-    assert np.allclose(mid[2], 0.0, atol=1e-9)
-    assert step.info["residual"] <= 1e-10
+    # The flap opens flat at the crease on the way (rigid paper has no other path; the first of
+    # the step's three keys), then closes.
+    opened = step.poses(np.array([1 / 3]))[0]
+    assert np.allclose(opened[2], 0.0, atol=1e-9)
+    assert step.info["residual"] <= 1e-10 and step.info["keys"] == 3
 
 
 def test_outside_reverse_fold_a_single_crease_corner_cannot_make_is_refused():
-    # One corner where four creases meet, the odd one (OC, between the two wide angles) not
-    # beside the narrowest angle: no rigid motion reaches it, even through the flat sheet.
+    # At O four creases meet: OC (the body's spine), OH, OA, OE, with angles 135, 45, 45, 135
+    # between them. Folded flat, the two creases round a narrowest angle must fold opposite
+    # ways (big-little-big), so OA is the odd one out: the inside reverse fold. The outside one
+    # would make OC the odd one, and its tip's folded edge OD would have to cut through the
+    # flap's layers, rigid paper or not. Refused with that reason, the model unchanged.
     o = Origami().run(*TRIANGLE)
     before = o.positions().copy()
-    with pytest.raises(OrigamiError, match="outside reverse fold along OH: the solved motion jumps"):
+    with pytest.raises(OrigamiError, match=r"outside reverse fold along OH: the crease meets the flap's folded edge at 135 "
+                       r"degrees.*over 90.*This crease takes an inside reverse fold \(reverse inside OH\)"):
         o.run("reverse outside O H")
     assert np.array_equal(before, o.positions()) and o.steps == 1
 
