@@ -219,9 +219,11 @@ _SPECS: tuple[CommandSpec, ...] = (
         "The tip of the flap beyond the crease through the two points of SEG (drawn across both "
         "layers of the flap, from its folded edge to its open edge) is turned inside out: "
         "`inside` pushes it in between the flap's layers, `outside` wraps it around them. The "
-        "tip is the side of the crease holding less paper. With rigid paper the flap opens flat "
-        "at the crease on the way and closes again; every frame is solved so the paper never "
-        "stretches.\nExamples: reverse inside O H    reverse outside O H",
+        "tip is the side of the crease holding less paper. A crease leaning toward the tip (over "
+        "90 degrees to the flap's folded edge on the body's side) takes only `inside`, one leaning "
+        "back only `outside`, one square to the edge either. With rigid paper the flap opens flat "
+        "at the crease on the way and closes again; the paper never stretches.\n"
+        "Examples: reverse inside O H    reverse outside S P",
         "reverse inside O H",
         c.Reverse,
         (
