@@ -76,7 +76,10 @@ def bent_reverse(start: Sheet, moving: np.ndarray, front: np.ndarray, crease, fi
     w0 = crease.direction if toward @ crease.direction > 0 else -crease.direction
     alpha = float(np.arccos(np.clip(s @ w0, -1.0, 1.0)))
     if not alpha < SOFT_ANGLE - 1e-6:
-        raise FoldError(f"{what}: the crease meets the spine square or beyond; the tip would not turn back")
+        raise FoldError(
+            f"{what}: the crease is square to the flap's folded edge, so the tip would fold straight back along "
+            "that edge, over the paper that has to bend; lean the crease toward the tip"
+        )
     turn = float(np.sign(np.cross(s, w0) @ g))  # turning s toward w0 about g has this sign
     soft = rotation_matrices(g, np.array([turn * SOFT_ANGLE]))[0] @ w0
 

@@ -160,6 +160,7 @@ def reverse_fold(
         # up through the model. Rigid faces open that spine flat only by opening the whole model
         # about it, like a book, every layer keeping its own folds; the tip, opened with it, turns
         # over and the book closes on it.
+        check_reverse_sense(flap_corner(start, moving, half, crease, root, what), inside, what, f"{a}{b}")
         try:
             book, part, x0, d = _book_opening(start, moving, half, on_line, angles, root, what)
         except _WrappedSpine:

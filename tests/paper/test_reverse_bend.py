@@ -32,11 +32,6 @@ def _mirror(x, a, b):
     return a + 2 * (r @ u) * u - r
 
 
-@pytest.fixture(scope="module")
-def narrowed():
-    return Origami.from_session(SESSIONS / "bird_base.ori").run(*NARROWED)
-
-
 def _faces_at(sheet, x):
     """Faces covering the flat model's point x (2,), top (nearest +z) first."""
     out = []
@@ -57,7 +52,7 @@ def _moved_faces(step):
     return [f for f, c in enumerate(end.faces) if any(v < n and moved[v] for v in c)]
 
 
-def test_neck_inside_reverse_fold_ends_mirrored_in_its_crease_between_the_halves(narrowed):
+def test_neck_inside_reverse_fold_ends_mirrored_in_its_crease_between_the_halves():
     o = Origami.from_session(SESSIONS / "bird_base.ori").run(*NARROWED)
     xa, xk, xl = o.point("A"), o.point("K"), o.point("L")
     o.run("reverse inside K L")
@@ -88,7 +83,7 @@ def test_neck_inside_reverse_fold_ends_mirrored_in_its_crease_between_the_halves
     assert np.abs(mid[2]).max() > 10.0
 
 
-def test_tail_folds_the_same_way_to_the_other_side(narrowed):
+def test_tail_folds_the_same_way_to_the_other_side():
     o = Origami.from_session(SESSIONS / "bird_base.ori").run(*NARROWED, "reverse inside K L")
     xc, xm, xn = o.point("C"), o.point("M"), o.point("N")
     o.run("reverse inside M N")
@@ -100,11 +95,18 @@ def test_tail_folds_the_same_way_to_the_other_side(narrowed):
     assert ties(o.document.sheet) == []
 
 
-def test_bent_reverse_fold_needs_a_crease_that_turns_the_tip_back(narrowed):
-    # A crease square to the spine (or beyond) would not send the tip back along the body:
-    # refused, the model unchanged.
+def test_bent_reverse_fold_needs_a_crease_that_turns_the_tip_back():
+    o = Origami.from_session(SESSIONS / "bird_base.ori").run(*NARROWED)
+    steps = o.steps
+    # Leaning back from the tip (U at the end of the open edge: 63 degrees on the body's side),
+    # the tip could only wrap round the outside: said so, with the command that works.
+    with pytest.raises(OrigamiError, match=r"This crease takes an outside reverse fold \(reverse outside KU\)"):
+        o.run("reverse inside K U")
+    assert o.steps == steps
+    # A crease square to the folded edge (W at 0.9 of AU: KW is square to KA) would fold the tip
+    # straight back over the bending paper: refused, the model unchanged.
     o = Origami.from_session(SESSIONS / "bird_base.ori").run(*NARROWED, "point W on A U 0.9")
     steps = o.steps
-    with pytest.raises(OrigamiError, match="meets the spine square or beyond"):
+    with pytest.raises(OrigamiError, match="square to the flap's folded edge"):
         o.run("reverse inside K W")
     assert o.steps == steps
