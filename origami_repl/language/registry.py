@@ -270,8 +270,8 @@ _SPECS: tuple[CommandSpec, ...] = (
         "the point given with `toward`. The creases meet at the triangle's incenter: the two "
         "bisectors and the ear's spine are valleys, the one from the incenter to the side the "
         "ear lies on a mountain. Every layer lying wholly inside the triangle folds (a "
-        "two-layer triangle folds both together); every frame is solved so the paper never "
-        "stretches.\nExamples: rabbit A B C    rabbit A B C toward C",
+        "two-layer triangle folds both together); each region turns rigidly about the incenter "
+        "along that corner's one motion, so the paper never stretches.\nExamples: rabbit A B C    rabbit A B C toward C",
         "rabbit A B C",
         c.Rabbit,
         (
