@@ -2,7 +2,8 @@
 
 The core (paper, display, language) raises these; only the REPL and the command line turn them
 into text for a person. `subject` names what the error is about (a point name, an option word,
-a number as typed) so the interpreter can put a caret under it in the typed line.
+a number as typed) so the interpreter can put a caret under it in the typed line; `occurrence`
+says which time it was typed, when a line names it more than once (`rabbit A B A`).
 """
 
 from __future__ import annotations
@@ -11,10 +12,11 @@ from __future__ import annotations
 class OrigamiError(Exception):
     """Base of every error a user can cause. `message` is already in the user's words."""
 
-    def __init__(self, message: str, *, subject: str | None = None):
+    def __init__(self, message: str, *, subject: str | None = None, occurrence: int = 1):
         super().__init__(message)
         self.message = message
         self.subject = subject
+        self.occurrence = occurrence
 
     def __str__(self) -> str:
         return self.message

@@ -87,7 +87,7 @@ class Interpreter:
         message = e.message
         col, width = 1, len(command.spans[0].text) if command.spans else 1
         if e.subject:
-            where = span_of(command, e.subject)
+            where = span_of(command, e.subject, getattr(e, "occurrence", 1))
             if where is None:
                 for span in command.spans:
                     if span.value == e.subject or span.text == e.subject:

@@ -75,17 +75,18 @@ def to_text(command: Command) -> str:
     return " ".join([spec.name, *spec.grammar.render(command, RESERVED_WORDS)])
 
 
-def span_of(command: Command, point_name: str) -> tuple[int, int] | None:
-    """(column, width) where `point_name` was first typed in the line `command` was parsed
-    from; inside a joined token like `AB`, B is at the token's column + 1. None if the name
-    is not in the line (or the command was built, not parsed)."""
+def span_of(command: Command, point_name: str, occurrence: int = 1) -> tuple[int, int] | None:
+    """(column, width) where `point_name` was typed (the `occurrence`-th time, or the last time
+    if fewer) in the line `command` was parsed from; inside a joined token like `AB`, B is at the
+    token's column + 1. None if the name is not in the line (or the command was built, not parsed)."""
+    found = []
     for span in command.spans:
         if span.role == "point" and span.text == point_name:
-            return span.column, span.width
+            found.append((span.column, span.width))
         if span.role == "pair":
             offset = 0
             for name in split_names(span.text) or ():
                 if name == point_name:
-                    return span.column + offset, len(name)
+                    found.append((span.column + offset, len(name)))
                 offset += len(name)
-    return None
+    return found[min(occurrence, len(found)) - 1] if found else None

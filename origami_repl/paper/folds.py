@@ -25,7 +25,7 @@ import numpy as np
 
 from ..errors import FoldError
 from .geometry import rotate, unit, viewer_facing
-from .layers import settle
+from .layers import overlapping_pairs, settle
 from .motion import Step, Turn
 from .points import PaperPoint, faces_holding, lookup, position
 from .sheet import Sheet, edge_key
@@ -122,6 +122,17 @@ def _components(sheet: Sheet, allowed: np.ndarray, seeds: list[int], blocked=fro
     return seen
 
 
+def _buried(sheet: Sheet, chosen: np.ndarray, others: np.ndarray, toward: np.ndarray) -> bool:
+    """Whether a face of `others` lies on a face of `chosen` on the side `toward` (the way the
+    chosen faces are about to turn): they would pass through it."""
+    height = sheet.layer * (sheet.face_normals @ toward)
+    for f, g, _ in overlapping_pairs(sheet):
+        for a, b in ((f, g), (g, f)):
+            if chosen[a] and others[b] and height[b] > height[a]:
+                return True
+    return False
+
+
 def _touching(sheet: Sheet, crease: Crease) -> np.ndarray:
     """bool (f,): faces with an edge lying on the crease line."""
     on_line = crease.distance(sheet.positions) <= sheet.eps * 10
@@ -171,6 +182,11 @@ def basic_fold(sheet: Sheet, points: Mapping[str, PaperPoint], spec: FoldSpec, f
         seeds = list(np.flatnonzero(_touching(trial.sheet, crease) & plus))
         hinge = frozenset()
     chosen = _components(trial.sheet, plus, seeds, hinge)
+    sense = 1.0 if spec.sense == VALLEY_SENSE else -1.0
+    if hinge and _buried(trial.sheet, chosen, plus & ~chosen, crease.normal * sense):
+        # The flap alone would turn up through layers lying over it: it takes them with it, as
+        # a hand turning a buried flap takes the pages above it.
+        chosen = _components(trial.sheet, plus, seeds)
     if not chosen.any():
         raise FoldError(f"the crease {_crease_words(spec)} does not cross the paper", subject=spec.b)
 
@@ -181,7 +197,6 @@ def basic_fold(sheet: Sheet, points: Mapping[str, PaperPoint], spec: FoldSpec, f
     moving = np.array([(int(o), int(s)) in keys for o, s in zip(result.origin, result.side)])
     _refuse_tears(start, moving, crease, spec)
 
-    sense = 1.0 if spec.sense == VALLEY_SENSE else -1.0
     step = turn_faces(start, moving, crease, cut_normal, sense * math.radians(spec.angle), frames, text, spec.unfold)
     step.info.update(crease=spec.crease_name, moving_region=[start.paper[list(start.faces[f])] for f in np.flatnonzero(moving)])
     return step

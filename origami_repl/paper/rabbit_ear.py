@@ -246,9 +246,12 @@ def rabbit_fold(
     xs = [position(sheet, lookup(points, n)) for n in names]
     toward = a if toward is None else toward
     if len(set(names)) < 3:
-        raise FoldError(f"{what}: a rabbit ear needs a triangle of three different points", subject=c if a == c or b == c else b)
+        raise FoldError(f"{what}: a rabbit ear needs a triangle of three different points", subject=c if a == c or b == c else b, occurrence=2)
     if toward not in (a, c):
-        raise FoldError(f"{what}: the ear can lie toward {a} or {c}, the triangle's other corners, not {toward}", subject=toward)
+        raise FoldError(
+            f"{what}: the ear can lie toward {a} or {c}, the triangle's other corners, not {toward}",
+            subject=toward, occurrence=names.count(toward) + 1,  # the word after `toward`
+        )
     for k, (n1, x1) in enumerate(zip(names, xs)):
         for n2, x2 in list(zip(names, xs))[k + 1 :]:
             if np.linalg.norm(x1 - x2) <= sheet.eps * 10:

@@ -150,3 +150,66 @@ def test_flap_fold_moves_only_the_top_flap(square):
     # Without `flap`, both layers turn and C comes along.
     both = basic_fold(folded, pts, FoldSpec("diag", "A", "M"), 5)
     assert np.allclose(position(both.end, pts["C"]), position(both.end, pts["M"]))
+
+
+# The preliminary base: four two-layer flaps round the closed point O, E's flap on top.
+def _preliminary():
+    from pathlib import Path
+
+    from origami_repl import Origami
+
+    return Origami.from_session(Path(__file__).resolve().parents[2] / "sessions" / "preliminary_base.ori")
+
+
+def _moved(o, before, names="ABCDEFGH"):
+    return "".join(n for n in names if not np.allclose(o.point(n), before[n], atol=1e-9))
+
+
+def test_a_top_flap_turns_alone_over_its_hinge():
+    # Like turning a page: the flap holding E turns over the middle line OB toward the viewer;
+    # H's flap, joined to it beyond that line, stays (it lies under the turning flap).
+    from stacks import departures, pierced
+
+    o = _preliminary()
+    before = {n: o.point(n) for n in "ABCDEFGH"}
+    o.run("parallel O B flap E")
+    assert _moved(o, before) == "E"
+    step = o.document.steps[-1]
+    assert departures(step) == []
+    assert all(pierced(step.start.faces, p) == [] for p in step.all_frames(frames=25))
+
+
+def test_a_buried_flap_takes_the_layers_over_it():
+    # H's flap lies under E's: turned toward the viewer on its own it would pass up through
+    # E's flap, so E's comes with it, as a hand turning a buried flap takes the pages above it.
+    from stacks import departures
+
+    o = _preliminary()
+    before = {n: o.point(n) for n in "ABCDEFGH"}
+    o.run("parallel O A flap H")
+    assert _moved(o, before) == "EH"
+    assert departures(o.document.steps[-1]) == []
+
+
+def test_the_departure_check_finds_a_flap_turned_down_through_the_stack():
+    # Its own check: the top layer of a square folded in half, turned the wrong way (away from
+    # the viewer, down through the layer under it) - no edge crosses a face, yet paper passes
+    # through paper.
+    from origami_repl import Origami
+    from origami_repl.paper.folds import Crease, turn_faces
+    from stacks import departures, pierced
+
+    o = Origami().run("point E mid A B", "point F mid D C", "parallel E F")
+    sheet = o.document.sheet
+    e, f = o.point("E"), o.point("F")
+    crease = Crease(e, (f - e) / np.linalg.norm(f - e), np.array([0.0, 0.0, 1.0]))
+    top = sheet.layer * sheet.face_normals[:, 2]
+    moving = top == top.max()
+    cut = np.cross(crease.normal, crease.direction)
+    middle = sheet.positions[:, list(sheet.faces[int(np.flatnonzero(moving)[0])])].mean(axis=1)
+    cut = cut if cut @ (middle - e) > 0 else -cut
+    wrong = turn_faces(sheet, moving, crease, cut, -np.pi / 2, 9, "wrong")
+    assert departures(wrong) != []
+    assert all(pierced(wrong.start.faces, p) == [] for p in wrong.all_frames(frames=9))
+    right = turn_faces(sheet, moving, crease, cut, np.pi / 2, 9, "right")
+    assert departures(right) == []

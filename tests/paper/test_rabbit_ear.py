@@ -254,3 +254,14 @@ def test_bad_rabbit_ear_is_refused_with_its_words_and_changes_nothing(setup, lin
     if subject is not None:
         assert info.value.subject == subject
     assert o.document is doc  # the document as it was: sheet, points, steps, settings
+
+
+@pytest.mark.parametrize("line, caret", [
+    ("rabbit A B C toward B", "                    ^"),  # the word after `toward`, not the ear
+    ("rabbit A B A", "           ^"),  # the second A, the one repeated
+    ("rabbit A A C", "         ^"),
+])
+def test_a_refused_rabbit_ear_points_at_the_word_at_fault(line, caret):
+    with pytest.raises(OrigamiError) as e:
+        Origami().run(line)
+    assert str(e.value).splitlines()[:2] == [line, caret]

@@ -18,7 +18,7 @@ from origami_repl.paper.compound import vertex_of
 from origami_repl.paper.isometry import report
 from origami_repl.paper.layers import ties
 from origami_repl.paper.sheet import edge_key
-from stacks import stack_at
+from stacks import pierced, stack_at
 
 # The square folded in half along AC (B onto D): a two-layer triangle ACD whose spine is AC, tip
 # A. S is a quarter of the way up the spine; P on the open edge DA, a quarter of the way down
@@ -160,34 +160,12 @@ def test_inside_reverse_fold_along_a_crease_leaning_back_from_the_tip_is_refused
     assert np.array_equal(before, o.positions()) and o.steps == 1
 
 
-def _pierced(faces, pos, margin=1e-6):
-    """(face, face, edge) where an edge of one face crosses the inside of another face: the paper
-    passing through itself (faces touching along a shared edge or corner do not count)."""
-    out = []
-    for g, cg in enumerate(faces):
-        p = pos[:, list(cg)]
-        n = np.cross(p[:, 1] - p[:, 0], p[:, 2] - p[:, 0])
-        n /= np.linalg.norm(n)
-        for f, cf in enumerate(faces):
-            for a, b in zip(cf, cf[1:] + cf[:1]):
-                if f == g or (a in cg and b in cg):
-                    continue
-                da, db = (pos[:, a] - p[:, 0]) @ n, (pos[:, b] - p[:, 0]) @ n
-                if da * db >= 0 or min(abs(da), abs(db)) < margin:
-                    continue
-                x = pos[:, a] + (pos[:, b] - pos[:, a]) * da / (da - db)
-                edges = np.roll(p, -1, axis=1) - p
-                if all(np.cross(edges[:, i], x - p[:, i]) @ n > margin * np.linalg.norm(edges[:, i]) for i in range(len(cg))):
-                    out.append((f, g, (a, b)))
-    return out
-
-
 def test_the_piercing_check_finds_a_face_through_another():
     faces = ((0, 1, 2), (0, 3, 4))
     pos = np.array([[0, 0, 0], [10, 0, 0], [0, 10, 0], [2, 2, -5], [2, 3, 5]], dtype=float).T
-    assert _pierced(faces, pos) == [(1, 0, (3, 4))]
+    assert pierced(faces, pos) == [(1, 0, (3, 4))]
     pos[:, 3] = (2, 2, 1)  # both ends above the first triangle: touching at 0 only
-    assert _pierced(faces, pos) == []
+    assert pierced(faces, pos) == []
 
 
 @pytest.mark.parametrize("setup, fold", [
@@ -201,7 +179,7 @@ def test_the_paper_never_passes_through_itself_on_the_way(setup, fold):
     o = Origami().run(*setup, fold)
     step = o.document.steps[-1]
     for k, pos in enumerate(step.all_frames(frames=193)):
-        assert _pierced(step.start.faces, pos) == [], k
+        assert pierced(step.start.faces, pos) == [], k
 
 
 def test_outside_reverse_fold_along_a_pre_made_crease_ends_as_without_it():

@@ -14,6 +14,7 @@ from origami_repl import Origami
 from origami_repl.errors import OrigamiError
 from origami_repl.paper.isometry import report
 from origami_repl.paper.layers import ties
+from stacks import departures, pierced
 
 SESSIONS = Path(__file__).resolve().parents[2] / "sessions"
 KITE = "0.259891532474145"  # PX/PQ: the leg's lower edge folded onto the middle line
@@ -71,6 +72,14 @@ def test_neck_inside_reverse_fold_ends_mirrored_in_its_crease_between_the_halves
     assert "tip" in kinds and kinds[0] == "body" and kinds[-1] == "body"
     first, last = kinds.index("tip"), len(kinds) - 1 - kinds[::-1].index("tip")
     assert set(kinds[first : last + 1]) == {"tip"}  # the tip's layers stay together
+    # The body (everything but the tip) is back where it was: the bent wedges closed again.
+    moved = np.linalg.norm(end.positions - step.start.positions, axis=0) > 1e-9
+    body = [f for f in range(end.face_count) if f not in tip]
+    assert not any(moved[v] for f in body for v in end.faces[f] if not any(v in end.faces[t] for t in tip))
+    # The paper never passes through itself: no layer leaves its stack through another, no
+    # edge crosses a face in any frame.
+    assert departures(step) == []
+    assert all(pierced(step.start.faces, p) == [] for p in step.all_frames(frames=49))
     # Never stretched, in any frame, and no frame jumps.
     frames = step.all_frames(frames=97)
     assert report(step.start, frames).max_rel_err <= 1e-9
