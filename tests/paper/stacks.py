@@ -30,7 +30,7 @@ def pierced(faces, pos, margin=1e-6):
     out = []
     for g, cg in enumerate(faces):
         p = pos[:, list(cg)]
-        n = np.cross(p[:, 1] - p[:, 0], p[:, 2] - p[:, 0])
+        n = np.cross(p, np.roll(p, -1, axis=1), axis=0).sum(axis=1)  # Newell: first corners may be in line
         n /= np.linalg.norm(n)
         da, db = n @ (pos[:, ea] - p[:, [0]]), n @ (pos[:, eb] - p[:, [0]])
         cand = (da * db < 0) & (np.minimum(np.abs(da), np.abs(db)) >= margin)
