@@ -21,12 +21,12 @@ import numpy as np
 
 from ..errors import FoldError
 from .compound import vertex_names
-from .geometry import rotation_matrices, unit
+from .geometry import unit
 from .isometry import face_pairs, report
 from .layers import order_from_approach
 from .motion import Step
 from .points import PaperPoint, faces_holding, lookup
-from .sheet import Sheet, signed_fold_angle
+from .sheet import Sheet
 from .solver import CompoundPath, Constraints
 
 
@@ -58,7 +58,14 @@ def _tree(sheet: Sheet, root: int):
 
 
 class FoldKinematics:
-    """Faces placed by turning each tree edge by a fraction of its fold-angle change."""
+    """Faces placed by turning each tree edge by a fraction of its fold-angle change.
+
+    Every sample fraction is computed at once: the tree is walked level by level (all faces at
+    one depth from their parents in one stacked matmul), each face's vertices placed in one
+    stacked matmul per cycle length. numpy's stacked matmul calls the same BLAS routine per
+    item as a lone 3 x 3 product does, so each sample's numbers are exactly those of composing
+    its face motions one by one (tests/paper/test_kinematics.py compares with that loop).
+    """
 
     def __init__(self, sheet: Sheet, root: int, change: dict[tuple[int, int], float]):
         self.sheet = sheet
@@ -66,55 +73,127 @@ class FoldKinematics:
         if len(self.tree) != sheet.face_count:
             raise FoldError("the paper is in pieces; cannot collapse it")
         pos = sheet.positions
-        # For each tree edge, the turn direction that increases its fold angle (checked once).
+        # Each tree edge turns face g about the edge line from e[0] to e[1]. The fold angle
+        # (sheet.signed_fold_angle) is measured about the edge as it runs in the parent face f,
+        # valley positive, which is a clockwise turn of g's normal about that direction; so a
+        # turn of g by +phi about e[0] -> e[1] changes the fold angle by -phi where f runs
+        # e[0] -> e[1], and by +phi where it runs e[1] -> e[0].
         self.turn = {}
         for g, f, e in self.tree[1:]:
             delta = change.get(e, 0.0)
             if abs(delta) < 1e-9:
                 continue
             axis = unit(pos[:, e[1]] - pos[:, e[0]])
-            before = signed_fold_angle(pos, sheet.faces[f], sheet.faces[g], e)
-            probe = pos.copy()
-            r = rotation_matrices(axis, np.array([np.radians(1.0)]))[0]
-            idx = list(sheet.faces[g])
-            probe[:, idx] = r @ (pos[:, idx] - pos[:, [e[0]]]) + pos[:, [e[0]]]
-            after = signed_fold_angle(probe, sheet.faces[f], sheet.faces[g], e)
-            step = ((after - before + 180.0) % 360.0) - 180.0
-            self.turn[(g, e)] = (axis, np.radians(delta) * (1.0 if step > 0 else -1.0))
+            cyc = sheet.faces[f]
+            forward = cyc[(cyc.index(e[0]) + 1) % len(cyc)] == e[1]
+            self.turn[(g, e)] = (axis, np.radians(delta) * (-1.0 if forward else 1.0))
+        self._plan()
+
+    def _plan(self) -> None:
+        """Arrays for the batched walk: tree levels, the turning edges, face-vertex incidences."""
+        sheet, tree = self.sheet, self.tree
+        slot = {g: k for k, (g, _, _) in enumerate(tree)}  # face -> its place in the tree order
+        self._slot = np.array([slot[f] for f in range(sheet.face_count)], dtype=int)
+        depth = [0] * len(tree)
+        turns = []  # (tree slot, axis, angle, pivot) of each turning edge
+        for k, (g, f, e) in enumerate(tree[1:], start=1):
+            depth[k] = depth[slot[f]] + 1
+            if (g, e) in self.turn:
+                axis, angle = self.turn[(g, e)]
+                turns.append((k, axis, angle, sheet.positions[:, e[0]]))
+        turn_of = {k: i for i, (k, *_) in enumerate(turns)}
+        self._axis = np.array([a for _, a, _, _ in turns], dtype=float).reshape(-1, 3)
+        self._angle = np.array([a for _, _, a, _ in turns], dtype=float)
+        self._pivot = np.array([p for _, _, _, p in turns], dtype=float).reshape(-1, 3)
+        self._levels = []
+        for d in range(1, max(depth) + 1):
+            members = np.array([k for k in range(len(tree)) if depth[k] == d], dtype=int)
+            parents = np.array([slot[tree[k][1]] for k in members], dtype=int)
+            turning = np.array([k in turn_of for k in members], dtype=bool)
+            which = np.array([turn_of[k] for k in members if k in turn_of], dtype=int)
+            self._levels.append((members, parents, turning, which))
+        # Incidences in face order, then cycle order: a vertex takes its place from the first
+        # face holding it, and the others are measured against that place.
+        faces = sheet.faces
+        starts = np.cumsum([0] + [len(c) for c in faces])
+        vert = np.array([v for c in faces for v in c], dtype=int)
+        self._groups = []
+        for k in sorted({len(c) for c in faces}):
+            fs = [f for f, c in enumerate(faces) if len(c) == k]
+            cols = np.array([faces[f] for f in fs], dtype=int)  # (Fk, k)
+            # Each face's corners as a (3, k) C-ordered block, as the lone product gets them.
+            corners = np.ascontiguousarray(sheet.positions[:, cols].transpose(1, 0, 2))
+            where = (starts[fs][:, None] + np.arange(k)[None]).ravel()
+            self._groups.append((np.array(fs, dtype=int), corners, where))
+        first = np.full(sheet.vertex_count, -1, dtype=int)
+        held, at = np.unique(vert, return_index=True)  # each vertex's first incidence
+        first[held] = at
+        self._incidences = len(vert)
+        self._first = first
+        self._later = np.flatnonzero(first[vert] != np.arange(len(vert)))
+        self._later_first = first[vert[self._later]]
+
+    def _rotations(self, t: np.ndarray) -> np.ndarray:
+        """(T, E, 3, 3): each turning edge's rotation at each fraction, as rotation_matrices
+        computes it (same operations in the same order, element by element)."""
+        k = self._axis
+        kx = np.zeros((len(k), 3, 3))
+        kx[:, 0, 1], kx[:, 0, 2] = -k[:, 2], k[:, 1]
+        kx[:, 1, 0], kx[:, 1, 2] = k[:, 2], -k[:, 0]
+        kx[:, 2, 0], kx[:, 2, 1] = -k[:, 1], k[:, 0]
+        angles = t[:, None] * self._angle[None]  # (T, E)
+        s = np.sin(angles)[..., None, None]
+        c = np.cos(angles)[..., None, None]
+        return np.eye(3)[None, None] + s * kx[None] + (1.0 - c) * (kx @ kx)[None]
+
+    def motions(self, t) -> tuple[np.ndarray, np.ndarray]:
+        """Each face's rigid motion from its start place at fractions t (T,): rotations
+        (T, f, 3, 3) and translations (T, f, 3), indexed by face."""
+        t = np.asarray(t, dtype=float).reshape(-1)
+        n = len(self.tree)
+        rot = np.empty((len(t), n, 3, 3))
+        shift = np.empty((len(t), n, 3))
+        rot[:, 0] = np.eye(3)
+        shift[:, 0] = 0.0
+        turn = self._rotations(t)
+        for members, parents, turning, which in self._levels:
+            rf, tf = rot[:, parents], shift[:, parents]
+            if which.size:
+                r, p = turn[:, which], self._pivot[which]
+                # Turn about the edge's start line, then move with the parent face.
+                rp = (r @ p[None, :, :, None])[..., 0]
+                moved = (rf[:, turning] @ (p[None] - rp)[..., None])[..., 0] + tf[:, turning]
+                rf[:, turning] = rf[:, turning] @ r
+                tf[:, turning] = moved
+            rot[:, members], shift[:, members] = rf, tf
+        return rot[:, self._slot], shift[:, self._slot]
 
     def faces_at(self, t: float) -> dict[int, tuple[np.ndarray, np.ndarray]]:
         """Each face's rigid motion (R (3,3), translation (3,)) from its start place at fraction t."""
-        pos = self.sheet.positions
-        motion = {self.tree[0][0]: (np.eye(3), np.zeros(3))}
-        for g, f, e in self.tree[1:]:
-            rf, tf = motion[f]
-            if (g, e) in self.turn:
-                axis, angle = self.turn[(g, e)]
-                r = rotation_matrices(axis, np.array([angle * t]))[0]
-                p = pos[:, e[0]]
-                # Turn about the edge's start line, then move with the parent face.
-                rg = rf @ r
-                tg = rf @ (p - r @ p) + tf
-            else:
-                rg, tg = rf, tf
-            motion[g] = (rg, tg)
-        return motion
+        rot, shift = self.motions(np.array([t]))
+        return {f: (rot[0, f], shift[0, f]) for f in range(self.sheet.face_count)}
+
+    def positions_many(self, t) -> tuple[np.ndarray, np.ndarray]:
+        """(T, 3, n) positions at fractions t (T,), and per fraction the largest disagreement
+        between faces on a vertex (T,)."""
+        t = np.asarray(t, dtype=float).reshape(-1)
+        rot, shift = self.motions(t)
+        placed = np.empty((len(t), self._incidences, 3))
+        for faces, corners, where in self._groups:
+            p = rot[:, faces] @ corners[None] + shift[:, faces, :, None]  # (T, Fk, 3, k)
+            placed[:, where] = p.transpose(0, 1, 3, 2).reshape(len(t), -1, 3)
+        out = np.full((len(t), self.sheet.vertex_count, 3), np.nan)
+        have = self._first >= 0
+        out[:, have] = placed[:, self._first[have]]
+        d = placed[:, self._later] - placed[:, self._later_first]
+        dist = np.sqrt(d[..., 0] * d[..., 0] + d[..., 1] * d[..., 1] + d[..., 2] * d[..., 2])
+        worst = dist.max(axis=1) if dist.shape[1] else np.zeros(len(t))
+        return np.ascontiguousarray(out.transpose(0, 2, 1)), worst
 
     def positions_at(self, t: float) -> tuple[np.ndarray, float]:
         """(3, n) positions at fraction t, and the largest disagreement between faces on a vertex."""
-        motion = self.faces_at(t)
-        pos = self.sheet.positions
-        out = np.full(pos.shape, np.nan)
-        worst = 0.0
-        for f, cyc in enumerate(self.sheet.faces):
-            r, tr = motion[f]
-            idx = list(cyc)
-            placed = r @ pos[:, idx] + tr[:, None]
-            have = ~np.isnan(out[0, idx])
-            if have.any():
-                worst = max(worst, float(np.max(np.linalg.norm(out[:, idx][:, have] - placed[:, have], axis=0))))
-            out[:, idx] = np.where(np.isnan(out[:, idx]), placed, out[:, idx])
-        return out, worst
+        out, worst = self.positions_many(np.array([t]))
+        return out[0], float(worst[0])
 
 
 def collapse(
@@ -150,7 +229,7 @@ def collapse(
     constraints = Constraints(a, b, np.linalg.norm(sheet.paper[a] - sheet.paper[b], axis=1), solved)
 
     def seeded(t: np.ndarray) -> np.ndarray:
-        return np.stack([kin.positions_at(float(ti))[0] for ti in t])
+        return kin.positions_many(t)[0]
 
     path = CompoundPath(sheet.positions, seeded, constraints, names, end=end[:, solved])
 

@@ -42,7 +42,7 @@ class _Leg:
             raise FoldError(f"{what}: the paper cannot take the fold angles asked for (it would tear or stretch)")
         self.rigid = False
         grid = np.linspace(0.0, 1.0, 33)
-        if max(self.kin.positions_at(float(t))[1] for t in grid) <= sheet.eps:
+        if self.kin.positions_many(grid)[1].max() <= sheet.eps:
             # Every face agrees where every vertex is all along: the fold angles are consistent
             # at each fraction, so the turns themselves are the motion (nothing to solve). Newton
             # is not used here because a folded-flat start is a branch point it can leave.
@@ -52,10 +52,11 @@ class _Leg:
         # Faces the fold angles leave where they are stay exactly there (they are not solved:
         # left free, Newton could turn a flat-folded layer a hair through the one under it).
         fixed = set(sheet.faces[root])
-        for t in (0.5, 1.0):
-            for f, (r, tr) in self.kin.faces_at(t).items():
-                if np.allclose(r, np.eye(3), atol=1e-12) and np.allclose(tr, 0.0, atol=sheet.eps):
-                    fixed.update(sheet.faces[f])
+        rot, shift = self.kin.motions(np.array([0.5, 1.0]))
+        # np.allclose's test, face by face and at both fractions at once.
+        still = np.isclose(rot, np.eye(3), atol=1e-12).all(axis=(2, 3)) & np.isclose(shift, 0.0, atol=sheet.eps).all(axis=2)
+        for f in np.flatnonzero(still.any(axis=0)):
+            fixed.update(sheet.faces[f])
         solved = np.array([v for v in range(sheet.vertex_count) if v not in fixed])
         self.fixed = np.array(sorted(fixed), dtype=int)
         self.start = sheet.positions
@@ -100,7 +101,7 @@ class _Leg:
         return path
 
     def seeded(self, t: np.ndarray) -> np.ndarray:
-        out = np.stack([self.kin.positions_at(float(ti))[0] for ti in t])
+        out = self.kin.positions_many(t)[0]
         if not self.rigid:
             out[:, :, self.fixed] = self.start[:, self.fixed]  # a shared corner may be placed by a moving face first
         return out
@@ -188,10 +189,12 @@ def keyed_fold(
     def solver(_a, posed, t):
         out = posed.copy()
         t = np.asarray(t, dtype=float)
-        for i, ti in enumerate(t):
-            k = min(int(ti * m), m - 1)
-            local = ti * m - k
-            out[i] = legs[k].frames(np.array([local]))[0]
+        leg = np.minimum((t * m).astype(int), m - 1)
+        # Each leg's frames in one call (its seeds and its Newton polish batched; a frame's
+        # answer does not depend on the others in its batch).
+        for k in np.unique(leg):
+            at = np.flatnonzero(leg == k)
+            out[at] = legs[k].frames(t[at] * m - k)
         return out
 
     step = Step(kind, text, sheet, end, (), frames, solver=solver, info={"names": names})

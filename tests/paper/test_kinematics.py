@@ -1,0 +1,104 @@
+"""Forward kinematics over the face tree (collapse.FoldKinematics), the seed of every collapse and
+named fold: the batched walk places each vertex where turning the faces one by one does.
+
+The reference below is the plain loop: for one fraction t, walk the tree from the fixed face,
+each face its parent's motion composed with its crease's turn by t times its fold-angle change,
+then each vertex where the first face holding it puts it, and the largest gap between faces
+sharing a vertex.
+"""
+
+from pathlib import Path
+
+import numpy as np
+import pytest
+
+from origami_repl import Origami
+from origami_repl.language.interpreter import Interpreter
+from origami_repl.paper import collapse as collapse_mod
+from origami_repl.paper.collapse import FoldKinematics
+from origami_repl.paper.geometry import rotation_matrices
+
+ROOT = Path(__file__).resolve().parents[2]
+FRACTIONS = np.concatenate([np.linspace(0.0, 1.0, 17), [0.98, 1.0 / 3.0]])
+
+
+def reference(kin: FoldKinematics, t: float) -> tuple[np.ndarray, float]:
+    pos = kin.sheet.positions
+    motion = {kin.tree[0][0]: (np.eye(3), np.zeros(3))}
+    for g, f, e in kin.tree[1:]:
+        rf, tf = motion[f]
+        if (g, e) in kin.turn:
+            axis, angle = kin.turn[(g, e)]
+            r = rotation_matrices(axis, np.array([angle * t]))[0]
+            p = pos[:, e[0]]
+            motion[g] = (rf @ r, rf @ (p - r @ p) + tf)
+        else:
+            motion[g] = (rf, tf)
+    out = np.full(pos.shape, np.nan)
+    worst = 0.0
+    for f, cyc in enumerate(kin.sheet.faces):
+        r, tr = motion[f]
+        for v in cyc:
+            placed = r @ pos[:, v] + tr
+            if np.isnan(out[0, v]):
+                out[:, v] = placed
+            else:
+                worst = max(worst, float(np.linalg.norm(out[:, v] - placed)))
+    return out, worst
+
+
+def kinematics_built_by(monkeypatch, session: str) -> list[FoldKinematics]:
+    """Every FoldKinematics that replaying a shipped session builds (collapse, each key leg)."""
+    made = []
+    init = FoldKinematics.__init__
+
+    def recording(self, *args, **kwargs):
+        init(self, *args, **kwargs)
+        made.append(self)
+
+    monkeypatch.setattr(collapse_mod.FoldKinematics, "__init__", recording)
+    path = ROOT / "sessions" / session
+    Interpreter(base_dir=path.parent).load_file(path)
+    return made
+
+
+@pytest.mark.parametrize("session", ["preliminary_base.ori", "waterbomb_base.ori", "bird_base.ori", "inside_reverse.ori"])
+def test_batched_positions_agree_with_turning_the_faces_one_by_one(monkeypatch, session):
+    made = kinematics_built_by(monkeypatch, session)
+    assert made, "the session builds no face tree"
+    for kin in made:
+        size = kin.sheet.size
+        batch, gaps = kin.positions_many(FRACTIONS)
+        assert batch.shape == (len(FRACTIONS), 3, kin.sheet.vertex_count)
+        for i, t in enumerate(FRACTIONS):
+            want, gap = reference(kin, float(t))
+            np.testing.assert_allclose(batch[i], want, rtol=0, atol=1e-12 * size)
+            assert abs(gaps[i] - gap) <= 1e-12 * size
+            one, one_gap = kin.positions_at(float(t))
+            np.testing.assert_array_equal(one, batch[i])  # a lone fraction is the same as in a batch
+            assert one_gap == gaps[i]
+
+
+def test_collapse_of_the_diagonal_turns_d_about_ac_as_fig5_does():
+    """The diagonal fold B onto D made as a collapse of the pre-creased diagonal AC (the paper's
+    Fig. 5): at half the turn corner D stands straight above the middle of AC, s/sqrt(2) high,
+    and at the end it lies on B; A and C never move."""
+    o = Origami().run("diag B D unfold")
+    sheet = o.document.sheet
+    s = sheet.size
+    (e,) = list(sheet.creases)
+    c = sheet.paper[list(e)]
+    assert {tuple(c[0]), tuple(c[1])} == {(0.0, 0.0), (s, s)}
+    a, b, cc, d = range(4)  # the corners keep their ids A B C D
+    root = next(f for f, cyc in enumerate(sheet.faces) if b in cyc)
+    kin = FoldKinematics(sheet, root, {e: 180.0})
+    pos, gaps = kin.positions_many(np.array([0.0, 0.5, 1.0]))
+    assert np.all(gaps <= 1e-12 * s)  # the two faces agree on A and C all along
+    np.testing.assert_allclose(pos[0], sheet.positions, atol=1e-12 * s)
+    for t in range(3):
+        np.testing.assert_allclose(pos[t][:, [a, b, cc]], sheet.positions[:, [a, b, cc]], atol=1e-12 * s)
+    np.testing.assert_allclose(abs(pos[1][2, d]), s / np.sqrt(2.0), atol=1e-9)
+    np.testing.assert_allclose(pos[1][:2, d], [s / 2, s / 2], atol=1e-9)
+    np.testing.assert_allclose(pos[2][:, d], [s, 0.0, 0.0], atol=1e-9)
+    # A valley fold (positive change) turns D up, toward the viewer on the front.
+    assert pos[1][2, d] > 0
