@@ -33,8 +33,8 @@ APPROACH = 0.98  # the fraction of the last leg whose frame tells the layer orde
 class _Leg:
     """One leg between two keys: kinematic seed, solved path, end positions."""
 
-    def __init__(self, sheet: Sheet, root: int, targets: dict, names: dict, what: str):
-        current = sheet.settled_fold_angles()
+    def __init__(self, sheet: Sheet, root: int, targets: dict, names: dict, what: str, current: dict | None = None):
+        current = sheet.settled_fold_angles() if current is None else current
         change = {e: targets[e] - current[e] for e in targets if abs(targets[e] - current[e]) > 1e-6}
         self.kin = FoldKinematics(sheet, root, change)
         self.end, disagreement = self.kin.positions_at(1.0)
@@ -168,10 +168,14 @@ def keyed_fold(
     Path), the face `root` held still. The end layer order is read off a frame just before the end."""
     names = vertex_names(sheet, points)
     last = keys[-1].targets if isinstance(keys[-1], Path) else keys[-1]
-    _check_maekawa(sheet, sheet.settled_fold_angles(), last, names)
+    now = sheet.settled_fold_angles()
+    _check_maekawa(sheet, now, last, names)
     legs, here = [], sheet
     for targets in keys:
-        leg = _PathLeg(targets) if isinstance(targets, Path) else _Leg(here, root, targets, names, what)
+        # The first leg starts from `sheet`, whose angles are at hand (reading them is a loop
+        # over every edge).
+        current = now if here is sheet else None
+        leg = _PathLeg(targets) if isinstance(targets, Path) else _Leg(here, root, targets, names, what, current)
         # Every key's order is read off its own approach: the next leg starts from it.
         approach = leg.frames(np.array([APPROACH]))[0]
         layer = order_from_approach(here, leg.end, approach)
@@ -185,16 +189,24 @@ def keyed_fold(
         creases.update(crease_senses)
     end = Sheet(sheet.size, sheet.paper, here.positions, sheet.faces, here.layer, creases)
     m = len(legs)
+    made: dict[bytes, np.ndarray] = {}  # the last fractions asked and their frames
 
     def solver(_a, posed, t):
-        out = posed.copy()
         t = np.asarray(t, dtype=float)
+        key = t.tobytes()
+        if key in made:
+            # The same frames again (the stretch check below asks for every frame, and so does
+            # a replay): the step never changes, so neither do they.
+            return made[key].copy()
+        out = posed.copy()
         leg = np.minimum((t * m).astype(int), m - 1)
         # Each leg's frames in one call (its seeds and its Newton polish batched; a frame's
         # answer does not depend on the others in its batch).
         for k in np.unique(leg):
             at = np.flatnonzero(leg == k)
             out[at] = legs[k].frames(t[at] * m - k)
+        made.clear()
+        made[key] = out.copy()
         return out
 
     step = Step(kind, text, sheet, end, (), frames, solver=solver, info={"names": names})
