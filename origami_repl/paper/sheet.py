@@ -124,15 +124,31 @@ class Sheet:
         """Signed fold angle in degrees of every interior edge, valley positive (FOLD's sign).
 
         The angle is how far the two faces have turned from lying flat; valley means they have
-        turned toward their front sides.
+        turned toward their front sides. (signed_fold_angle for every edge at once.)
         """
-        pos = self.positions if positions is None else positions
-        out = {}
-        for e, fs in self.edge_faces.items():
-            if len(fs) != 2:
-                continue
-            out[e] = signed_fold_angle(pos, self.faces[fs[0]], self.faces[fs[1]], e)
-        return out
+        if positions is None:
+            return dict(self._own_fold_angles)
+        return self._angle_plan.angles(positions)
+
+    @cached_property
+    def _angle_plan(self) -> "_FoldAngles":
+        return _FoldAngles(self.faces, self.edge_faces)
+
+    @cached_property
+    def _own_fold_angles(self) -> Mapping[tuple[int, int], float]:
+        # A sheet never changes, and a named fold reads its angles several times.
+        return MappingProxyType(self._angle_plan.angles(self.positions))
+
+    @cached_property
+    def _settled_fold_angles(self) -> Mapping[tuple[int, int], float]:
+        out = self.fold_angles()
+        for e, a in out.items():
+            if abs(abs(a) - 180.0) < 1e-6:
+                f, g = self.edge_faces[e]
+                s = float(self.layer[f] + self.layer[g])
+                if s != 0.0:
+                    out[e] = 180.0 if s < 0 else -180.0
+        return MappingProxyType(out)
 
     def settled_fold_angles(self) -> dict[tuple[int, int], float]:
         """fold_angles() of this state, each fold lying flat given the sense its layers show.
@@ -142,21 +158,14 @@ class Sheet:
         other's front side, that is when the second face's offset along the first's normal
         (minus its own, the normals being opposite) is above the first's. A tie keeps the
         reading."""
-        out = self.fold_angles()
-        for e, a in out.items():
-            if abs(abs(a) - 180.0) < 1e-6:
-                f, g = self.edge_faces[e]
-                s = float(self.layer[f] + self.layer[g])
-                if s != 0.0:
-                    out[e] = 180.0 if s < 0 else -180.0
-        return out
+        return dict(self._settled_fold_angles)
 
     def edge_kind(self, e: tuple[int, int], angle: float | None = None) -> str:
         """The kind of edge `e` in this state: B, V, M (folded now), F (a flat crease) or U."""
         fs = self.edge_faces[e]
         if len(fs) == 1:
             return BOUNDARY
-        a = self.fold_angles()[e] if angle is None else angle
+        a = self._own_fold_angles[e] if angle is None else angle
         if abs(a) > 1e-6:
             return VALLEY if a > 0 else MOUNTAIN
         return FLAT if e in self.creases else UNCREASED
@@ -205,6 +214,67 @@ def signed_fold_angle(pos: np.ndarray, face_f, face_g, e) -> float:
     sin = -float(np.dot(np.cross(nf, ng), d))
     cos = float(np.dot(nf, ng))
     return float(np.degrees(np.arctan2(sin, cos)))
+
+
+class _FoldAngles:
+    """signed_fold_angle of every interior edge of a mesh at once, with the same numbers.
+
+    Every step is the one signed_fold_angle takes, done for all faces or edges together:
+    np.cross's products row by row, the Newell sum face by face in cycle order (as numpy sums a
+    (k, 3) array's rows), each dot product and squared norm as a stacked (1, 3) @ (3, 1)
+    matmul, which numpy hands to the same BLAS dot as np.dot and np.linalg.norm of a vector
+    (tests/paper/test_fold_angles.py compares the two on every shipped session's states).
+    """
+
+    def __init__(self, faces, edge_faces):
+        self.face_count = len(faces)
+        self.groups = []  # (face ids (Fk,), their cycles (Fk, k)) per cycle length k
+        for k in sorted({len(c) for c in faces}):
+            fs = [f for f, c in enumerate(faces) if len(c) == k]
+            self.groups.append((np.array(fs, dtype=int), np.array([faces[f] for f in fs], dtype=int)))
+        self.edges, f, g, a, b = [], [], [], [], []
+        for e, fs in edge_faces.items():
+            if len(fs) != 2:
+                continue
+            cf = faces[fs[0]]
+            i = cf.index(e[0])
+            head, tail = (e[0], e[1]) if cf[(i + 1) % len(cf)] == e[1] else (e[1], e[0])
+            self.edges.append(e)
+            f.append(fs[0])
+            g.append(fs[1])
+            a.append(head)
+            b.append(tail)
+        self.f, self.g = np.array(f, dtype=int), np.array(g, dtype=int)
+        self.a, self.b = np.array(a, dtype=int), np.array(b, dtype=int)
+
+    def normals(self, pos: np.ndarray) -> np.ndarray:
+        """(f, 3) each face's _unit_normal."""
+        out = np.empty((self.face_count, 3))
+        for fs, cycles in self.groups:
+            xyz = np.ascontiguousarray(pos[:, cycles].transpose(1, 2, 0))  # (Fk, k, 3) corners
+            c = np.cross(xyz, np.roll(xyz, -1, axis=1))
+            total = c[:, 0]
+            for j in range(1, cycles.shape[1]):
+                total = total + c[:, j]
+            n = 0.5 * total
+            out[fs] = n / np.sqrt(_dots(n, n))[:, None]
+        return out
+
+    def angles(self, pos: np.ndarray) -> dict[tuple[int, int], float]:
+        if not self.edges:
+            return {}
+        normals = self.normals(pos)
+        d = np.ascontiguousarray((pos[:, self.b] - pos[:, self.a]).T)
+        d = d / np.sqrt(_dots(d, d))[:, None]
+        nf, ng = normals[self.f], normals[self.g]
+        sin = -_dots(np.cross(nf, ng), d)
+        cos = _dots(nf, ng)
+        return dict(zip(self.edges, np.degrees(np.arctan2(sin, cos)).tolist()))
+
+
+def _dots(x: np.ndarray, y: np.ndarray) -> np.ndarray:
+    """(m,) dot products of the rows of two (m, 3) arrays, each as np.dot of the pair."""
+    return (np.ascontiguousarray(x)[:, None, :] @ np.ascontiguousarray(y)[:, :, None])[:, 0, 0]
 
 
 def new_square(size: float = 200.0) -> Sheet:
