@@ -541,6 +541,27 @@ def levels_of(low, high, top_first, lut, out):
 
 
 @njit(cache=True, nogil=True)
+def words_of(low, high, words, out):
+    """The planes -> (65536,) uint32 words[code] per pixel, top row first (the 24-bit view
+    as RGBX: `words` holds each 9-bit code's bytes R, G, B, 0, see FrameStore._rgbx).
+
+    The same codes as levels_of (unpack_codes' bit order), one word stored per pixel instead of
+    three bytes, so Pillow takes the rows without unpacking 3-byte pixels.
+    """
+    groups = SIZE // 8
+    for r in range(SIZE):
+        row = (SIZE - 1 - r) * SIZE
+        for j in range(groups):
+            x = _transpose8(low[r * groups + j])
+            hb = np.uint64(high[r * groups + j])
+            o = row + 8 * j
+            for i in range(8):
+                lo = (x >> np.uint64(8 * (7 - i))) & _BYTE
+                code = lo | (((hb >> np.uint64(7 - i)) & np.uint64(1)) << np.uint64(8))
+                out[o + i] = words[np.int64(code)]
+
+
+@njit(cache=True, nogil=True)
 def pack_levels(levels, low, high):
     """(256, 256, 3) levels 0..7, row 0 = Y 1 -> the planes (reference: from_levels)."""
     codes = np.empty(SIZE * SIZE, dtype=np.uint16)

@@ -57,7 +57,14 @@ def _scaled(pixels: np.ndarray, scale: int) -> np.ndarray:
 
 def to_image(store: FrameStore, scale: int = 1) -> Image.Image:
     """The frame as a Pillow RGB image, top row first, each pixel a scale x scale block."""
-    return Image.fromarray(_scaled(store.to_rgb24(), _check_scale(scale)))
+    scale = _check_scale(scale)
+    words = store._rgbx()
+    if words is None:
+        return Image.fromarray(_scaled(store.to_rgb24(), scale))
+    # Four bytes a pixel: Pillow copies the rows in, where three would be unpacked pixel by
+    # pixel (about 90 us a frame less, on a replay's ~1.3 ms of PNG encoding).
+    pixels = np.ascontiguousarray(_scaled(words, scale))
+    return Image.frombytes("RGB", (pixels.shape[1], pixels.shape[0]), pixels, "raw", "RGBX")
 
 
 def _frames_list(frames: Iterable[FrameStore]) -> list[FrameStore]:

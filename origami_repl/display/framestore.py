@@ -35,6 +35,10 @@ _BYTE_TO_LEVEL = np.full(256, -1, dtype=np.int16)
 _BYTE_TO_LEVEL[LEVEL_TO_BYTE] = np.arange(LEVELS)
 
 _SHIFTS = np.arange(BITS, dtype=np.uint8)
+# Each 9-bit code's 24-bit colour as the bytes R, G, B, 0 of one native uint32 (for `_rgbx`).
+_CODES = np.arange(1 << PLANES)
+_WORDS = np.stack([LEVEL_TO_BYTE[(_CODES >> (BITS * c)) & (LEVELS - 1)] for c in range(3)]
+                  + [np.zeros(1 << PLANES, dtype=np.uint8)], axis=1).view(np.uint32).reshape(-1)
 _IDENTITY = np.arange(LEVELS, dtype=np.uint8)
 GROUPS = SIZE * SIZE // 8  # eight-pixel groups: 32 per row
 
@@ -194,6 +198,16 @@ class FrameStore:
         bits = self.planes.reshape(3, BITS, SIZE, SIZE).astype(np.uint8)
         by_channel = (bits << _SHIFTS[None, :, None, None]).sum(axis=1, dtype=np.uint8)
         return np.ascontiguousarray(by_channel.transpose(1, 2, 0))
+
+    def _rgbx(self) -> np.ndarray | None:
+        """to_rgb24 with a fourth byte 0 per pixel, (256, 256, 4) uint8, from the kernels; None
+        without them. Pillow reads such rows ("RGBX") with a plain copy (export.to_image)."""
+        K = _kernels()
+        if K is None:
+            return None
+        out = np.empty((SIZE, SIZE, 4), dtype=np.uint8)
+        K.words_of(self._low, self._high, _WORDS, out.reshape(-1).view(np.uint32))
+        return out
 
     def to_rgb24(self) -> np.ndarray:
         """(256, 256, 3) uint8 image with row 0 the TOP row (Y = 256); level L as round(L*255/7)."""

@@ -16,7 +16,7 @@ from origami_repl.display.export import (
     write_png,
     write_png_sequence,
 )
-from origami_repl.display.framestore import FrameStore
+from origami_repl.display.framestore import SIZE, FrameStore
 from origami_repl.display.render import render
 from origami_repl.errors import LimitError, OrigamiError
 from scenes import square_two_faces, view_of
@@ -51,6 +51,27 @@ def test_to_image_is_the_24_bit_view_scaled_by_blocks():
     assert big.shape == (768, 768, 3)
     assert np.array_equal(big[::3, ::3], store.to_rgb24())
     assert np.array_equal(big[2::3, 1::3], store.to_rgb24())
+
+
+@pytest.mark.parametrize("jit", [True, False], ids=["kernels", "numpy"])
+def test_to_image_shows_each_of_the_512_colours_as_to_rgb24_does(jit):
+    """Every colour the nine planes can hold (section 5), top row first, with the compiled
+    read-out (four bytes a pixel) and without it: the same image."""
+    from origami_repl.display import fast
+
+    codes = np.arange(SIZE * SIZE) % 512  # every code 128 times, different along each row
+    levels = np.stack([(codes >> (3 * c)) & 7 for c in range(3)], axis=1).astype(np.uint8)
+    store = FrameStore.from_levels(levels.reshape(SIZE, SIZE, 3))
+    try:
+        fast.use_kernels(jit)
+        image, big = to_image(store), to_image(store, scale=2)
+        rgb = store.to_rgb24()
+    finally:
+        fast.use_kernels(True)
+    assert image.mode == "RGB" and image.size == (SIZE, SIZE)
+    assert np.array_equal(np.asarray(image), rgb)
+    assert np.array_equal(np.asarray(big)[1::2, ::2], rgb)
+    assert len(np.unique(rgb.reshape(-1, 3), axis=0)) == 512
 
 
 @pytest.mark.parametrize("scale", [0, 17, 2.5, True, "2"])
