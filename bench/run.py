@@ -130,6 +130,13 @@ def replay_public(path: Path, folder: Path) -> int:
 
 
 def bench_pipeline(cfg) -> list[dict]:
+    """Each session: the replay to PNG bytes (stages timed), bare encoding of the same frames
+    and the replay to files, each run measuring the three back to back.
+
+    "of bare" is the median over runs of each run's pipeline rate over the bare encode rate
+    measured right after it: a load spike from other work then slows both sides of the ratio
+    it lands in, instead of one of two medians taken apart.
+    """
     from origami_repl.language.interpreter import Interpreter
     from origami_repl.timeline import iter_frames
 
@@ -151,10 +158,10 @@ def bench_pipeline(cfg) -> list[dict]:
                 spent = sum(total.values())
                 fps_runs.append(frames / spent)
                 stages_runs.append({key: total[key] / spent for key in total})
-                files_runs.append(rate(lambda: replay_public(path, Path(tmp)), len(images),
-                                       cfg.seconds))
                 bare_runs.append(rate(lambda: [im.save(io.BytesIO(), format="PNG")
                                                for im in images], len(images), cfg.seconds))
+                files_runs.append(rate(lambda: replay_public(path, Path(tmp)), len(images),
+                                       cfg.seconds))
         row = {
             "session": path.name,
             "frames": len(images),
@@ -163,10 +170,11 @@ def bench_pipeline(cfg) -> list[dict]:
                       for key in ("engine", "render", "encode")},
             "pipeline_files_fps": spread(files_runs),
             "bare_png_encode_fps": spread(bare_runs),
+            "of_bare_encode_runs": spread([p / b for p, b in zip(fps_runs, bare_runs)]),
+            "files_of_bare_encode_runs": spread([f / b for f, b in zip(files_runs, bare_runs)]),
         }
-        row["of_bare_encode"] = row["pipeline_fps"]["median"] / row["bare_png_encode_fps"]["median"]
-        row["files_of_bare_encode"] = (row["pipeline_files_fps"]["median"]
-                                       / row["bare_png_encode_fps"]["median"])
+        row["of_bare_encode"] = row["of_bare_encode_runs"]["median"]
+        row["files_of_bare_encode"] = row["files_of_bare_encode_runs"]["median"]
         rows.append(row)
         print(f"  pipeline {path.name}: {row['pipeline_fps']['median']:.0f} frames/s", flush=True)
     return rows
@@ -381,14 +389,17 @@ def table(result: dict) -> str:
                      f" {fmt(r['pillow_painter_fps']):>20} | {r['x_matplotlib_draw']:>6.1f} | "
                      f"{r['x_pillow_painter']:>8.2f}")
     lines += ["", "3. Whole pipeline: replay to PNG (engine + render + encode), frames/s",
-              f"{'session':>18} | {'frames':>6} | {'pipeline':>20} | {'engine/render/encode':>20}"
-              f" | {'bare PNG encode':>20} | {'of bare':>7} | {'to files':>8}"]
+              f"{'session':>27} | {'frames':>6} | {'pipeline':>20} | {'engine/render/encode':>20}"
+              f" | {'bare PNG encode':>20} | {'of bare, per run':>16} | {'to files':>8}"]
     for r in result["pipeline"]:
         sh = r["share"]
         shares = f"{sh['engine']:.0%}/{sh['render']:.0%}/{sh['encode']:.0%}"
-        lines.append(f"{r['session']:>18} | {r['frames']:>6} | {fmt(r['pipeline_fps']):>20} | "
+        ratio = r.get("of_bare_encode_runs")
+        ratio = (f"{ratio['median']:.0%} [{ratio['min']:.0%}-{ratio['max']:.0%}]" if ratio
+                 else f"{r['of_bare_encode']:.0%}")
+        lines.append(f"{r['session']:>27} | {r['frames']:>6} | {fmt(r['pipeline_fps']):>20} | "
                      f"{shares:>20} | {fmt(r['bare_png_encode_fps']):>20} | "
-                     f"{r['of_bare_encode']:>7.0%} | {r['files_of_bare_encode']:>8.0%}")
+                     f"{ratio:>16} | {r['files_of_bare_encode']:>8.0%}")
     lines += ["", "4. Compound-fold solver: us per solved point per frame (squash step's systems)",
               f"{'frames':>6} | {'points':>6} | {'newton_batch':>22} | {'scipy fsolve':>22} | "
               f"{'x fsolve':>8} | {'max diff':>8}"]
