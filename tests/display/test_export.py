@@ -62,12 +62,15 @@ def test_to_image_shows_each_of_the_512_colours_as_to_rgb24_does(jit):
     codes = np.arange(SIZE * SIZE) % 512  # every code 128 times, different along each row
     levels = np.stack([(codes >> (3 * c)) & 7 for c in range(3)], axis=1).astype(np.uint8)
     store = FrameStore.from_levels(levels.reshape(SIZE, SIZE, 3))
+    had = fast.kernels() is not None
+    if jit and not had:
+        pytest.skip("the compiled kernels are off (ORIGAMI_NO_JIT) or numba is missing")
     try:
         fast.use_kernels(jit)
         image, big = to_image(store), to_image(store, scale=2)
         rgb = store.to_rgb24()
     finally:
-        fast.use_kernels(True)
+        fast.use_kernels(had)
     assert image.mode == "RGB" and image.size == (SIZE, SIZE)
     assert np.array_equal(np.asarray(image), rgb)
     assert np.array_equal(np.asarray(big)[1::2, ::2], rgb)
