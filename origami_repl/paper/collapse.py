@@ -176,6 +176,10 @@ class FoldKinematics:
     def positions_many(self, t) -> tuple[np.ndarray, np.ndarray]:
         """(T, 3, n) positions at fractions t (T,), and per fraction the largest disagreement
         between faces on a vertex (T,)."""
+        return self.sample(t)[:2]
+
+    def sample(self, t) -> tuple[np.ndarray, np.ndarray, np.ndarray, np.ndarray]:
+        """positions_many(t) and the faces' motions(t) they come from."""
         t = np.asarray(t, dtype=float).reshape(-1)
         rot, shift = self.motions(t)
         placed = np.empty((len(t), self._incidences, 3))
@@ -188,7 +192,7 @@ class FoldKinematics:
         d = placed[:, self._later] - placed[:, self._later_first]
         dist = np.sqrt(d[..., 0] * d[..., 0] + d[..., 1] * d[..., 1] + d[..., 2] * d[..., 2])
         worst = dist.max(axis=1) if dist.shape[1] else np.zeros(len(t))
-        return np.ascontiguousarray(out.transpose(0, 2, 1)), worst
+        return np.ascontiguousarray(out.transpose(0, 2, 1)), worst, rot, shift
 
     def positions_at(self, t: float) -> tuple[np.ndarray, float]:
         """(3, n) positions at fraction t, and the largest disagreement between faces on a vertex."""

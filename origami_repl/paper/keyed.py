@@ -37,12 +37,15 @@ class _Leg:
         current = sheet.settled_fold_angles() if current is None else current
         change = {e: targets[e] - current[e] for e in targets if abs(targets[e] - current[e]) > 1e-6}
         self.kin = FoldKinematics(sheet, root, change)
-        self.end, disagreement = self.kin.positions_at(1.0)
+        # The kinematics on the leg's grid, once: its end (t = 1), the rigidity test (on every
+        # other grid point, 33 fractions), the faces left still (t = 1/2 and 1), the seeds.
+        self.grid_t = np.linspace(0.0, 1.0, GRID + 1)
+        placed, gaps, rot, shift = self.kin.sample(self.grid_t)
+        self.end, disagreement = placed[-1].copy(), float(gaps[-1])
         if disagreement > sheet.eps * 1e3:
             raise FoldError(f"{what}: the paper cannot take the fold angles asked for (it would tear or stretch)")
         self.rigid = False
-        grid = np.linspace(0.0, 1.0, 33)
-        if self.kin.positions_many(grid)[1].max() <= sheet.eps:
+        if gaps[::2].max() <= sheet.eps:
             # Every face agrees where every vertex is all along: the fold angles are consistent
             # at each fraction, so the turns themselves are the motion (nothing to solve). Newton
             # is not used here because a folded-flat start is a branch point it can leave.
@@ -52,9 +55,10 @@ class _Leg:
         # Faces the fold angles leave where they are stay exactly there (they are not solved:
         # left free, Newton could turn a flat-folded layer a hair through the one under it).
         fixed = set(sheet.faces[root])
-        rot, shift = self.kin.motions(np.array([0.5, 1.0]))
+        at = [GRID // 2, GRID]  # t = 0.5 and 1
         # np.allclose's test, face by face and at both fractions at once.
-        still = np.isclose(rot, np.eye(3), atol=1e-12).all(axis=(2, 3)) & np.isclose(shift, 0.0, atol=sheet.eps).all(axis=2)
+        still = (np.isclose(rot[at], np.eye(3), atol=1e-12).all(axis=(2, 3))
+                 & np.isclose(shift[at], 0.0, atol=sheet.eps).all(axis=2))
         for f in np.flatnonzero(still.any(axis=0)):
             fixed.update(sheet.faces[f])
         solved = np.array([v for v in range(sheet.vertex_count) if v not in fixed])
@@ -65,16 +69,15 @@ class _Leg:
         a, b = pairs[keep, 0], pairs[keep, 1]
         c = Constraints(a, b, np.linalg.norm(sheet.paper[a] - sheet.paper[b], axis=1), solved)
         self.c = c
-        self.grid_t = np.linspace(0.0, 1.0, GRID + 1)
-        self.path = self._solve(sheet, names, what)
+        placed[:, :, self.fixed] = self.start[:, self.fixed]  # the seeds, as seeded() makes them
+        self.path = self._solve(sheet, names, what, placed)
 
-    def _solve(self, sheet: Sheet, names: dict, what: str) -> np.ndarray:
+    def _solve(self, sheet: Sheet, names: dict, what: str, seeds: np.ndarray) -> np.ndarray:
         """(GRID+1, 3, k) solved points on the grid. Each point starts Newton from the seed at
         its own fraction (not from the frame before, which lets the path lag or run ahead of
         the seed's timing and turn up on the far side of a branch point); consecutive points
         must then lie close together, or the motion would jump and the fold is refused."""
         c = self.c
-        seeds = self.seeded(self.grid_t)
         path = np.empty((len(self.grid_t), 3, len(c.solved)))
         path[0] = sheet.positions[:, c.solved]
         path[-1] = self.end[:, c.solved]
