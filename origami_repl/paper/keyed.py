@@ -33,16 +33,19 @@ APPROACH = 0.98  # the fraction of the last leg whose frame tells the layer orde
 class _Leg:
     """One leg between two keys: kinematic seed, solved path, end positions."""
 
-    def __init__(self, sheet: Sheet, root: int, targets: dict, names: dict, what: str):
-        current = sheet.settled_fold_angles()
+    def __init__(self, sheet: Sheet, root: int, targets: dict, names: dict, what: str, current: dict | None = None):
+        current = sheet.settled_fold_angles() if current is None else current
         change = {e: targets[e] - current[e] for e in targets if abs(targets[e] - current[e]) > 1e-6}
         self.kin = FoldKinematics(sheet, root, change)
-        self.end, disagreement = self.kin.positions_at(1.0)
+        # The kinematics on the leg's grid, once: its end (t = 1), the rigidity test (on every
+        # other grid point, 33 fractions), the faces left still (t = 1/2 and 1), the seeds.
+        self.grid_t = np.linspace(0.0, 1.0, GRID + 1)
+        placed, gaps, rot, shift = self.kin.sample(self.grid_t)
+        self.end, disagreement = placed[-1].copy(), float(gaps[-1])
         if disagreement > sheet.eps * 1e3:
             raise FoldError(f"{what}: the paper cannot take the fold angles asked for (it would tear or stretch)")
         self.rigid = False
-        grid = np.linspace(0.0, 1.0, 33)
-        if max(self.kin.positions_at(float(t))[1] for t in grid) <= sheet.eps:
+        if gaps[::2].max() <= sheet.eps:
             # Every face agrees where every vertex is all along: the fold angles are consistent
             # at each fraction, so the turns themselves are the motion (nothing to solve). Newton
             # is not used here because a folded-flat start is a branch point it can leave.
@@ -52,10 +55,12 @@ class _Leg:
         # Faces the fold angles leave where they are stay exactly there (they are not solved:
         # left free, Newton could turn a flat-folded layer a hair through the one under it).
         fixed = set(sheet.faces[root])
-        for t in (0.5, 1.0):
-            for f, (r, tr) in self.kin.faces_at(t).items():
-                if np.allclose(r, np.eye(3), atol=1e-12) and np.allclose(tr, 0.0, atol=sheet.eps):
-                    fixed.update(sheet.faces[f])
+        at = [GRID // 2, GRID]  # t = 0.5 and 1
+        # np.allclose's test, face by face and at both fractions at once.
+        still = (np.isclose(rot[at], np.eye(3), atol=1e-12).all(axis=(2, 3))
+                 & np.isclose(shift[at], 0.0, atol=sheet.eps).all(axis=2))
+        for f in np.flatnonzero(still.any(axis=0)):
+            fixed.update(sheet.faces[f])
         solved = np.array([v for v in range(sheet.vertex_count) if v not in fixed])
         self.fixed = np.array(sorted(fixed), dtype=int)
         self.start = sheet.positions
@@ -64,16 +69,15 @@ class _Leg:
         a, b = pairs[keep, 0], pairs[keep, 1]
         c = Constraints(a, b, np.linalg.norm(sheet.paper[a] - sheet.paper[b], axis=1), solved)
         self.c = c
-        self.grid_t = np.linspace(0.0, 1.0, GRID + 1)
-        self.path = self._solve(sheet, names, what)
+        placed[:, :, self.fixed] = self.start[:, self.fixed]  # the seeds, as seeded() makes them
+        self.path = self._solve(sheet, names, what, placed)
 
-    def _solve(self, sheet: Sheet, names: dict, what: str) -> np.ndarray:
+    def _solve(self, sheet: Sheet, names: dict, what: str, seeds: np.ndarray) -> np.ndarray:
         """(GRID+1, 3, k) solved points on the grid. Each point starts Newton from the seed at
         its own fraction (not from the frame before, which lets the path lag or run ahead of
         the seed's timing and turn up on the far side of a branch point); consecutive points
         must then lie close together, or the motion would jump and the fold is refused."""
         c = self.c
-        seeds = self.seeded(self.grid_t)
         path = np.empty((len(self.grid_t), 3, len(c.solved)))
         path[0] = sheet.positions[:, c.solved]
         path[-1] = self.end[:, c.solved]
@@ -100,7 +104,7 @@ class _Leg:
         return path
 
     def seeded(self, t: np.ndarray) -> np.ndarray:
-        out = np.stack([self.kin.positions_at(float(ti))[0] for ti in t])
+        out = self.kin.positions_many(t)[0]
         if not self.rigid:
             out[:, :, self.fixed] = self.start[:, self.fixed]  # a shared corner may be placed by a moving face first
         return out
@@ -167,10 +171,14 @@ def keyed_fold(
     Path), the face `root` held still. The end layer order is read off a frame just before the end."""
     names = vertex_names(sheet, points)
     last = keys[-1].targets if isinstance(keys[-1], Path) else keys[-1]
-    _check_maekawa(sheet, sheet.settled_fold_angles(), last, names)
+    now = sheet.settled_fold_angles()
+    _check_maekawa(sheet, now, last, names)
     legs, here = [], sheet
     for targets in keys:
-        leg = _PathLeg(targets) if isinstance(targets, Path) else _Leg(here, root, targets, names, what)
+        # The first leg starts from `sheet`, whose angles are at hand (reading them is a loop
+        # over every edge).
+        current = now if here is sheet else None
+        leg = _PathLeg(targets) if isinstance(targets, Path) else _Leg(here, root, targets, names, what, current)
         # Every key's order is read off its own approach: the next leg starts from it.
         approach = leg.frames(np.array([APPROACH]))[0]
         layer = order_from_approach(here, leg.end, approach)
@@ -184,14 +192,24 @@ def keyed_fold(
         creases.update(crease_senses)
     end = Sheet(sheet.size, sheet.paper, here.positions, sheet.faces, here.layer, creases)
     m = len(legs)
+    made: dict[bytes, np.ndarray] = {}  # the last fractions asked and their frames
 
     def solver(_a, posed, t):
-        out = posed.copy()
         t = np.asarray(t, dtype=float)
-        for i, ti in enumerate(t):
-            k = min(int(ti * m), m - 1)
-            local = ti * m - k
-            out[i] = legs[k].frames(np.array([local]))[0]
+        key = t.tobytes()
+        if key in made:
+            # The same frames again (the stretch check below asks for every frame, and so does
+            # a replay): the step never changes, so neither do they.
+            return made[key].copy()
+        out = posed.copy()
+        leg = np.minimum((t * m).astype(int), m - 1)
+        # Each leg's frames in one call (its seeds and its Newton polish batched; a frame's
+        # answer does not depend on the others in its batch).
+        for k in np.unique(leg):
+            at = np.flatnonzero(leg == k)
+            out[at] = legs[k].frames(t[at] * m - k)
+        made.clear()
+        made[key] = out.copy()
         return out
 
     step = Step(kind, text, sheet, end, (), frames, solver=solver, info={"names": names})
