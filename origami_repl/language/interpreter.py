@@ -209,15 +209,23 @@ class Interpreter:
     # ---- whole sessions -----------------------------------------------------------------------
     def load_file(self, path: Path, base_dir: Path | None = None) -> Document:
         """The document a session file builds, from a fresh sheet. Raises SessionFileError."""
-        try:
-            data = Path(path).read_bytes()
-        except OSError as e:
-            raise OrigamiError(f"cannot read {path}: {e.strerror or e}") from None
-        return self.load_text(data, path, base_dir)
+        return self.load_text(_read(path), path, base_dir)
+
+    def resume_file(self, path: Path, base_dir: Path | None = None) -> Document:
+        """Continue a session file as if its lines had been typed here: its document becomes
+        this interpreter's, and `undo` steps back through its commands one by one (as after
+        typing them; `load` undoes as one command). Raises SessionFileError, changing nothing."""
+        sub = self._replayed(_read(path), path, base_dir)
+        self.document, self.undo_stack, self.redo_stack = sub.document, sub.undo_stack, []
+        return self.document
 
     def load_text(self, data: str | bytes, path, base_dir: Path | None = None) -> Document:
         """Run a session's text in a fresh interpreter; the whole file applies or none of it.
         Paths inside are relative to `base_dir`, by default the session file's folder."""
+        return self._replayed(data, path, base_dir).document
+
+    def _replayed(self, data: str | bytes, path, base_dir: Path | None) -> "Interpreter":
+        """The fresh interpreter that ran a session's text (see load_text)."""
         if self._depth >= MAX_LOAD_DEPTH:
             raise OrigamiError(f"sessions load each other more than {MAX_LOAD_DEPTH} deep")
         lines = parse_session(data, path)
@@ -238,7 +246,14 @@ class Interpreter:
                 sub.execute(sl.command, sl.text)
             except (CommandError, ParseError) as e:
                 raise SessionFileError(e.message, path=str(path), line=sl.number, column=e.column) from None
-        return sub.document
+        return sub
+
+
+def _read(path) -> bytes:
+    try:
+        return Path(path).read_bytes()
+    except OSError as e:
+        raise OrigamiError(f"cannot read {path}: {e.strerror or e}") from None
 
 
 def _there_are(n: int) -> str:

@@ -52,11 +52,11 @@ def _resume(interp: Interpreter, folder, notes: list) -> Autosave:
         return Autosave(folder)
     try:
         # Paths typed at the prompt were relative to where the REPL runs, not to the autosave.
-        doc = interp.load_file(path, base_dir=interp.base_dir)
+        # Resumed as if typed again: `undo` steps back through what was typed before the break.
+        doc = interp.resume_file(path, base_dir=interp.base_dir)
     except OrigamiError as e:
         notes.append((f"cannot resume {path.name}: {e}\nstarting with a fresh sheet; {path.name} is left as it was", True))
         return Autosave(folder)
-    interp.document = doc
     notes.append((f"resumed {path.name}: {len(doc.lines)} lines, {len(doc.steps)} steps, {doc.frame_count} frames", False))
     return Autosave(folder, path=path, lines=doc.lines)
 

@@ -157,6 +157,18 @@ def test_resume_restores_the_newest_autosave(environ, state):
     assert autosave_text(state) == "diag A C\nflip\nflip\n"
 
 
+def test_undo_after_resume_steps_back_through_what_was_typed_before(environ, state):
+    drive(typed("point E mid A B", "diag A C", "flip"), environ)
+    i = Interpreter()
+    _, out = drive(typed("undo", "undo"), environ, resume=True, interpreter=i)
+    assert [s.text for s in i.document.steps] == []  # flip, then diag A C undone, one at a time
+    assert "E" in i.document.points
+    assert autosave_text(state) == "point E mid A B\n"  # and the file says so at once
+    i = Interpreter()
+    drive(typed("redo"), environ, resume=True, interpreter=i)  # a resumed run has nothing to redo
+    assert [s.text for s in i.document.steps] == []
+
+
 def test_resume_with_nothing_to_resume(environ):
     _, out = drive("", environ, resume=True)
     assert "nothing to resume yet" in out
