@@ -9,7 +9,7 @@ come back as an Outcome for the shell to show.
 from __future__ import annotations
 
 import os
-from dataclasses import dataclass, field
+from dataclasses import dataclass, field, replace
 from pathlib import Path
 from typing import Callable
 
@@ -53,10 +53,16 @@ class Interpreter:
 
     base_dir: where relative paths in commands start (a session file's folder while it runs).
     progress: called as progress(done, total) during exports.
+    frames: if given, every step has this many frames whatever `frames` commands say, in this
+        interpreter and in the sessions it loads (`replay --frames N`).
     """
 
-    def __init__(self, document: Document | None = None, base_dir: Path | None = None, progress: Callable | None = None):
+    def __init__(self, document: Document | None = None, base_dir: Path | None = None, progress: Callable | None = None,
+                 frames: int | None = None):
+        self.frames = frames
         self.document = document or Document.new()
+        if frames is not None:
+            self.document = self.document.with_(settings=replace(self.document.settings, frames=frames))
         self.base_dir = Path(base_dir) if base_dir is not None else Path.cwd()
         self.progress = progress
         self.undo_stack: list[Document] = []
@@ -75,6 +81,8 @@ class Interpreter:
         return self.execute(command, line.rstrip("\n"))
 
     def execute(self, command: c.Command, line: str) -> Outcome:
+        if self.frames is not None and isinstance(command, c.Frames):
+            command = replace(command, count=self.frames)  # the line keeps its text
         try:
             return self._execute(command, line)
         except (ParseError, CommandError):
@@ -229,7 +237,7 @@ class Interpreter:
         if self._depth >= MAX_LOAD_DEPTH:
             raise OrigamiError(f"sessions load each other more than {MAX_LOAD_DEPTH} deep")
         lines = parse_session(data, path)
-        sub = Interpreter(base_dir=Path(path).parent if base_dir is None else base_dir, progress=self.progress)
+        sub = Interpreter(base_dir=Path(path).parent if base_dir is None else base_dir, progress=self.progress, frames=self.frames)
         sub._depth = self._depth + 1
         for sl in lines:
             if sl.command is None:

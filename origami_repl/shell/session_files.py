@@ -18,7 +18,7 @@ from typing import Iterator
 
 from ..document import Document
 from ..errors import OrigamiError, SessionFileError
-from ..language import Frames, format_error, parse_session
+from ..language import format_error
 from ..language.interpreter import Interpreter
 from ..language.tokens import lex
 
@@ -51,19 +51,8 @@ def load_session(path: Path, name: str | None = None, *, frames: int | None = No
         data = Path(path).read_bytes()
     except OSError as e:
         raise OrigamiError(f"cannot read {name}: {e.strerror or e}") from None
-    interp = Interpreter(base_dir=Path(path).parent)
-    if frames is None:
-        doc = interp.load_text(data, name)
-    else:
-        lines = parse_session(data, name)  # refusals here carry the file's own line numbers
-        text = f"frames {frames}\n" + "".join(
-            (f"frames {frames}" if isinstance(sl.command, Frames) else sl.text) + "\n" for sl in lines
-        )
-        try:
-            doc = interp.load_text(text, name)
-        except SessionFileError as e:
-            # One line was put in front: count it out so the line is the file's.
-            raise SessionFileError(e.message, path=e.path, line=max(1, e.line - 1), column=e.column) from None
+    # An override reaches every step, also those of sessions this one loads.
+    doc = Interpreter(base_dir=Path(path).parent, frames=frames).load_text(data, name)
     if view is not None:
         doc = doc.with_(settings=replace(doc.settings, view=float(view)))
     return doc

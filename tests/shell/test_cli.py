@@ -95,6 +95,15 @@ def test_frames_override_wins_over_the_sessions_own(run, tmp_path):
     assert len(list((tmp_path / "f").glob("*.png"))) == 1 + 3 + 3  # two steps of 4 sharing a key
 
 
+def test_frames_override_reaches_the_sessions_a_session_loads(run, tmp_path):
+    (tmp_path / "inner.ori").write_text("frames 5\ndiag A C\n")
+    outer = tmp_path / "outer.ori"
+    outer.write_text("load inner.ori\nframes 7\nflip\n")
+    r = run("replay", outer, "--frames", 4, "--format", "png", "--out", "f")
+    assert r.exit_code == 0, r.output
+    assert len(list((tmp_path / "f").glob("*.png"))) == 1 + 3 + 3  # both steps at 4 frames
+
+
 def test_frames_override_keeps_error_lines(run, bad_session, tmp_path):
     r = run("replay", bad_session, "--frames", 4)
     assert r.exit_code == 2 and f"{bad_session}:7:8:" in r.stderr
