@@ -69,14 +69,15 @@ def squash_session():
 
 
 def parallel_then_flap():
-    """A parallel fold, a turn-over, then a mountain flap fold: splits made after earlier steps."""
+    """A parallel fold, a turn-over, then a flap fold of the top layer: splits made after
+    earlier steps. (Valley: a mountain fold would turn that flap down through the layer under it.)"""
     doc = Document.new()
     p = dict(doc.points)
     p["E"] = point_mid(doc.sheet, p, "E", "A", "B")
     p["F"] = point_mid(doc.sheet, p, "F", "D", "C")
     doc = fold(doc.with_(points=p), FoldSpec("parallel", "E", "F"), 5)
     doc = add(doc, turn_over(doc.sheet, 5))
-    return fold(doc, FoldSpec("diag", "C", "F", sense="mountain", flap=True), 7)
+    return fold(doc, FoldSpec("diag", "C", "F", flap=True), 7)
 
 
 def edge_index(data, i, j):

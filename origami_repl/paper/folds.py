@@ -165,7 +165,9 @@ def basic_fold(sheet: Sheet, points: Mapping[str, PaperPoint], spec: FoldSpec, f
 
     trial = split_faces(sheet, crease.origin, cut_normal)
     plus = trial.side > 0
-    if not plus.any() or not (trial.side < 0).any():
+    # A flap may turn about a line the rest of the model lies wholly on one side of (a wing
+    # folded down onto the body and lifted again); a whole fold needs paper on both sides.
+    if not plus.any() or not ((trial.side < 0).any() or spec.flap):
         raise FoldError(f"the crease {_crease_words(spec)} does not cross the paper", subject=spec.b)
     if spec.flap:
         flap_name = spec.flap_point or mover or spec.a
@@ -183,12 +185,22 @@ def basic_fold(sheet: Sheet, points: Mapping[str, PaperPoint], spec: FoldSpec, f
         hinge = frozenset()
     chosen = _components(trial.sheet, plus, seeds, hinge)
     sense = 1.0 if spec.sense == VALLEY_SENSE else -1.0
-    if hinge and _buried(trial.sheet, chosen, plus & ~chosen, crease.normal * sense):
+    toward = crease.normal * sense
+    if hinge and _buried(trial.sheet, chosen, plus & ~chosen, toward):
         # The flap alone would turn up through layers lying over it: it takes them with it, as
         # a hand turning a buried flap takes the pages above it.
         chosen = _components(trial.sheet, plus, seeds)
+    if spec.flap and _buried(trial.sheet, chosen, plus & ~chosen, toward):
+        where, way, other = ("under", "toward the viewer", "mountain") if sense > 0 else ("on", "away from the viewer", "valley")
+        raise FoldError(
+            f"the flap holding {flap_name} lies {where} other layers it is not joined to: turned {way} it would pass "
+            f"through them; fold it the other way ({other}), or turn the model over first",
+            subject=flap_name,
+        )
     if not chosen.any():
         raise FoldError(f"the crease {_crease_words(spec)} does not cross the paper", subject=spec.b)
+    if chosen.all():
+        raise FoldError(f"the crease {_crease_words(spec)} has the whole model on one side: nothing would stay still", subject=spec.b)
 
     # Split only the faces whose moving part turns: the layers the crease does not fold stay whole.
     keys = {(int(o), 1) for o in trial.origin[chosen]}

@@ -213,3 +213,42 @@ def test_the_departure_check_finds_a_flap_turned_down_through_the_stack():
     assert all(pierced(wrong.start.faces, p) == [] for p in wrong.all_frames(frames=9))
     right = turn_faces(sheet, moving, crease, cut, np.pi / 2, 9, "right")
     assert departures(right) == []
+
+
+def test_a_flap_lifts_about_a_line_the_rest_lies_wholly_beside():
+    # A square folded in half along EF lies wholly on one side of EF; its top layer is lifted
+    # back to stand square to the table (as a crane's wings are spread): its corners D and C
+    # stand 100 above the crease line EF, and the bottom layer stays.
+    from origami_repl import Origami
+    from origami_repl.errors import OrigamiError
+
+    o = Origami().run("point E mid A D", "point F mid B C", "parallel E F move D")
+    d, c = o.point("D"), o.point("C")
+    o.run("parallel E F 90 move D flap D")
+    assert np.allclose(o.point("D"), [0, 100, 100], atol=1e-9) and np.allclose(o.point("C"), [200, 100, 100], atol=1e-9)
+    assert np.allclose(o.point("A"), [0, 0, 0]) and np.allclose(o.point("B"), [200, 0, 0])
+    assert not np.allclose(o.point("D"), d)
+    # Without `flap` the fold would take the whole model, which is refused, nothing changed.
+    steps = o.steps
+    with pytest.raises(OrigamiError, match="does not cross the paper|whole model"):
+        Origami().run("point E mid A D", "point F mid B C", "parallel E F move D", "parallel E F 90 move A")
+    assert o.steps == steps
+
+
+def test_a_flap_turned_up_through_layers_it_is_not_joined_to_is_refused():
+    # The bird base lies with D's petal in front: B's petal is underneath, joined to the layers
+    # over it only beyond the crease. Valley-folding it (toward the viewer) would pass it
+    # through them: refused, with the way that works, and nothing changed.
+    from pathlib import Path
+
+    from origami_repl import Origami
+    from origami_repl.errors import OrigamiError
+
+    o = Origami.from_session(Path(__file__).resolve().parents[2] / "sessions" / "bird_base.ori")
+    o.run("point Z on B P 0.585786437626905", "point Z2 on B Q 0.585786437626905")
+    steps = o.steps
+    with pytest.raises(OrigamiError, match=r"lies under other layers .* fold it the other way \(mountain\)"):
+        o.run("parallel Z Z2 move B flap B")
+    assert o.steps == steps
+    o.run("parallel Z Z2 mountain move B flap B")  # behind, as a book says
+    assert o.steps == steps + 1
