@@ -100,6 +100,59 @@ def convex_overlap(p: np.ndarray, q: np.ndarray, eps: float) -> bool:
     return True
 
 
+def overlapping_polygons(polys: list[np.ndarray], eps: float) -> list[tuple[int, int]]:
+    """Index pairs (i, j), i < j, in row order, of the convex polygons (k, 2) that share interior
+    area: the pairs for which convex_overlap(polys[i], polys[j], eps) is true, all tested at once.
+
+    A pair whose bounding boxes overlap by at most eps / 2 along x or y is dropped first: the
+    overlap of two convex polygons along their least-overlapping edge normal (what the
+    separating-axis test compares with eps) is never more than along any other direction, so
+    convex_overlap rejects every such pair too, with eps / 2 to spare for rounding. The rest
+    take the separating-axis test of convex_overlap on padded arrays (a polygon's last vertex
+    repeated: its extra edges have zero length and are skipped as there), every projection
+    computed as x * nx + y * ny; the few pairs with a projection within rounding of its
+    threshold are decided by convex_overlap.
+    """
+    n = len(polys)
+    if n < 2:
+        return []
+    k = max(len(p) for p in polys)
+    verts = np.empty((n, k, 2))
+    for i, p in enumerate(polys):
+        verts[i, : len(p)] = p
+        verts[i, len(p) :] = p[-1]
+    lo, hi = verts.min(axis=1), verts.max(axis=1)
+    boxes = np.all((lo[:, None] < hi[None] - 0.5 * eps) & (lo[None] < hi[:, None] - 0.5 * eps), axis=2)
+    ii, jj = np.nonzero(np.triu(boxes, 1))
+    if len(ii) == 0:
+        return []
+    edges = np.roll(verts, -1, axis=1) - verts
+    normals = np.stack([-edges[..., 1], edges[..., 0]], axis=2)
+    norms = np.sqrt(normals[..., 0] * normals[..., 0] + normals[..., 1] * normals[..., 1])
+    valid = norms > 0
+    normals = normals / np.where(valid, norms, 1.0)[..., None]
+
+    def extent(v, nrm):  # min and max over v's vertices of their projections on each normal
+        proj = v[:, :, None, 0] * nrm[:, None, :, 0] + v[:, :, None, 1] * nrm[:, None, :, 1]
+        return proj.min(axis=1), proj.max(axis=1)
+
+    own_min, own_max = extent(verts, normals)  # each polygon on its own normals
+    # convex_overlap projects by a BLAS product, which may round the last bit otherwise (a fused
+    # multiply-add): a comparison this close to its threshold is left to convex_overlap itself.
+    margin = 1e-12 * max(1.0, float(np.abs(verts).max()))
+    apart = np.zeros(len(ii), dtype=bool)
+    unsure = np.zeros(len(ii), dtype=bool)
+    for a, b in ((ii, jj), (jj, ii)):  # the normals of polygon a, then of polygon b
+        bmin, bmax = extent(verts[b], normals[a])
+        gap1, gap2 = own_max[a] - (bmin + eps), bmax - (own_min[a] + eps)
+        apart |= np.any(((gap1 <= 0) | (gap2 <= 0)) & valid[a], axis=1)
+        unsure |= np.any(((np.abs(gap1) <= margin) | (np.abs(gap2) <= margin)) & valid[a], axis=1)
+    keep = ~apart
+    for m in np.flatnonzero(unsure):
+        keep[m] = convex_overlap(polys[ii[m]], polys[jj[m]], eps)
+    return list(zip(ii[keep].tolist(), jj[keep].tolist()))
+
+
 def line_intersection_2d(p1, p2, p3, p4, eps: float):
     """Intersection (2,) of lines p1p2 and p3p4, or None when they are parallel."""
     d1 = p2 - p1

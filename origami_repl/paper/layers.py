@@ -12,7 +12,7 @@ from __future__ import annotations
 
 import numpy as np
 
-from .geometry import convex_overlap
+from .geometry import overlapping_polygons
 from .sheet import Sheet, face_normals
 
 
@@ -95,13 +95,11 @@ def overlapping_pairs(sheet: Sheet) -> list[tuple[int, int, int]]:
         flat = in_plane(sheet, pos, members, gn)
         world = {int(f): sheet.layer[f] * (normals[f] @ gn) for f in members}
         ms = [int(f) for f in members]
-        for i, f in enumerate(ms):
-            for g in ms[i + 1 :]:
-                if not convex_overlap(flat[f], flat[g], sheet.eps):
-                    continue
-                above = 1 if world[f] > world[g] else -1
-                along_f = above * int(np.sign(normals[f] @ gn))
-                out.append((f, g, along_f))
+        for i, j in overlapping_polygons([flat[f] for f in ms], sheet.eps):
+            f, g = ms[i], ms[j]
+            above = 1 if world[f] > world[g] else -1
+            along_f = above * int(np.sign(normals[f] @ gn))
+            out.append((f, g, along_f))
     return out
 
 
@@ -161,23 +159,21 @@ def order_from_approach(sheet: Sheet, end_positions: np.ndarray, approach_positi
         old = {int(f): sheet.layer[f] * (normals[f] @ gn) for f in members}
         above: dict[int, set[int]] = {int(f): set() for f in members}
         ms = [int(f) for f in members]
-        for i, f in enumerate(ms):
-            for g in ms[i + 1 :]:
-                if not convex_overlap(flat[f], flat[g], eps):
-                    continue
-                region = _clip(flat[f], flat[g])
-                if len(region) < 3:
-                    continue
-                c2 = region.mean(axis=0)
-                hf = _height(sheet, f, c2, flat[f], approach_positions, gn)
-                hg = _height(sheet, g, c2, flat[g], approach_positions, gn)
-                if abs(hf - hg) > eps:
-                    a, b = (f, g) if hf > hg else (g, f)
-                elif old[f] != old[g]:
-                    a, b = (f, g) if old[f] > old[g] else (g, f)
-                else:
-                    continue
-                above[a].add(b)  # a lies above b along gn
+        for i, j in overlapping_polygons([flat[f] for f in ms], eps):
+            f, g = ms[i], ms[j]
+            region = _clip(flat[f], flat[g])
+            if len(region) < 3:
+                continue
+            c2 = region.mean(axis=0)
+            hf = _height(sheet, f, c2, flat[f], approach_positions, gn)
+            hg = _height(sheet, g, c2, flat[g], approach_positions, gn)
+            if abs(hf - hg) > eps:
+                a, b = (f, g) if hf > hg else (g, f)
+            elif old[f] != old[g]:
+                a, b = (f, g) if old[f] > old[g] else (g, f)
+            else:
+                continue
+            above[a].add(b)  # a lies above b along gn
         levels = _levels(above)
         orient = normals[members] @ gn
         for f, o in zip(members, orient):

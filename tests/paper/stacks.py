@@ -57,7 +57,8 @@ def departures(step, frames=51):
     each other as it starts (by its second frame): wherever two layers overlap, the upper one
     must stay on the upper side of the lower one. Coplanar layers pass through each other without
     any edge crossing a face (a flap turned the wrong way off a stack), so `pierced` misses this."""
-    from origami_repl.paper.layers import _clip, convex_overlap, in_plane, plane_groups
+    from origami_repl.paper.geometry import convex_overlap
+    from origami_repl.paper.layers import _clip, in_plane, plane_groups
 
     s = step.start
     pos0, pos1 = s.positions, step.all_frames(frames=frames)[1]
