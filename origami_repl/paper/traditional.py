@@ -631,9 +631,35 @@ def _trilaterate(c: np.ndarray, r: np.ndarray, near: np.ndarray) -> np.ndarray:
     return min(roots, key=lambda v: np.linalg.norm(v - near))
 
 
+def _trilaterate_many(c: np.ndarray, r: np.ndarray) -> np.ndarray:
+    """Both points (F, 2, 3) at distances r (3,) from the points c (F, 3, 3) (c[:, i] the i-th
+    centre), as _trilaterate computes them, for F placements of the centres at once."""
+    c0, c1, c2 = c[:, 0], c[:, 1], c[:, 2]
+    ex = c1 - c0
+    ex = ex / np.linalg.norm(ex, axis=1, keepdims=True)
+    i = np.sum(ex * (c2 - c0), axis=1)
+    ey = c2 - c0 - i[:, None] * ex
+    ey = ey / np.linalg.norm(ey, axis=1, keepdims=True)
+    ez = np.cross(ex, ey)
+    d = np.linalg.norm(c1 - c0, axis=1)
+    j = np.sum(ey * (c2 - c0), axis=1)
+    x = (r[0] ** 2 - r[1] ** 2 + d**2) / (2 * d)
+    y = (r[0] ** 2 - r[2] ** 2 + i**2 + j**2 - 2 * i * x) / (2 * j)
+    z = np.sqrt(np.maximum(r[0] ** 2 - x**2 - y**2, 0.0))
+    base = c0 + x[:, None] * ex + y[:, None] * ey
+    return np.stack([base + z[:, None] * ez, base - z[:, None] * ez], axis=1)
+
+
 def _petal_poses(sheet: Sheet, g, xp, xq, xb, petal, vb: int, *sides) -> list[np.ndarray]:
     """Positions of the petal fold part way (at each of PETAL_KEYS degrees of the petal's turn).
-    vb is the corner's vertex; each side is (wing faces, leg faces, crease end's place, its vertex)."""
+    vb is the corner's vertex; each side is (wing faces, leg faces, crease end's place, its vertex).
+
+    The side corner has two places at its three distances (_trilaterate); the motion is followed
+    from the flat start in one-degree steps, each step taking the place nearer the last one. Only
+    that choice needs the steps between the keys, so they are done for all steps at once, the
+    side corner from the turned petal alone (the other side's fit moves the petal's corner by
+    rounding only); each key's pose is then built exactly as one step of the walk would build it.
+    """
     from .geometry import rotation_matrices
 
     pos0 = sheet.positions
@@ -641,29 +667,39 @@ def _petal_poses(sheet: Sheet, g, xp, xq, xb, petal, vb: int, *sides) -> list[np
     petal_v = verts(petal)
     axis = unit(xq - xp)
     sign = 1.0 if np.cross(axis, xb - xp) @ g > 0 else -1.0  # turns B up toward the viewer
+    steps = np.linspace(0.0, max(PETAL_KEYS), 181)[1:]
+    turns = rotation_matrices(axis, np.radians(sign * steps))
     info = []
     for wing, leg, x, vp in sides:
         shared = set(verts(wing)) & set(verts(leg))
         ve = max(shared - {vp}, key=lambda v: np.linalg.norm(pos0[:, v] - x))
         corner = [v for v in verts(leg) if v != vp and np.linalg.norm(np.cross(pos0[:, v] - x, xb - x)) <= sheet.eps * 10 and v != ve]
         va = max(corner, key=lambda v: np.linalg.norm(pos0[:, v] - x))
-        info.append((wing, leg, vp, ve, va, pos0[:, ve].copy()))
+        dist = np.array([np.linalg.norm(sheet.paper[ve] - sheet.paper[w]) for w in (vp, vb, va)])
+        centres = np.repeat(pos0[:, [vp, vb, va]].T[None], len(steps), axis=0)
+        for m, v in enumerate((vp, vb, va)):
+            if v in petal_v:
+                centres[:, m] = turns @ (pos0[:, v] - xp) + xp
+        roots = _trilaterate_many(centres, dist)
+        track = [pos0[:, ve]]  # the side corner's place before each step: the last step's choice
+        for both in roots:
+            near = track[-1]
+            track.append(both[0] if np.linalg.norm(both[0] - near) <= np.linalg.norm(both[1] - near) else both[1])
+        info.append((wing, leg, vp, ve, va, dist, track))
     out = []
-    steps = np.linspace(0.0, max(PETAL_KEYS), 181)
-    for theta in steps[1:]:
+    for n, theta in enumerate(steps):
+        if not any(abs(theta - t) < 1e-9 for t in PETAL_KEYS):
+            continue
         r = rotation_matrices(axis, np.array([np.radians(sign * theta)]))[0]
         pos = pos0.copy()
         pos[:, petal_v] = r @ (pos0[:, petal_v] - xp[:, None]) + xp[:, None]
-        for k, (wing, leg, vp, ve, va, e_prev) in enumerate(info):
-            dist = [np.linalg.norm(sheet.paper[ve] - sheet.paper[w]) for w in (vp, vb, va)]
-            e = _trilaterate(pos[:, [vp, vb, va]], np.array(dist), e_prev)
-            info[k] = (wing, leg, vp, ve, va, e)
+        for wing, leg, vp, ve, va, dist, track in info:
+            e = _trilaterate(pos[:, [vp, vb, va]], dist, track[n])
             for group, ref in ((wing, (vp, vb, ve)), (leg, (vp, va, ve))):
                 target = pos[:, list(ref)].copy()
                 target[:, 2 if ref[2] == ve else 0] = e
                 rr, tt = _kabsch(pos0[:, list(ref)], target)
                 gv = verts(group)
                 pos[:, gv] = rr @ pos0[:, gv] + tt
-        if any(abs(theta - t) < 1e-9 for t in PETAL_KEYS):
-            out.append(pos)
+        out.append(pos)
     return out
