@@ -114,25 +114,29 @@ def ties(sheet: Sheet) -> list[tuple[int, int]]:
     return out
 
 
-def _clip(subject: np.ndarray, clip: np.ndarray) -> np.ndarray:
-    """Intersection of two convex polygons (k, 2) (Sutherland-Hodgman); may be empty."""
-    out = subject
-    c = clip if _ccw(clip) else clip[::-1]
+def _clip(subject: np.ndarray, clip: np.ndarray, clip_ccw: bool | None = None) -> np.ndarray:
+    """Intersection of two convex polygons (k, 2) (Sutherland-Hodgman); may be empty.
+
+    clip_ccw is _ccw(clip) if the caller knows it. The arithmetic is on Python floats, the same
+    IEEE operations numpy's scalars would do, without their overhead.
+    """
+    out = subject.tolist()
+    c = (clip if (_ccw(clip) if clip_ccw is None else clip_ccw) else clip[::-1]).tolist()
     for i in range(len(c)):
-        a, b = c[i], c[(i + 1) % len(c)]
+        (ax, ay), (bx, by) = c[i], c[(i + 1) % len(c)]
         if len(out) == 0:
             break
         inp, out = out, []
         for j in range(len(inp)):
             p, q = inp[j], inp[(j + 1) % len(inp)]
-            sp = (b[0] - a[0]) * (p[1] - a[1]) - (b[1] - a[1]) * (p[0] - a[0])
-            sq = (b[0] - a[0]) * (q[1] - a[1]) - (b[1] - a[1]) * (q[0] - a[0])
+            sp = (bx - ax) * (p[1] - ay) - (by - ay) * (p[0] - ax)
+            sq = (bx - ax) * (q[1] - ay) - (by - ay) * (q[0] - ax)
             if sp >= 0:
                 out.append(p)
             if sp * sq < 0:
-                out.append(p + (q - p) * (sp / (sp - sq)))
-        out = np.array(out).reshape(-1, 2)
-    return np.asarray(out).reshape(-1, 2)
+                t = sp / (sp - sq)
+                out.append([p[0] + (q[0] - p[0]) * t, p[1] + (q[1] - p[1]) * t])
+    return np.array(out, dtype=float).reshape(-1, 2)
 
 
 def _ccw(poly: np.ndarray) -> bool:
@@ -159,14 +163,21 @@ def order_from_approach(sheet: Sheet, end_positions: np.ndarray, approach_positi
         old = {int(f): sheet.layer[f] * (normals[f] @ gn) for f in members}
         above: dict[int, set[int]] = {int(f): set() for f in members}
         ms = [int(f) for f in members]
+        ccw: dict[int, bool] = {}
+        frames: dict[int, tuple] = {}  # each face's affine frame, built once per call
         for i, j in overlapping_polygons([flat[f] for f in ms], eps):
             f, g = ms[i], ms[j]
-            region = _clip(flat[f], flat[g])
+            if g not in ccw:
+                ccw[g] = _ccw(flat[g])
+            region = _clip(flat[f], flat[g], ccw[g])
             if len(region) < 3:
                 continue
             c2 = region.mean(axis=0)
-            hf = _height(sheet, f, c2, flat[f], approach_positions, gn)
-            hg = _height(sheet, g, c2, flat[g], approach_positions, gn)
+            for h in (f, g):
+                if h not in frames:
+                    frames[h] = _affine_frame(sheet, h, flat[h])
+            hf = _height(sheet, f, c2, flat[f], approach_positions, gn, frames[f])
+            hg = _height(sheet, g, c2, flat[g], approach_positions, gn, frames[g])
             if abs(hf - hg) > eps:
                 a, b = (f, g) if hf > hg else (g, f)
             elif old[f] != old[g]:
@@ -181,10 +192,10 @@ def order_from_approach(sheet: Sheet, end_positions: np.ndarray, approach_positi
     return layer
 
 
-def _height(sheet: Sheet, f: int, point2: np.ndarray, poly2: np.ndarray, approach: np.ndarray, gn: np.ndarray) -> float:
-    """Height along gn, in the approach frame, of the paper point of face f lying at point2."""
+def _affine_frame(sheet: Sheet, f: int, poly2: np.ndarray) -> tuple[np.ndarray, list[int]]:
+    """Face f's first, best-spread triangle: (its (3, 3) matrix of in-plane corners over ones,
+    its vertices). Affine weights in it place a point of the plane on the face (faces are rigid)."""
     cyc = list(sheet.faces[f])
-    # Affine weights of point2 in the face's first, best-spread triangle (faces are rigid).
     best, tri = -1.0, (0, 1, 2)
     for j in range(1, len(cyc) - 1):
         for k in range(j + 1, len(cyc)):
@@ -193,8 +204,15 @@ def _height(sheet: Sheet, f: int, point2: np.ndarray, poly2: np.ndarray, approac
             if a > best:
                 best, tri = a, (0, j, k)
     m = np.vstack([poly2[list(tri)].T, np.ones(3)])
+    return m, [cyc[i] for i in tri]
+
+
+def _height(sheet: Sheet, f: int, point2: np.ndarray, poly2: np.ndarray, approach: np.ndarray, gn: np.ndarray, frame=None) -> float:
+    """Height along gn, in the approach frame, of the paper point of face f lying at point2.
+    frame is _affine_frame(sheet, f, poly2) if the caller has it."""
+    m, corners = _affine_frame(sheet, f, poly2) if frame is None else frame
     w = np.linalg.solve(m, np.array([point2[0], point2[1], 1.0]))
-    xyz = approach[:, [cyc[i] for i in tri]] @ w
+    xyz = approach[:, corners] @ w
     return float(xyz @ gn)
 
 

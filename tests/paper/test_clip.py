@@ -1,0 +1,48 @@
+"""layers._clip (the shared region of two overlapping faces, whose centre order_from_approach
+reads the faces' heights at) is the numpy Sutherland-Hodgman clip it replaced, bit for bit: the
+layer order of every named fold depends on which face is higher there."""
+
+import numpy as np
+from hypothesis import given, settings
+from hypothesis import strategies as st
+
+from origami_repl.paper.layers import _ccw, _clip
+
+
+def numpy_clip(subject, clip):
+    out = subject
+    c = clip if _ccw(clip) else clip[::-1]
+    for i in range(len(c)):
+        a, b = c[i], c[(i + 1) % len(c)]
+        if len(out) == 0:
+            break
+        inp, out = out, []
+        for j in range(len(inp)):
+            p, q = inp[j], inp[(j + 1) % len(inp)]
+            sp = (b[0] - a[0]) * (p[1] - a[1]) - (b[1] - a[1]) * (p[0] - a[0])
+            sq = (b[0] - a[0]) * (q[1] - a[1]) - (b[1] - a[1]) * (q[0] - a[0])
+            if sp >= 0:
+                out.append(p)
+            if sp * sq < 0:
+                out.append(p + (q - p) * (sp / (sp - sq)))
+        out = np.array(out).reshape(-1, 2)
+    return np.asarray(out).reshape(-1, 2)
+
+
+def _convex(rng, k, clockwise):
+    angles = np.sort(rng.uniform(0, 2 * np.pi, k))
+    poly = rng.uniform(-20, 20, 2) + rng.uniform(1, 40) * np.stack([np.cos(angles), np.sin(angles)], axis=1)
+    return poly[::-1].copy() if clockwise else poly
+
+
+@settings(max_examples=200, deadline=None)
+@given(st.integers(0, 2**32 - 1), st.integers(3, 7), st.integers(3, 7), st.booleans())
+def test_clip_is_the_numpy_clip_bit_for_bit(seed, k1, k2, clockwise):
+    rng = np.random.default_rng(seed)
+    p, q = _convex(rng, k1, False), _convex(rng, k2, clockwise)
+    want = numpy_clip(p, q)
+    for got in (_clip(p, q), _clip(p, q, _ccw(q))):
+        assert got.shape == want.shape
+        assert np.array_equal(got, want)
+    # Disjoint polygons clip to nothing.
+    assert len(_clip(p, q + 200.0)) == 0
