@@ -165,6 +165,7 @@ def order_from_approach(sheet: Sheet, end_positions: np.ndarray, approach_positi
         ms = [int(f) for f in members]
         ccw: dict[int, bool] = {}
         frames: dict[int, tuple] = {}  # each face's affine frame, built once per call
+        shared = []  # (f, g, centre of their shared region)
         for i, j in overlapping_polygons([flat[f] for f in ms], eps):
             f, g = ms[i], ms[j]
             if g not in ccw:
@@ -172,12 +173,17 @@ def order_from_approach(sheet: Sheet, end_positions: np.ndarray, approach_positi
             region = _clip(flat[f], flat[g], ccw[g])
             if len(region) < 3:
                 continue
-            c2 = region.mean(axis=0)
+            shared.append((f, g, region.mean(axis=0)))
             for h in (f, g):
                 if h not in frames:
                     frames[h] = _affine_frame(sheet, h, flat[h])
-            hf = _height(sheet, f, c2, flat[f], approach_positions, gn, frames[f])
-            hg = _height(sheet, g, c2, flat[g], approach_positions, gn, frames[g])
+        heights = _heights([(h, c2) for f, g, c2 in shared for h in (f, g)], frames, approach_positions, gn)
+        margin = 1e-10 * max(sheet.size, 1.0)
+        for n, (f, g, c2) in enumerate(shared):
+            hf, hg = heights[2 * n], heights[2 * n + 1]
+            if abs(abs(hf - hg) - eps) <= margin:  # too close to call on batched rounding
+                hf = _height(sheet, f, c2, flat[f], approach_positions, gn, frames[f])
+                hg = _height(sheet, g, c2, flat[g], approach_positions, gn, frames[g])
             if abs(hf - hg) > eps:
                 a, b = (f, g) if hf > hg else (g, f)
             elif old[f] != old[g]:
@@ -214,6 +220,19 @@ def _height(sheet: Sheet, f: int, point2: np.ndarray, poly2: np.ndarray, approac
     w = np.linalg.solve(m, np.array([point2[0], point2[1], 1.0]))
     xyz = approach[:, corners] @ w
     return float(xyz @ gn)
+
+
+def _heights(asks: list[tuple[int, np.ndarray]], frames: dict, approach: np.ndarray, gn: np.ndarray) -> np.ndarray:
+    """_height of each (face, point (2,)) in `asks`, all at once: (n,). The same weights and
+    heights up to rounding (the solves stacked, the products as einsum, not BLAS calls one by
+    one); order_from_approach asks _height itself where that rounding could tip a comparison."""
+    if not asks:
+        return np.zeros(0)
+    m = np.stack([frames[h][0] for h, _ in asks])
+    rhs = np.array([[c2[0], c2[1], 1.0] for _, c2 in asks])[:, :, None]
+    w = np.linalg.solve(m, rhs)[:, :, 0]
+    corners = np.stack([approach[:, frames[h][1]] for h, _ in asks])  # (n, 3, 3): columns
+    return np.einsum("nij,nj->ni", corners, w) @ gn
 
 
 def _levels(above: dict[int, set[int]]) -> dict[int, float]:

@@ -1,0 +1,45 @@
+"""order_from_approach's layer offsets with the faces' heights taken all at once (layers._heights)
+are those with each height taken alone (layers._height), on every call every shipped session
+makes: the heights decide which face lands on top when a named fold or collapse folds flat."""
+
+from pathlib import Path
+
+import numpy as np
+import pytest
+
+from origami_repl.language.interpreter import Interpreter
+from origami_repl.paper import collapse, compound, keyed, layers
+
+ROOT = Path(__file__).resolve().parents[2]
+SESSIONS = sorted((ROOT / "sessions").glob("*.ori"))
+
+
+def one_by_one(asks, frames, approach, gn):
+    return np.array([float((approach[:, frames[h][1]] @ np.linalg.solve(frames[h][0], np.array([c[0], c[1], 1.0]))) @ gn)
+                     for h, c in asks])
+
+
+@pytest.mark.parametrize("session", SESSIONS, ids=[p.stem for p in SESSIONS])
+def test_layers_from_heights_at_once_are_those_from_each_height(session, monkeypatch):
+    calls = []
+    real = layers.order_from_approach
+
+    def recording(sheet, end, approach):
+        out = real(sheet, end, approach)
+        calls.append((sheet, end, approach, out))
+        return out
+
+    for module in (collapse, compound, keyed):
+        monkeypatch.setattr(module, "order_from_approach", recording)
+    Interpreter(base_dir=session.parent).load_file(session)
+    at_once = layers._heights
+    for sheet, end, approach, _ in calls:  # the heights themselves, at each face's centre
+        normals = layers.face_normals(sheet.faces, end, sheet.cycles)
+        for members, gn in layers.plane_groups(sheet, end, normals):
+            flat = layers.in_plane(sheet, end, members, gn)
+            frames = {int(f): layers._affine_frame(sheet, int(f), flat[int(f)]) for f in members}
+            asks = [(int(f), flat[int(f)].mean(axis=0)) for f in members]
+            assert np.abs(at_once(asks, frames, approach, gn) - one_by_one(asks, frames, approach, gn)).max() <= 1e-12 * sheet.size
+    monkeypatch.setattr(layers, "_heights", one_by_one)
+    for sheet, end, approach, got in calls:
+        assert np.array_equal(real(sheet, end, approach), got)
