@@ -19,6 +19,7 @@ import math
 
 import numpy as np
 from numba import njit
+from numba.cpython.unsafe.numbers import trailing_zeros
 
 SIZE = 256
 
@@ -261,35 +262,117 @@ def _flat_edge(start, want, mid_x, mid_y, keys, key_edge, coplanar, edge_v, edge
     return result
 
 
-_DEBRUIJN = np.uint64(0x03F79D71B4CB0A89)
-_DEBRUIJN_INDEX = np.array([0, 1, 48, 2, 57, 49, 28, 3, 61, 58, 50, 42, 38, 29, 17, 4, 62, 55,
-                            59, 36, 53, 51, 43, 22, 45, 39, 33, 30, 24, 18, 12, 5, 63, 47, 56,
-                            27, 60, 41, 37, 16, 54, 35, 52, 21, 44, 32, 23, 11, 46, 26, 40, 15,
-                            34, 20, 31, 10, 25, 14, 19, 9, 13, 8, 7, 6], dtype=np.int64)
+# Per-pair classes of `pair_class`: what every boundary between two faces is, this frame.
+OUTLINE, HIDDEN, CREASE_LINE, TEST_EACH, UNKNOWN = 0, 1, 3, 4, 255
+# Screen coordinates beyond this leave the pair test to each boundary (see pair_class).
+PAIR_COORD_LIMIT = 1e6
+PAIR_TOL = 1e-6  # screen units a face's vertex may lie beyond the edge's band or line
+
+
+@njit(cache=True, nogil=True)
+def pair_class(start, keys, key_edge, coplanar, edge_a, edge_b, edge_v, edge_creased,
+               face_vstart, face_verts, X, Y):
+    """What every boundary between the two faces of the pair whose keys start at `start` is
+    this frame: OUTLINE when none of the pair's edges is coplanar (the reference then never
+    hides a boundary of it), HIDDEN / CREASE_LINE when every boundary of the pair is provably
+    on its one flat edge, TEST_EACH otherwise (each boundary tested as the reference does,
+    `_flat_edge`).
+
+    Why a whole pair can be decided at once: let the pair share exactly one edge UV, coplanar,
+    face a lie (all its vertices, within PAIR_TOL) on one side of line UV and b on the other,
+    and every vertex of both project onto UV within [U, V] (within PAIR_TOL). A pixel showing
+    a has its centre in one of a's triangles (up to the raster's INSIDE_EPS, under 1e-9 of the
+    triangle's size, so under 0.01 pixel while coordinates stay below PAIR_COORD_LIMIT), so
+    in the band over UV on a's side; likewise q for b on the other side. The centres p, q of a
+    boundary are 1 apart, so the segment pq crosses line UV inside the band, within 0.5 of its
+    midpoint: the midpoint is within 0.5 + 0.02 of segment UV, and the reference's test
+    (distance <= ON_EDGE = 1) holds for every such boundary.
+    """
+    n = keys.shape[0]
+    want = keys[start]
+    j = start
+    flat = 0
+    while j < n and keys[j] == want:
+        if coplanar[key_edge[j]]:
+            flat += 1
+        j += 1
+    if flat == 0:
+        return OUTLINE
+    e = key_edge[start]
+    if j - start == 1 and _one_band(e, edge_a, edge_b, edge_v, face_vstart, face_verts, X, Y):
+        return CREASE_LINE if edge_creased[e] else HIDDEN
+    return TEST_EACH
 
 
 @njit(cache=True, nogil=True, inline="always")
-def _lowest_byte(w):
-    """Index 0..7 of the lowest non-zero byte of a non-zero uint64 (de Bruijn, no loop)."""
-    low = w & (~w + np.uint64(1))
-    return _DEBRUIJN_INDEX[np.int64((low * _DEBRUIJN) >> np.uint64(58))] >> 3
+def _face_extent(g, ux, uy, vx, vy, face_vstart, face_verts, X, Y):
+    """(ok, min side, max side, min along, max along) over face g's vertices W: side is
+    (V - U) x (W - U), along (V - U) . (W - U), both |V - U| times the distance they stand
+    for; ok False if a coordinate is beyond PAIR_COORD_LIMIT."""
+    s0 = np.inf
+    s1 = -np.inf
+    a0 = np.inf
+    a1 = -np.inf
+    ok = True
+    for k in range(face_vstart[g], face_vstart[g + 1]):
+        w = face_verts[k]
+        wx = X[w]
+        wy = Y[w]
+        ok = ok and abs(wx) < PAIR_COORD_LIMIT and abs(wy) < PAIR_COORD_LIMIT
+        side = vx * (wy - uy) - vy * (wx - ux)
+        along = vx * (wx - ux) + vy * (wy - uy)
+        s0 = min(s0, side)
+        s1 = max(s1, side)
+        a0 = min(a0, along)
+        a1 = max(a1, along)
+    return ok, s0, s1, a0, a1
+
+
+@njit(cache=True, nogil=True)
+def _one_band(e, edge_a, edge_b, edge_v, face_vstart, face_verts, X, Y):
+    """The geometric condition of `pair_class` for edge e and its two faces."""
+    a = edge_a[e]
+    b = edge_b[e]
+    u = edge_v[e, 0]
+    v = edge_v[e, 1]
+    ux = X[u]
+    uy = Y[u]
+    if not (abs(ux) < PAIR_COORD_LIMIT and abs(uy) < PAIR_COORD_LIMIT
+            and abs(X[v]) < PAIR_COORD_LIMIT and abs(Y[v]) < PAIR_COORD_LIMIT):
+        return False
+    vx = X[v] - ux
+    vy = Y[v] - uy
+    length2 = vx * vx + vy * vy
+    if not length2 > 1e-6:
+        return False
+    tol = PAIR_TOL * math.sqrt(length2)  # PAIR_TOL screen units, times |V - U|
+    ok_a, sa0, sa1, aa0, aa1 = _face_extent(a, ux, uy, vx, vy, face_vstart, face_verts, X, Y)
+    ok_b, sb0, sb1, ab0, ab1 = _face_extent(b, ux, uy, vx, vy, face_vstart, face_verts, X, Y)
+    if not (ok_a and ok_b and aa0 >= -tol and ab0 >= -tol
+            and aa1 <= length2 + tol and ab1 <= length2 + tol):
+        return False
+    return (sa0 >= -tol and sb1 <= tol) or (sa1 <= tol and sb0 >= -tol)
 
 
 @njit(cache=True, nogil=True)
 def outlines(ids, zbuf, face_count, slot_key, slot_start, bits, dense, keys, key_edge, coplanar,
-             edge_v, edge_creased, X, Y, line, row_lo, row_hi):
+             edge_a, edge_b, edge_v, edge_creased, face_vstart, face_verts, X, Y, line, row_lo, row_hi):
     """Mark outline (bit 1) and crease-line (bit 2) pixels in line (65536,) uint8, zeroed here.
 
     Reference: outline.outline_masks. Between two 4-neighbours showing different faces the
     nearer pixel carries the mark (on an exact tie the larger id); a boundary on a flat interior
     edge of the two faces is no outline, but a crease line if the edge is creased. Each row's
-    boundaries are found with a vectorised comparison into a row of flags, then visited eight
-    flags at a time. Only the words of each row that rasterise's row_lo..row_hi reach are
-    looked at (ids is -1 beyond them, so no face changes there); line must be zero in the
-    groups of eight pixels those spans touch (`clear_lines`).
+    boundaries are found with a vectorised comparison into a row of flags, then visited one
+    flag at a time (trailing zeros of eight flags as a word). Only the words of each row that
+    rasterise's row_lo..row_hi reach are looked at (ids is -1 beyond them, so no face changes
+    there); line must be zero in the groups of eight pixels those spans touch (`clear_lines`).
+    Most face pairs are decided once per frame (`pair_class`); only TEST_EACH pairs test each
+    boundary's distance to their edges.
     bits == 0: the pairs are looked up in dense (f * f,) int32 instead of the hash, the first
     index in keys of face pair (a, b) at a f + b and b f + a, -1 where the pair has no edge.
     """
+    # each pair's class, worked out when a boundary of the pair is first met this frame
+    cls = np.full(keys.shape[0] if bits == 0 else 0, UNKNOWN, dtype=np.uint8)
     flags = np.zeros(SIZE, dtype=np.uint8)
     words = flags.view(np.uint64)
     last_want = np.int64(-1)
@@ -326,8 +409,8 @@ def outlines(ids, zbuf, face_count, slot_key, slot_start, bits, dense, keys, key
             for wj in range(w0, w1 + 1):
                 w = words[wj]
                 while w != 0:
-                    b = _lowest_byte(w)
-                    w &= ~(_BYTE << np.uint64(8 * b))
+                    b = np.int64(trailing_zeros(w)) >> 3
+                    w &= w - np.uint64(1)  # each flag is 0 or 1: this clears flag b
                     c = wj * 8 + b
                     p = base + c
                     q = p + step
@@ -335,24 +418,34 @@ def outlines(ids, zbuf, face_count, slot_key, slot_start, bits, dense, keys, key
                     zp = zbuf[p] if ip >= 0 else -np.inf
                     zq = zbuf[q] if iq >= 0 else -np.inf
                     mark = p if (zp > zq or (zp == zq and ip > iq)) else q
-                    found = 0
+                    found = OUTLINE
                     if ip >= 0 and iq >= 0:
                         want = min(ip, iq) * np.int64(face_count) + max(ip, iq)
                         if bits == 0:  # a dense table: one load, no branch on the pair
                             start = np.int64(dense[np.uint64(ip * np.int64(face_count) + iq)])
+                            if start >= 0:
+                                found = np.int64(cls[start])
+                                if found == UNKNOWN:
+                                    found = pair_class(start, keys, key_edge, coplanar, edge_a,
+                                                       edge_b, edge_v, edge_creased,
+                                                       face_vstart, face_verts, X, Y)
+                                    cls[start] = found
                         else:
+                            # many faces: few boundaries per pair, so classes would not pay
                             if want != last_want:  # boundaries come in runs of one pair
                                 last_want = want
                                 last_start = _pair_start(slot_key, slot_start, bits, want)
                             start = last_start
-                        if start >= 0:
+                            if start >= 0:
+                                found = TEST_EACH
+                        if found == TEST_EACH:
                             mid_x = c + 1.5 if half == 0 else c + 1.0
                             mid_y = r + 1.0 if half == 0 else r + 1.5
                             found = _flat_edge(start, want, mid_x, mid_y, keys, key_edge,
                                                coplanar, edge_v, edge_creased, X, Y)
-                    if found == 0:
+                    if found == OUTLINE:
                         line[mark] |= 1
-                    elif found == 3:
+                    elif found == CREASE_LINE:
                         line[mark] |= 2
 
 
@@ -614,7 +707,7 @@ def face_quantities(face_cross, length, half_scale2, scale2, face_area, face_lay
 
 @njit(cache=True, nogil=True)
 def draw(X, Y, depth, tri, tri_face, face_offset, face_count, slot_key, slot_start, bits, dense, keys,
-         key_edge, coplanar, edge_v, edge_creased, table, with_outlines, ids, zbuf, line, low,
+         key_edge, coplanar, edge_a, edge_b, edge_v, edge_creased, face_vstart, face_verts, table, with_outlines, ids, zbuf, line, low,
          high, row_lo, row_hi):
     """One frame into the planes: rasterise, outline, look up colours, pack.
 
@@ -626,14 +719,14 @@ def draw(X, Y, depth, tri, tri_face, face_offset, face_count, slot_key, slot_sta
     clear_lines(line, row_lo, row_hi)
     if with_outlines:
         outlines(ids, zbuf, face_count, slot_key, slot_start, bits, dense, keys, key_edge, coplanar,
-                 edge_v, edge_creased, X, Y, line, row_lo, row_hi)
+                 edge_a, edge_b, edge_v, edge_creased, face_vstart, face_verts, X, Y, line, row_lo, row_hi)
     compose(ids, line, table, face_count, low, high, row_lo, row_hi)
 
 
 @njit(cache=True, nogil=True)
 def frame(p, scale, cx, cy, half_scale2, scale2, tri, tri_face, face_count, face_area,
           face_layer, layer_eps, nudge, coplanar_limit, edge_a, edge_b, slot_key, slot_start, bits, dense, keys, key_edge, edge_v,
-          edge_creased, colours, with_outlines, ids, zbuf, line, low, high, row_lo, row_hi):
+          edge_creased, face_vstart, face_verts, colours, with_outlines, ids, zbuf, line, low, high, row_lo, row_hi):
     """One whole frame from view-space positions p (3, n): everything `fast.draw_packed` did
     around `draw` (face_cross, the norms, face_quantities, the coplanarity dot products,
     colour_table), then `draw`, in one call.
@@ -682,7 +775,7 @@ def frame(p, scale, cx, cy, half_scale2, scale2, tri, tri_face, face_count, face
     colour_table(front, brightness, colours[0], colours[1], colours[2], colours[3], colours[4],
                  table)
     draw(X, Y, depth, tri, tri_face, offset, f, slot_key, slot_start, bits, dense, keys, key_edge,
-         coplanar, edge_v, edge_creased, table, with_outlines, ids, zbuf, line, low, high,
+         coplanar, edge_a, edge_b, edge_v, edge_creased, face_vstart, face_verts, table, with_outlines, ids, zbuf, line, low, high,
          row_lo, row_hi)
     return 0
 

@@ -88,6 +88,8 @@ class SceneArrays:
     slot_start: np.ndarray  # the slot's key's first index in keys
     bits: int  # slot count = 2 ** bits; 0: no hash, the dense table instead
     dense: np.ndarray  # (f * f,) int32 when bits == 0: pair (a, b)'s first index in keys, or -1
+    face_vstart: np.ndarray  # (f + 1,) int64: face g's vertices are face_verts[start[g]:start[g+1]]
+    face_verts: np.ndarray  # the distinct vertices of each face's triangles, face by face
     face_count: int
 
 
@@ -123,6 +125,12 @@ def scene_arrays(scene: Scene) -> SceneArrays:
             slot_start = np.empty(1 << bits, dtype=np.int64)
             kernels().pair_table(sorted_keys, bits, slot_key, slot_start)
             dense = np.empty(0, dtype=np.int32)
+        tri = np.asarray(scene.triangles, dtype=np.int64).reshape(-1, 3)
+        tri_face = np.asarray(scene.triangle_face, dtype=np.int64)
+        # each face's distinct vertices (face-major, then vertex index), for _jit.pair_classes
+        pairs = np.unique(np.stack([np.repeat(tri_face, 3), tri.ravel()], axis=1), axis=0)
+        face_vstart = np.zeros(f + 1, dtype=np.int64)
+        np.cumsum(np.bincount(pairs[:, 0], minlength=f), out=face_vstart[1:])
         got = SceneArrays(
             tri=np.ascontiguousarray(np.asarray(scene.triangles, dtype=np.int64).reshape(-1, 3)),
             tri_face=np.ascontiguousarray(scene.triangle_face, dtype=np.int64),
@@ -140,6 +148,8 @@ def scene_arrays(scene: Scene) -> SceneArrays:
             slot_start=slot_start,
             bits=bits,
             dense=dense,
+            face_vstart=face_vstart,
+            face_verts=np.ascontiguousarray(pairs[:, 1]),
             face_count=f,
         )
         _prepared[scene] = got
@@ -241,7 +251,8 @@ def draw_frame(scene: Scene, positions, view, palette, outlines: bool):
                      arrays.face_area, arrays.face_layer, layer_eps, nudge, coplanar,
                      arrays.edge_a, arrays.edge_b, arrays.slot_key, arrays.slot_start,
                      arrays.bits, arrays.dense, arrays.keys, arrays.key_edge, arrays.edge_v,
-                     arrays.edge_creased, _palette_colours(palette), bool(outlines), buf.ids,
+                     arrays.edge_creased, arrays.face_vstart, arrays.face_verts,
+                     _palette_colours(palette), bool(outlines), buf.ids,
                      buf.zbuf, buf.line, low, high, buf.row_lo, buf.row_hi)
     if status:
         return None
@@ -302,8 +313,8 @@ def draw_packed(scene: Scene, positions: np.ndarray, view, palette, outlines: bo
     high = np.empty(SIZE * SIZE // 8, dtype=np.uint8)
     buf = _buffers
     K.draw(X, Y, depth, arrays.tri, arrays.tri_face, face_offset, f, arrays.slot_key,
-           arrays.slot_start, arrays.bits, arrays.dense, arrays.keys, arrays.key_edge, coplanar, arrays.edge_v,
-           arrays.edge_creased, table, bool(outlines), buf.ids, buf.zbuf, buf.line, low, high,
+           arrays.slot_start, arrays.bits, arrays.dense, arrays.keys, arrays.key_edge, coplanar, arrays.edge_a, arrays.edge_b, arrays.edge_v,
+           arrays.edge_creased, arrays.face_vstart, arrays.face_verts, table, bool(outlines), buf.ids, buf.zbuf, buf.line, low, high,
            buf.row_lo, buf.row_hi)
     if want_buffers:
         zbuf = np.empty(SIZE * SIZE)

@@ -136,3 +136,54 @@ def test_frame_store_packing_matches_numpy(numpy_only):
         same_frame(got, want)
         assert np.array_equal(got.levels(), expected)
         assert np.array_equal(numpy_only(want.levels), expected)
+
+
+@pytest.mark.parametrize("seed", range(12))
+def test_face_pairs_decided_per_frame_agree_with_each_boundarys_test(seed):
+    """outline.py hides a boundary on a flat interior edge (its midpoint within ON_EDGE of the
+    edge). The kernels decide most face pairs once per frame (`_jit.pair_class`); wherever
+    they do, every boundary of the pair in the id buffer gets the reference's own answer.
+    Sheets flat with their vertices jittered in the plane (obtuse triangles), or folded flat
+    over themselves (coplanar faces overlapping), are where a per-pair rule could go wrong."""
+    from origami_repl.display import _jit
+    from origami_repl.display.outline import _changes, _flat_edges
+    from origami_repl.display.projection import project_faces
+
+    rng = np.random.default_rng(1000 + seed)
+    scene, positions = random_sheet(rng, int(rng.integers(2, 9)))
+    if seed % 2 == 0:  # flat, jittered in the plane
+        positions[2] = 0.0
+        positions[:2] += rng.normal(0, 0.25 / scene.face_count ** 0.5, positions[:2].shape)
+    view = View(theta_deg=float(rng.uniform(-60, 60)), pivot=(0.5, 0.5, 0.0),
+                scale=float(rng.choice([100.0, 180.0, 400.0])), centre=(128.0, 128.0))
+    faces = project_faces(scene, positions, view)
+    ids = render_ids(scene, positions, view)
+    p, q, mid_x, mid_y = _changes(ids)
+    ip, iq = ids.ravel()[p], ids.ravel()[q]
+    both = (ip >= 0) & (iq >= 0)
+    ip, iq, mid_x, mid_y = ip[both], iq[both], mid_x[both], mid_y[both]
+    hidden, creased = _flat_edges(scene, faces, ip, iq, mid_x, mid_y)
+
+    arrays = fast.scene_arrays(scene)
+    n = faces.normals
+    coplanar = np.abs(np.einsum("ij,ij->i", n[arrays.edge_a], n[arrays.edge_b])) > 1 - 1e-9
+    f = scene.face_count
+    want = np.minimum(ip, iq) * f + np.maximum(ip, iq)
+    decided = 0
+    for key in np.unique(want):
+        start = int(np.searchsorted(arrays.keys, key))
+        if start == arrays.keys.size or arrays.keys[start] != key:
+            assert not hidden[want == key].any()  # no shared edge: always an outline
+            continue
+        got = _jit.pair_class(start, arrays.keys, arrays.key_edge, coplanar, arrays.edge_a,
+                              arrays.edge_b, arrays.edge_v, arrays.edge_creased,
+                              arrays.face_vstart, arrays.face_verts, faces.X, faces.Y)
+        at = want == key
+        if got == _jit.TEST_EACH:
+            continue
+        decided += got != _jit.OUTLINE
+        expect_hidden = got in (_jit.HIDDEN, _jit.CREASE_LINE)
+        assert (hidden[at] == expect_hidden).all(), (key, got)
+        assert (creased[at] == (got == _jit.CREASE_LINE)).all(), (key, got)
+    if seed % 2 == 0:  # the flat sheets have pairs decided flat: the rule was put to the test
+        assert decided > 0
