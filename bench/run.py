@@ -2,6 +2,7 @@
 
     python -m bench.run                 # the full run (a few minutes on 2 cores)
     python -m bench.run --quick         # a fast pass: fewer repeats, fewer commands
+    python -m bench.run --render-only   # sections 1-2 only (render against the baselines)
     python -m bench.run --json PATH     # where the JSON goes (default bench/results/latest.json)
 
 Every measurement is repeated (5 runs, 3 with --quick) and reported as the median with min and
@@ -388,6 +389,8 @@ def table(result: dict) -> str:
                      f"{fmt(r['matplotlib_draw_fps']):>18} | {fmt(r['matplotlib_png_fps']):>16} |"
                      f" {fmt(r['pillow_painter_fps']):>20} | {r['x_matplotlib_draw']:>6.1f} | "
                      f"{r['x_pillow_painter']:>8.2f}")
+    if "pipeline" not in result:  # --render-only
+        return "\n".join(lines)
     lines += ["", "3. Whole pipeline: replay to PNG (engine + render + encode), frames/s",
               f"{'session':>27} | {'frames':>6} | {'pipeline':>20} | {'engine/render/encode':>20}"
               f" | {'bare PNG encode':>20} | {'of bare, per run':>16} | {'to files':>8}"]
@@ -430,6 +433,8 @@ def table(result: dict) -> str:
 def main(argv=None) -> int:
     parser = argparse.ArgumentParser(description=__doc__.splitlines()[0])
     parser.add_argument("--quick", action="store_true", help="fewer repeats, shorter timings")
+    parser.add_argument("--render-only", action="store_true",
+                        help="only sections 1-2 (render against matplotlib and Pillow)")
     parser.add_argument("--json", type=Path, default=ROOT / "bench" / "results" / "latest.json",
                         help="where to write the JSON (default bench/results/latest.json)")
     args = parser.parse_args(argv)
@@ -442,14 +447,16 @@ def main(argv=None) -> int:
     )
     print("origami-repl benchmark: measuring ...", flush=True)
     result = {"quick": args.quick, "runs": cfg.runs, "command": "python -m bench.run"
-              + (" --quick" if args.quick else ""), "machine": machine()}
+              + (" --quick" if args.quick else "")
+              + (" --render-only" if args.render_only else ""), "machine": machine()}
     started = time.perf_counter()
     result["render"] = bench_render(cfg)
-    result["pipeline"] = bench_pipeline(cfg)
-    result["solver"] = bench_solver(cfg)
-    result["latency"] = bench_latency(cfg)
-    result["memory"] = bench_memory()
-    result["startup"] = bench_startup(cfg)
+    if not args.render_only:
+        result["pipeline"] = bench_pipeline(cfg)
+        result["solver"] = bench_solver(cfg)
+        result["latency"] = bench_latency(cfg)
+        result["memory"] = bench_memory()
+        result["startup"] = bench_startup(cfg)
     result["seconds"] = time.perf_counter() - started
     result["machine"]["load_average_end"] = (list(os.getloadavg()) if hasattr(os, "getloadavg")
                                              else None)
