@@ -267,6 +267,9 @@ OUTLINE, HIDDEN, CREASE_LINE, TEST_EACH, UNKNOWN = 0, 1, 3, 4, 255
 # Screen coordinates beyond this leave the pair test to each boundary (see pair_class).
 PAIR_COORD_LIMIT = 1e6
 PAIR_TOL = 1e-6  # screen units a face's vertex may lie beyond the edge's band or line
+# Up to this many faces pairs are classed (above, too few boundaries per pair to repay it:
+# 512 faces, about 14 a pair in the benchmark, was 4% slower with classes, 128 faces 4% faster).
+CLASS_FACES = 256
 
 
 @njit(cache=True, nogil=True)
@@ -372,7 +375,8 @@ def outlines(ids, zbuf, face_count, slot_key, slot_start, bits, dense, keys, key
     index in keys of face pair (a, b) at a f + b and b f + a, -1 where the pair has no edge.
     """
     # each pair's class, worked out when a boundary of the pair is first met this frame
-    cls = np.full(keys.shape[0] if bits == 0 else 0, UNKNOWN, dtype=np.uint8)
+    classed = bits == 0 and face_count <= CLASS_FACES
+    cls = np.full(keys.shape[0] if classed else 0, UNKNOWN, dtype=np.uint8)
     flags = np.zeros(SIZE, dtype=np.uint8)
     words = flags.view(np.uint64)
     last_want = np.int64(-1)
@@ -424,14 +428,16 @@ def outlines(ids, zbuf, face_count, slot_key, slot_start, bits, dense, keys, key
                         if bits == 0:  # a dense table: one load, no branch on the pair
                             start = np.int64(dense[np.uint64(ip * np.int64(face_count) + iq)])
                             if start >= 0:
-                                found = np.int64(cls[start])
-                                if found == UNKNOWN:
-                                    found = pair_class(start, keys, key_edge, coplanar, edge_a,
-                                                       edge_b, edge_v, edge_creased,
-                                                       face_vstart, face_verts, X, Y)
-                                    cls[start] = found
+                                if classed:
+                                    found = np.int64(cls[start])
+                                    if found == UNKNOWN:
+                                        found = pair_class(start, keys, key_edge, coplanar,
+                                                           edge_a, edge_b, edge_v, edge_creased,
+                                                           face_vstart, face_verts, X, Y)
+                                        cls[start] = found
+                                else:
+                                    found = TEST_EACH
                         else:
-                            # many faces: few boundaries per pair, so classes would not pay
                             if want != last_want:  # boundaries come in runs of one pair
                                 last_want = want
                                 last_start = _pair_start(slot_key, slot_start, bits, want)
