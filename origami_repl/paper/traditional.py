@@ -163,9 +163,11 @@ def reverse_fold(
         check_reverse_sense(flap_corner(start, moving, half, crease, root, what), inside, what, f"{a}{b}")
         try:
             book, part, x0, d = _book_opening(start, moving, half, on_line, angles, root, what)
-        except _WrappedSpine:
+        except _WrappedSpine as e:
             if not inside:
-                raise
+                raise FoldError(
+                    f"{e}; the paper could bend beside the crease instead, but that is built for inside reverse folds only"
+                ) from None
             # The model cannot open about the spine: the paper bends beside the crease instead.
             front = np.array([half[f] < 0 for f in range(start.face_count)])
             bent, path, tip = bent_reverse(start, moving, front, crease, final, what)

@@ -112,6 +112,10 @@ def test_bent_reverse_fold_needs_a_crease_that_turns_the_tip_back():
     with pytest.raises(OrigamiError, match=r"This crease takes an outside reverse fold \(reverse outside KU\)"):
         o.run("reverse inside K U")
     assert o.steps == steps
+    # ... which on this model says plainly that it is not built (bending is for inside folds).
+    with pytest.raises(OrigamiError, match="built for inside reverse folds only"):
+        o.run("reverse outside K U")
+    assert o.steps == steps
     # A crease square to the folded edge (W at 0.9 of AU: KW is square to KA) would fold the tip
     # straight back over the bending paper: refused, the model unchanged.
     o = Origami.from_session(SESSIONS / "bird_base.ori").run(*NARROWED, "point W on A U 0.9")
