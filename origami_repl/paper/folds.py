@@ -24,8 +24,8 @@ from typing import Mapping
 import numpy as np
 
 from ..errors import FoldError
-from .geometry import rotate, unit, viewer_facing
-from .layers import overlapping_pairs, settle
+from .geometry import overlapping_polygons, rotate, unit, viewer_facing
+from .layers import in_plane, plane_groups, settle
 from .motion import Step, Turn
 from .points import PaperPoint, faces_holding, lookup, position
 from .sheet import Sheet, edge_key
@@ -124,12 +124,26 @@ def _components(sheet: Sheet, allowed: np.ndarray, seeds: list[int], blocked=fro
 
 def _buried(sheet: Sheet, chosen: np.ndarray, others: np.ndarray, toward: np.ndarray) -> bool:
     """Whether a face of `others` lies on a face of `chosen` on the side `toward` (the way the
-    chosen faces are about to turn): they would pass through it."""
+    chosen faces are about to turn): they would pass through it.
+
+    The pairs of layers.overlapping_pairs that could answer yes (a chosen face under another
+    along `toward`, in one plane) are the only ones tested for shared area: most pairs of a
+    stack are two chosen faces or two others.
+    """
     height = sheet.layer * (sheet.face_normals @ toward)
-    for f, g, _ in overlapping_pairs(sheet):
-        for a, b in ((f, g), (g, f)):
-            if chosen[a] and others[b] and height[b] > height[a]:
-                return True
+    for members, gn in plane_groups(sheet, sheet.positions, sheet.face_normals):
+        if len(members) < 2:
+            continue
+        c, o, h = chosen[members], others[members], height[members]
+        under = c[:, None] & o[None, :] & (h[None, :] > h[:, None])  # [i, j]: i chosen, j others above it
+        if not under.any():
+            continue
+        # Only the faces of such pairs are laid flat, in the plane coordinates of the whole
+        # group (in_plane's frame is its first face's).
+        use = np.flatnonzero(under.any(axis=1) | under.any(axis=0))
+        flat = in_plane(sheet, sheet.positions, members, gn, only=members[use])
+        if overlapping_polygons([flat[int(members[u])] for u in use], sheet.eps, under[np.ix_(use, use)]):
+            return True
     return False
 
 

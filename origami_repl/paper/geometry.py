@@ -100,9 +100,11 @@ def convex_overlap(p: np.ndarray, q: np.ndarray, eps: float) -> bool:
     return True
 
 
-def overlapping_polygons(polys: list[np.ndarray], eps: float) -> list[tuple[int, int]]:
+def overlapping_polygons(polys: list[np.ndarray], eps: float, wanted: np.ndarray | None = None) -> list[tuple[int, int]]:
     """Index pairs (i, j), i < j, in row order, of the convex polygons (k, 2) that share interior
     area: the pairs for which convex_overlap(polys[i], polys[j], eps) is true, all tested at once.
+    With `wanted` (bool (n, n)) only the pairs it marks (either way round) are tested: the same
+    answer for each of them, none for the rest.
 
     A pair whose bounding boxes overlap by at most eps / 2 along x or y is dropped first: the
     overlap of two convex polygons along their least-overlapping edge normal (what the
@@ -123,6 +125,8 @@ def overlapping_polygons(polys: list[np.ndarray], eps: float) -> list[tuple[int,
         verts[i, len(p) :] = p[-1]
     lo, hi = verts.min(axis=1), verts.max(axis=1)
     boxes = np.all((lo[:, None] < hi[None] - 0.5 * eps) & (lo[None] < hi[:, None] - 0.5 * eps), axis=2)
+    if wanted is not None:
+        boxes &= wanted | wanted.T
     ii, jj = np.nonzero(np.triu(boxes, 1))
     if len(ii) == 0:
         return []

@@ -66,15 +66,16 @@ def settle(sheet: Sheet, end_positions: np.ndarray, moving: np.ndarray, approach
     return layer
 
 
-def in_plane(sheet: Sheet, positions: np.ndarray, members, gn: np.ndarray) -> dict[int, np.ndarray]:
-    """Each face of a plane group as a (k, 2) polygon in that plane's own coordinates."""
+def in_plane(sheet: Sheet, positions: np.ndarray, members, gn: np.ndarray, only=None) -> dict[int, np.ndarray]:
+    """Each face of a plane group as a (k, 2) polygon in that plane's own coordinates (with
+    `only`, just those faces of it, in the same coordinates)."""
     first = sheet.faces[members[0]]
     origin = positions[:, first[0]]
     e1 = positions[:, first[1]] - origin
     e1 = e1 / np.linalg.norm(e1)
     e2 = np.cross(gn, e1)
     out = {}
-    for f in members:
+    for f in members if only is None else only:
         xyz = positions[:, list(sheet.faces[f])] - origin[:, None]
         out[int(f)] = np.stack([e1 @ xyz, e2 @ xyz], axis=1)
     return out
