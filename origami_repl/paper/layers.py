@@ -118,10 +118,13 @@ def ties(sheet: Sheet) -> list[tuple[int, int]]:
 def _clip(subject: np.ndarray, clip: np.ndarray, clip_ccw: bool | None = None) -> np.ndarray:
     """Intersection of two convex polygons (k, 2) (Sutherland-Hodgman); may be empty.
 
-    clip_ccw is _ccw(clip) if the caller knows it. The arithmetic is on Python floats, the same
-    IEEE operations numpy's scalars would do, without their overhead.
-    """
-    out = subject.tolist()
+    clip_ccw is _ccw(clip) if the caller knows it."""
+    return np.array(_clip_points(subject.tolist(), clip, clip_ccw), dtype=float).reshape(-1, 2)
+
+
+def _clip_points(out: list, clip: np.ndarray, clip_ccw: bool | None = None) -> list:
+    """_clip with the subject and the answer as lists of [x, y]. The arithmetic is on Python
+    floats, the same IEEE operations numpy's scalars would do, without their overhead."""
     c = (clip if (_ccw(clip) if clip_ccw is None else clip_ccw) else clip[::-1]).tolist()
     for i in range(len(c)):
         (ax, ay), (bx, by) = c[i], c[(i + 1) % len(c)]
@@ -137,12 +140,29 @@ def _clip(subject: np.ndarray, clip: np.ndarray, clip_ccw: bool | None = None) -
             if sp * sq < 0:
                 t = sp / (sp - sq)
                 out.append([p[0] + (q[0] - p[0]) * t, p[1] + (q[1] - p[1]) * t])
-    return np.array(out, dtype=float).reshape(-1, 2)
+    return out
+
+
+def _centre(points: list) -> tuple[float, float]:
+    """The mean of [x, y] points as numpy's mean over axis 0 computes it (a running sum from the
+    first point, then one division)."""
+    sx, sy = points[0]
+    for x, y in points[1:]:
+        sx += x
+        sy += y
+    return sx / len(points), sy / len(points)
+
+
+_NEXT: dict[int, np.ndarray] = {}  # k -> [1, ..., k-1, 0]: np.roll(v, -1) as an index
 
 
 def _ccw(poly: np.ndarray) -> bool:
     x, y = poly[:, 0], poly[:, 1]
-    return float(np.dot(x, np.roll(y, -1)) - np.dot(y, np.roll(x, -1))) >= 0
+    k = len(poly)
+    nxt = _NEXT.get(k)
+    if nxt is None:
+        nxt = _NEXT[k] = np.roll(np.arange(k), -1)
+    return float(np.dot(x, y[nxt]) - np.dot(y, x[nxt])) >= 0
 
 
 def order_from_approach(sheet: Sheet, end_positions: np.ndarray, approach_positions: np.ndarray) -> np.ndarray:
@@ -167,14 +187,17 @@ def order_from_approach(sheet: Sheet, end_positions: np.ndarray, approach_positi
         ccw: dict[int, bool] = {}
         frames: dict[int, tuple] = {}  # each face's affine frame, built once per call
         shared = []  # (f, g, centre of their shared region)
+        as_lists: dict[int, list] = {}
         for i, j in overlapping_polygons([flat[f] for f in ms], eps):
             f, g = ms[i], ms[j]
             if g not in ccw:
                 ccw[g] = _ccw(flat[g])
-            region = _clip(flat[f], flat[g], ccw[g])
+            if f not in as_lists:
+                as_lists[f] = flat[f].tolist()
+            region = _clip_points(as_lists[f], flat[g], ccw[g])
             if len(region) < 3:
                 continue
-            shared.append((f, g, region.mean(axis=0)))
+            shared.append((f, g, np.array(_centre(region))))
             for h in (f, g):
                 if h not in frames:
                     frames[h] = _affine_frame(sheet, h, flat[h])
@@ -229,10 +252,20 @@ def _heights(asks: list[tuple[int, np.ndarray]], frames: dict, approach: np.ndar
     one); order_from_approach asks _height itself where that rounding could tip a comparison."""
     if not asks:
         return np.zeros(0)
-    m = np.stack([frames[h][0] for h, _ in asks])
-    rhs = np.array([[c2[0], c2[1], 1.0] for _, c2 in asks])[:, :, None]
+    # Each face's frame once, then picked per ask: the same stacked arrays as building them ask
+    # by ask, so the same solves and products.
+    row: dict[int, int] = {}
+    for h, _ in asks:
+        row.setdefault(h, len(row))
+    at = np.fromiter((row[h] for h, _ in asks), dtype=np.intp, count=len(asks))
+    m = np.stack([frames[h][0] for h in row])[at]
+    rhs = np.ones((len(asks), 3, 1))
+    rhs[:, :2, 0] = [c2 for _, c2 in asks]
     w = np.linalg.solve(m, rhs)[:, :, 0]
-    corners = np.stack([approach[:, frames[h][1]] for h, _ in asks])  # (n, 3, 3): columns
+    corner_ids = np.array([frames[h][1] for h in row], dtype=np.intp)[at]  # (n, 3)
+    # (n, 3, 3): columns. Left as the transposed view: its memory layout is the one np.stack of
+    # the (3, 3) pieces had, and einsum's rounding follows the layout (a copy differs in a bit).
+    corners = approach[:, corner_ids].transpose(1, 0, 2)
     return np.einsum("nij,nj->ni", corners, w) @ gn
 
 

@@ -46,3 +46,24 @@ def test_clip_is_the_numpy_clip_bit_for_bit(seed, k1, k2, clockwise):
         assert np.array_equal(got, want)
     # Disjoint polygons clip to nothing.
     assert len(_clip(p, q + 200.0)) == 0
+
+
+def roll_ccw(poly):
+    x, y = poly[:, 0], poly[:, 1]
+    return float(np.dot(x, np.roll(y, -1)) - np.dot(y, np.roll(x, -1))) >= 0
+
+
+@settings(max_examples=200, deadline=None)
+@given(st.integers(0, 2**32 - 1), st.integers(3, 12), st.booleans())
+def test_orientation_and_centre_are_numpys(seed, k, clockwise):
+    """_ccw (np.roll as a cached index) and _centre (the clipped region's centre, where the
+    heights are read) give numpy's answers exactly: np.roll's orientation and mean(axis=0)."""
+    from origami_repl.paper.layers import _centre, _clip_points
+
+    rng = np.random.default_rng(seed)
+    p, q = _convex(rng, k, False), _convex(rng, k, clockwise)
+    assert _ccw(q) == roll_ccw(q) == (not clockwise)
+    region = _clip_points(p.tolist(), q)
+    if region:
+        assert np.array_equal(np.array(_centre(region)), np.array(region).mean(axis=0))
+    assert _centre(p.tolist()) == tuple(p.mean(axis=0))

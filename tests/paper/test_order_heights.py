@@ -19,6 +19,15 @@ def one_by_one(asks, frames, approach, gn):
                      for h, c in asks])
 
 
+def stacked_ask_by_ask(asks, frames, approach, gn):
+    """_heights as first written: every array built ask by ask."""
+    m = np.stack([frames[h][0] for h, _ in asks])
+    rhs = np.array([[c2[0], c2[1], 1.0] for _, c2 in asks])[:, :, None]
+    w = np.linalg.solve(m, rhs)[:, :, 0]
+    corners = np.stack([approach[:, frames[h][1]] for h, _ in asks])
+    return np.einsum("nij,nj->ni", corners, w) @ gn
+
+
 @pytest.mark.parametrize("session", SESSIONS, ids=[p.stem for p in SESSIONS])
 def test_layers_from_heights_at_once_are_those_from_each_height(session, monkeypatch):
     calls = []
@@ -40,6 +49,10 @@ def test_layers_from_heights_at_once_are_those_from_each_height(session, monkeyp
             frames = {int(f): layers._affine_frame(sheet, int(f), flat[int(f)]) for f in members}
             asks = [(int(f), flat[int(f)].mean(axis=0)) for f in members]
             assert np.abs(at_once(asks, frames, approach, gn) - one_by_one(asks, frames, approach, gn)).max() <= 1e-12 * sheet.size
+            # Each face's frame picked per ask: bit for bit the arrays built ask by ask (a face
+            # asked twice, as order_from_approach asks it once per pair it is in).
+            twice = asks + asks[::-1]
+            assert np.array_equal(at_once(twice, frames, approach, gn), stacked_ask_by_ask(twice, frames, approach, gn))
     monkeypatch.setattr(layers, "_heights", one_by_one)
     for sheet, end, approach, got in calls:
         assert np.array_equal(real(sheet, end, approach), got)
