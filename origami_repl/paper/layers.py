@@ -131,13 +131,17 @@ def _clip_points(out: list, clip: np.ndarray, clip_ccw: bool | None = None) -> l
         if len(out) == 0:
             break
         inp, out = out, []
-        for j in range(len(inp)):
-            p, q = inp[j], inp[(j + 1) % len(inp)]
-            sp = (bx - ax) * (p[1] - ay) - (by - ay) * (p[0] - ax)
-            sq = (bx - ax) * (q[1] - ay) - (by - ay) * (q[0] - ax)
+        dx, dy = bx - ax, by - ay
+        # Each point's side of the edge once (it is p's side, then q's side of the edge before).
+        side = [dx * (p[1] - ay) - dy * (p[0] - ax) for p in inp]
+        k = len(inp)
+        for j in range(k):
+            sp, sq = side[j], side[j + 1 if j + 1 < k else 0]
+            p = inp[j]
             if sp >= 0:
                 out.append(p)
             if sp * sq < 0:
+                q = inp[j + 1 if j + 1 < k else 0]
                 t = sp / (sp - sq)
                 out.append([p[0] + (q[0] - p[0]) * t, p[1] + (q[1] - p[1]) * t])
     return out
@@ -227,13 +231,16 @@ def _affine_frame(sheet: Sheet, f: int, poly2: np.ndarray) -> tuple[np.ndarray, 
     its vertices). Affine weights in it place a point of the plane on the face (faces are rigid)."""
     cyc = list(sheet.faces[f])
     best, tri = -1.0, (0, 1, 2)
+    pts = poly2.tolist()  # Python floats: the same differences and products as numpy's scalars
+    x0, y0 = pts[0]
     for j in range(1, len(cyc) - 1):
         for k in range(j + 1, len(cyc)):
-            (x1, y1), (x2, y2) = poly2[j] - poly2[0], poly2[k] - poly2[0]
+            x1, y1, x2, y2 = pts[j][0] - x0, pts[j][1] - y0, pts[k][0] - x0, pts[k][1] - y0
             a = abs(x1 * y2 - y1 * x2)
             if a > best:
                 best, tri = a, (0, j, k)
-    m = np.vstack([poly2[list(tri)].T, np.ones(3)])
+    m = np.ones((3, 3))
+    m[:2] = poly2[list(tri)].T
     return m, [cyc[i] for i in tri]
 
 
