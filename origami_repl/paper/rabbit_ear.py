@@ -33,6 +33,7 @@ bisectors run on across the far flap), and solved frames bent the far flap along
 from __future__ import annotations
 
 from dataclasses import dataclass
+from functools import cached_property
 from typing import Mapping
 
 import numpy as np
@@ -82,13 +83,20 @@ class Triangle:
         }
 
     def wedge_of(self, x: np.ndarray, tol: float) -> str | None:
-        for kind, (p, q) in self.wedges().items():
-            u, v = p - self.i, q - self.i
-            turn = np.sign(np.cross(u, v) @ self.g)
-            if turn * (np.cross(u, x - self.i) @ self.g) >= -tol * np.linalg.norm(u) and \
-                    turn * (np.cross(x - self.i, v) @ self.g) >= -tol * np.linalg.norm(v):
+        for kind, (u, v, turn, lu, lv) in self._rays.items():
+            if turn * (_cross3(u, x - self.i) @ self.g) >= -tol * lu and \
+                    turn * (_cross3(x - self.i, v) @ self.g) >= -tol * lv:
                 return kind
         return None
+
+    @cached_property
+    def _rays(self) -> dict[str, tuple]:
+        """Each wedge's rays from I, its turn and the rays' lengths: the same for every point asked."""
+        out = {}
+        for kind, (p, q) in self.wedges().items():
+            u, v = p - self.i, q - self.i
+            out[kind] = (u, v, np.sign(_cross3(u, v) @ self.g), np.linalg.norm(u), np.linalg.norm(v))
+        return out
 
 
 def incircle(xa: np.ndarray, xb: np.ndarray, xc: np.ndarray):
@@ -99,15 +107,32 @@ def incircle(xa: np.ndarray, xb: np.ndarray, xc: np.ndarray):
     return i, xb + (s - b) * unit(xa - xb), xb + (s - b) * unit(xc - xb), xa + (s - a) * unit(xc - xa)
 
 
+def _cross3(a: np.ndarray, b: np.ndarray) -> np.ndarray:
+    """np.cross of two (3,) vectors, bit for bit (the same products and differences, as numpy's
+    cross takes them), without its overhead of axis handling."""
+    a0, a1, a2 = a.tolist()
+    b0, b1, b2 = b.tolist()
+    return np.array([a1 * b2 - a2 * b1, a2 * b0 - a0 * b2, a0 * b1 - a1 * b0])
+
+
 def _inside(tri, x: np.ndarray, g: np.ndarray, tol: float) -> bool:
     """x (3,) inside the triangle tri (three (3,) points) seen along g, border within tol."""
+    return _inside_test(tri, g, tol)(x)
+
+
+def _inside_test(tri, g: np.ndarray, tol: float):
+    """_inside(tri, x, g, tol) as a function of x, its edges taken once."""
     p, q, r = tri
-    turn = np.sign(np.cross(q - p, r - p) @ g)
-    for u, v in ((p, q), (q, r), (r, p)):
-        d = v - u
-        if turn * (np.cross(d, x - u) @ g) < -tol * np.linalg.norm(d):
-            return False
-    return True
+    turn = np.sign(_cross3(q - p, r - p) @ g)
+    edges = [(u, v - u, -tol * np.linalg.norm(v - u)) for u, v in ((p, q), (q, r), (r, p))]
+
+    def inside(x: np.ndarray) -> bool:
+        for u, d, bound in edges:
+            if turn * (_cross3(d, x - u) @ g) < bound:
+                return False
+        return True
+
+    return inside
 
 
 def _in_plane(sheet: Sheet, origin: np.ndarray, g: np.ndarray) -> np.ndarray:
@@ -170,7 +195,7 @@ def _inside_face(sheet: Sheet, f: int, x: np.ndarray) -> bool:
     tol = sheet.eps * 10
     for k in range(len(cyc)):
         d = pos[:, (k + 1) % len(cyc)] - pos[:, k]
-        if np.cross(d, x - pos[:, k]) @ n < -tol * np.linalg.norm(d):
+        if _cross3(d, x - pos[:, k]) @ n < -tol * np.linalg.norm(d):
             return False
     return True
 
@@ -180,7 +205,8 @@ def _classify(sheet: Sheet, tri: Triangle) -> tuple[list, np.ndarray]:
     the plane), and whether it lies wholly in the closed triangle."""
     tol = sheet.eps * 10
     plane = _in_plane(sheet, tri.i, tri.g)
-    whole = (tri.near, tri.b, tri.far)
+    inside = _inside_test((tri.near, tri.b, tri.far), tri.g, tol)
+    known: dict[int, bool] = {}  # vertex -> inside: a vertex is a corner of several faces
     kinds, within = [], np.zeros(sheet.face_count, dtype=bool)
     for f, cyc in enumerate(sheet.faces):
         pos = sheet.positions[:, list(cyc)]
@@ -188,7 +214,14 @@ def _classify(sheet: Sheet, tri: Triangle) -> tuple[list, np.ndarray]:
             kinds.append(None)
             continue
         kinds.append(tri.wedge_of(pos.mean(axis=1), 0.0))
-        within[f] = all(_inside(whole, pos[:, k], tri.g, tol) for k in range(pos.shape[1]))
+        ok = True
+        for k, v in enumerate(cyc):
+            if v not in known:
+                known[v] = inside(pos[:, k])
+            if not known[v]:
+                ok = False
+                break
+        within[f] = ok
     return kinds, within
 
 
@@ -300,7 +333,7 @@ def _rotation(axis: np.ndarray, angle: float) -> np.ndarray:
 def _frame(u: np.ndarray, v: np.ndarray) -> np.ndarray:
     """The right-handed orthonormal frame (3, 3) with u first and v in its first two axes."""
     e2 = unit(v - (v @ u) * u)
-    return np.array([u, e2, np.cross(u, e2)]).T
+    return np.array([u, e2, _cross3(u, e2)]).T
 
 
 class _Vertex4:
