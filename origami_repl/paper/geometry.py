@@ -65,6 +65,14 @@ def polygon_area(uv: np.ndarray) -> float:
     return 0.5 * float(np.dot(x, np.roll(y, -1)) - np.dot(y, np.roll(x, -1)))
 
 
+def cross3(a: np.ndarray, b: np.ndarray) -> np.ndarray:
+    """np.cross of two (3,) vectors, bit for bit (the same products and differences, as numpy's
+    cross takes them), without its overhead of axis handling."""
+    a0, a1, a2 = a.tolist()
+    b0, b1, b2 = b.tolist()
+    return np.array([a1 * b2 - a2 * b1, a2 * b0 - a0 * b2, a0 * b1 - a1 * b0])
+
+
 def newell_normal(xyz: np.ndarray) -> np.ndarray:
     """Area-weighted normal (3,) of a planar polygon given as (3, k) vertices in cycle order."""
     nxt = np.roll(xyz, -1, axis=1)

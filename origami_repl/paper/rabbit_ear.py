@@ -39,7 +39,7 @@ from typing import Mapping
 import numpy as np
 
 from ..errors import FoldError
-from .geometry import convex_overlap, rotation_matrices, unit, viewer_facing
+from .geometry import convex_overlap, cross3 as _cross3, rotation_matrices, unit, viewer_facing
 from .keyed import Path, keyed_fold
 from .motion import Step
 from .points import PaperPoint, lookup, position
@@ -105,14 +105,6 @@ def incircle(xa: np.ndarray, xb: np.ndarray, xc: np.ndarray):
     s = (a + b + c) / 2.0
     i = (a * xa + b * xb + c * xc) / (a + b + c)
     return i, xb + (s - b) * unit(xa - xb), xb + (s - b) * unit(xc - xb), xa + (s - a) * unit(xc - xa)
-
-
-def _cross3(a: np.ndarray, b: np.ndarray) -> np.ndarray:
-    """np.cross of two (3,) vectors, bit for bit (the same products and differences, as numpy's
-    cross takes them), without its overhead of axis handling."""
-    a0, a1, a2 = a.tolist()
-    b0, b1, b2 = b.tolist()
-    return np.array([a1 * b2 - a2 * b1, a2 * b0 - a0 * b2, a0 * b1 - a1 * b0])
 
 
 def _inside(tri, x: np.ndarray, g: np.ndarray, tol: float) -> bool:

@@ -33,7 +33,7 @@ import numpy as np
 
 from ..errors import FoldError
 from .folds import _components
-from .geometry import rotation_matrices, unit
+from .geometry import cross3, rotation_matrices, unit
 from .keyed import Path
 from .sheet import Sheet, edge_key
 from .split import split_faces
@@ -44,7 +44,7 @@ SOFT_ANGLE = np.pi / 2  # the soft line's angle from the crease, always inside (
 def _frame(c: np.ndarray, t: np.ndarray) -> np.ndarray:
     """Orthonormal frame (3, 3) with first axis c and second in the plane of c and t."""
     e2 = unit(t - (t @ c) * c)
-    return np.array([c, e2, np.cross(c, e2)]).T
+    return np.array([c, e2, cross3(c, e2)]).T
 
 
 def _vertices(sheet: Sheet, faces: np.ndarray) -> np.ndarray:
@@ -142,10 +142,10 @@ def bent_reverse(start: Sheet, moving: np.ndarray, front: np.ndarray, crease, fi
         den = 1.0 - k * k
         p_, q_ = (cos_a - cos_d * k) / den, (cos_d - cos_a * k) / den
         r_ = np.sqrt(max(1.0 - (p_ * p_ + q_ * q_ + 2.0 * p_ * q_ * k), 0.0) / den)
-        lift = np.cross(a, soft)
+        lift = cross3(a, soft)
         u = p_ * a + q_ * soft + (r_ if lift @ g >= 0 else -r_) * lift  # the front's crease rises
         u_off = u - (u @ soft) * soft
-        theta = np.arctan2(np.cross(w0_off, u_off) @ soft, w0_off @ u_off)
+        theta = np.arctan2(cross3(w0_off, u_off) @ soft, w0_off @ u_off)
         turns = {"wedge": rotation_matrices(soft, np.array([theta]))[0], "tip": _frame(u, a) @ home.T}
         out = base.copy()
         for idx, kind, back in groups:

@@ -61,11 +61,12 @@ def split_faces(sheet: Sheet, point: np.ndarray, normal: np.ndarray, only: set[i
                 creases[edge_key(k, j)] = sense
         return new_vertex[key]
 
+    vs = vside.tolist()  # Python ints: the per-face tests below without numpy's overhead
     for f, cyc in enumerate(sheet.faces):
-        sides = vside[list(cyc)]
-        crossed = (sides > 0).any() and (sides < 0).any()
-        if not crossed or (only is not None and f not in only):
-            s = 1 if (sides > 0).any() else (-1 if (sides < 0).any() else 0)
+        above = any(vs[v] > 0 for v in cyc)
+        below = any(vs[v] < 0 for v in cyc)
+        if not (above and below) or (only is not None and f not in only):
+            s = 1 if above else (-1 if below else 0)
             faces.append(tuple(cyc))
             origin.append(f)
             side.append(s)
@@ -75,7 +76,7 @@ def split_faces(sheet: Sheet, point: np.ndarray, normal: np.ndarray, only: set[i
         n = len(cyc)
         for idx in range(n):
             i, j = cyc[idx], cyc[(idx + 1) % n]
-            si, sj = vside[i], vside[j]
+            si, sj = vs[i], vs[j]
             if si >= 0:
                 plus.append(i)
             if si <= 0:
@@ -106,8 +107,12 @@ def _insert_split_vertices(faces, new_vertex):
     """Put each new vertex into unsplit faces that share the cut edge, so the mesh stays conforming."""
     if not new_vertex:
         return faces
+    ends = {v for key in new_vertex for v in key}
     out = []
     for cyc in faces:
+        if not any(v in ends for v in cyc):  # no edge of it was cut
+            out.append(tuple(cyc))
+            continue
         cyc = list(cyc)
         res = []
         for idx in range(len(cyc)):

@@ -1,8 +1,8 @@
 """The rabbit ear's region tests (rabbit_ear._classify: which angle at the incenter each face lies
 in, and whether it lies wholly inside the triangle ABC, which decides the layers that fold) take
-their cross products by rabbit_ear._cross3 and their edges once per triangle. Both must answer
-exactly as np.cross and the test written out edge by edge do, on points on, just inside and
-just outside a border as well."""
+their cross products by geometry.cross3 (as reverse_bend's motion does) and their edges once per
+triangle. Both must answer exactly as np.cross and the test written out edge by edge do, on
+points on, just inside and just outside a border as well."""
 
 from __future__ import annotations
 
@@ -10,7 +10,8 @@ import numpy as np
 from hypothesis import given, settings
 from hypothesis import strategies as st
 
-from origami_repl.paper.rabbit_ear import _cross3, _inside, _inside_test
+from origami_repl.paper.geometry import cross3 as _cross3
+from origami_repl.paper.rabbit_ear import _inside, _inside_test
 
 
 def inside_by_np_cross(tri, x, g, tol):
