@@ -12,6 +12,7 @@ from __future__ import annotations
 
 import numpy as np
 
+from . import clip_jit
 from .geometry import overlapping_polygons
 from .sheet import Sheet, face_normals
 
@@ -157,6 +158,39 @@ def _centre(points: list) -> tuple[float, float]:
     return sx / len(points), sy / len(points)
 
 
+def _shared_centres(polys: list[np.ndarray], pairs: list[tuple[int, int]], ccw: list[bool]) -> list:
+    """For each pair (i, j), the centre (2,) of the region polys[i] and polys[j] share (the
+    subject clipped by the clip, ccw[j] its orientation), or None where it has under 3 corners.
+    All pairs in one compiled call when numba is there (bit for bit the Python clip)."""
+    kernel = clip_jit.compiled()
+    if kernel is None or not pairs:
+        out, as_lists = [], {}
+        for i, j in pairs:
+            if i not in as_lists:
+                as_lists[i] = polys[i].tolist()
+            region = _clip_points(as_lists[i], polys[j], ccw[j])
+            out.append(np.array(_centre(region)) if len(region) >= 3 else None)
+        return out
+    k = max(len(p) for p in polys)
+    verts = np.zeros((len(polys), k, 2))
+    for i, p in enumerate(polys):
+        verts[i, : len(p)] = p
+    counts = np.array([len(p) for p in polys], dtype=np.int64)
+    ii = np.array([i for i, _ in pairs], dtype=np.int64)
+    jj = np.array([j for _, j in pairs], dtype=np.int64)
+    sizes = np.empty(len(pairs), dtype=np.int64)
+    centres = np.empty((len(pairs), 2))
+    kernel(verts, counts, np.array(ccw, dtype=np.bool_), ii, jj, sizes, centres)
+    out = []
+    for m, (i, j) in enumerate(pairs):
+        if sizes[m] < 0:  # did not fit the kernel's buffers: the Python clip
+            region = _clip_points(polys[i].tolist(), polys[j], ccw[j])
+            out.append(np.array(_centre(region)) if len(region) >= 3 else None)
+        else:
+            out.append(centres[m].copy() if sizes[m] >= 3 else None)
+    return out
+
+
 _NEXT: dict[int, np.ndarray] = {}  # k -> [1, ..., k-1, 0]: np.roll(v, -1) as an index
 
 
@@ -191,17 +225,16 @@ def order_from_approach(sheet: Sheet, end_positions: np.ndarray, approach_positi
         ccw: dict[int, bool] = {}
         frames: dict[int, tuple] = {}  # each face's affine frame, built once per call
         shared = []  # (f, g, centre of their shared region)
-        as_lists: dict[int, list] = {}
-        for i, j in overlapping_polygons([flat[f] for f in ms], eps):
-            f, g = ms[i], ms[j]
-            if g not in ccw:
-                ccw[g] = _ccw(flat[g])
-            if f not in as_lists:
-                as_lists[f] = flat[f].tolist()
-            region = _clip_points(as_lists[f], flat[g], ccw[g])
-            if len(region) < 3:
+        polys = [flat[f] for f in ms]
+        pairs = overlapping_polygons(polys, eps)
+        for i, j in pairs:
+            if ms[j] not in ccw:
+                ccw[ms[j]] = _ccw(flat[ms[j]])
+        for (i, j), centre in zip(pairs, _shared_centres(polys, pairs, [ccw.get(f, False) for f in ms])):
+            if centre is None:
                 continue
-            shared.append((f, g, np.array(_centre(region))))
+            f, g = ms[i], ms[j]
+            shared.append((f, g, centre))
             for h in (f, g):
                 if h not in frames:
                     frames[h] = _affine_frame(sheet, h, flat[h])

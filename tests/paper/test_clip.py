@@ -67,3 +67,37 @@ def test_orientation_and_centre_are_numpys(seed, k, clockwise):
     if region:
         assert np.array_equal(np.array(_centre(region)), np.array(region).mean(axis=0))
     assert _centre(p.tolist()) == tuple(p.mean(axis=0))
+
+
+@settings(max_examples=100, deadline=None)
+@given(st.integers(0, 2**32 - 1))
+def test_compiled_clip_centres_are_the_python_clips_bit_for_bit(seed):
+    """clip_jit's kernel (all pairs of a plane in one call) gives each pair's corner count and
+    centre exactly as _clip_points and _centre do: polygons of 3-8 corners, either orientation,
+    overlapping, apart, identical, one inside the other."""
+    import pytest
+
+    from origami_repl.paper import clip_jit
+    from origami_repl.paper.layers import _centre, _clip_points
+
+    kernel = clip_jit.compiled()
+    if kernel is None:
+        pytest.skip("numba not available (or ORIGAMI_NO_JIT set)")
+    rng = np.random.default_rng(seed)
+    polys = [_convex(rng, int(rng.integers(3, 9)), bool(rng.integers(2))) for _ in range(10)]
+    polys += [polys[0].copy(), 0.5 * polys[1] + 0.25 * polys[1].mean(axis=0)]
+    n = len(polys)
+    pairs = [(i, j) for i in range(n) for j in range(n) if i != j]
+    k = max(len(p) for p in polys)
+    verts = np.zeros((n, k, 2))
+    for i, p in enumerate(polys):
+        verts[i, : len(p)] = p
+    ccw = np.array([_ccw(p) for p in polys])
+    sizes, centres = np.empty(len(pairs), dtype=np.int64), np.empty((len(pairs), 2))
+    kernel(verts, np.array([len(p) for p in polys], dtype=np.int64), ccw,
+           np.array([i for i, _ in pairs], dtype=np.int64), np.array([j for _, j in pairs], dtype=np.int64), sizes, centres)
+    for m, (i, j) in enumerate(pairs):
+        region = _clip_points(polys[i].tolist(), polys[j], bool(ccw[j]))
+        assert sizes[m] == len(region)
+        if region:
+            assert centres[m].tolist() == list(_centre(region))
