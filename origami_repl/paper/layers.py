@@ -187,7 +187,7 @@ def _shared_centres(polys: list[np.ndarray], pairs: list[tuple[int, int]], ccw: 
             region = _clip_points(polys[i].tolist(), polys[j], ccw[j])
             out.append(np.array(_centre(region)) if len(region) >= 3 else None)
         else:
-            out.append(centres[m].copy() if sizes[m] >= 3 else None)
+            out.append(centres[m] if sizes[m] >= 3 else None)  # a row of this call's own array
     return out
 
 
@@ -238,7 +238,8 @@ def order_from_approach(sheet: Sheet, end_positions: np.ndarray, approach_positi
             for h in (f, g):
                 if h not in frames:
                     frames[h] = _affine_frame(sheet, h, flat[h])
-        heights = _heights([(h, c2) for f, g, c2 in shared for h in (f, g)], frames, approach_positions, gn)
+        # As Python floats: the same values, compared pair by pair below without numpy's overhead.
+        heights = _heights([(h, c2) for f, g, c2 in shared for h in (f, g)], frames, approach_positions, gn).tolist()
         margin = 1e-10 * max(sheet.size, 1.0)
         for n, (f, g, c2) in enumerate(shared):
             hf, hg = heights[2 * n], heights[2 * n + 1]
