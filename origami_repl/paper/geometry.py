@@ -65,6 +65,14 @@ def polygon_area(uv: np.ndarray) -> float:
     return 0.5 * float(np.dot(x, np.roll(y, -1)) - np.dot(y, np.roll(x, -1)))
 
 
+def cross3(a: np.ndarray, b: np.ndarray) -> np.ndarray:
+    """np.cross of two (3,) vectors, bit for bit (the same products and differences, as numpy's
+    cross takes them), without its overhead of axis handling."""
+    a0, a1, a2 = a.tolist()
+    b0, b1, b2 = b.tolist()
+    return np.array([a1 * b2 - a2 * b1, a2 * b0 - a0 * b2, a0 * b1 - a1 * b0])
+
+
 def newell_normal(xyz: np.ndarray) -> np.ndarray:
     """Area-weighted normal (3,) of a planar polygon given as (3, k) vertices in cycle order."""
     nxt = np.roll(xyz, -1, axis=1)
@@ -100,9 +108,11 @@ def convex_overlap(p: np.ndarray, q: np.ndarray, eps: float) -> bool:
     return True
 
 
-def overlapping_polygons(polys: list[np.ndarray], eps: float) -> list[tuple[int, int]]:
+def overlapping_polygons(polys: list[np.ndarray], eps: float, wanted: np.ndarray | None = None) -> list[tuple[int, int]]:
     """Index pairs (i, j), i < j, in row order, of the convex polygons (k, 2) that share interior
     area: the pairs for which convex_overlap(polys[i], polys[j], eps) is true, all tested at once.
+    With `wanted` (bool (n, n)) only the pairs it marks (either way round) are tested: the same
+    answer for each of them, none for the rest.
 
     A pair whose bounding boxes overlap by at most eps / 2 along x or y is dropped first: the
     overlap of two convex polygons along their least-overlapping edge normal (what the
@@ -123,6 +133,8 @@ def overlapping_polygons(polys: list[np.ndarray], eps: float) -> list[tuple[int,
         verts[i, len(p) :] = p[-1]
     lo, hi = verts.min(axis=1), verts.max(axis=1)
     boxes = np.all((lo[:, None] < hi[None] - 0.5 * eps) & (lo[None] < hi[:, None] - 0.5 * eps), axis=2)
+    if wanted is not None:
+        boxes &= wanted | wanted.T
     ii, jj = np.nonzero(np.triu(boxes, 1))
     if len(ii) == 0:
         return []

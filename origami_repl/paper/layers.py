@@ -12,6 +12,7 @@ from __future__ import annotations
 
 import numpy as np
 
+from . import clip_jit
 from .geometry import overlapping_polygons
 from .sheet import Sheet, face_normals
 
@@ -66,15 +67,16 @@ def settle(sheet: Sheet, end_positions: np.ndarray, moving: np.ndarray, approach
     return layer
 
 
-def in_plane(sheet: Sheet, positions: np.ndarray, members, gn: np.ndarray) -> dict[int, np.ndarray]:
-    """Each face of a plane group as a (k, 2) polygon in that plane's own coordinates."""
+def in_plane(sheet: Sheet, positions: np.ndarray, members, gn: np.ndarray, only=None) -> dict[int, np.ndarray]:
+    """Each face of a plane group as a (k, 2) polygon in that plane's own coordinates (with
+    `only`, just those faces of it, in the same coordinates)."""
     first = sheet.faces[members[0]]
     origin = positions[:, first[0]]
     e1 = positions[:, first[1]] - origin
     e1 = e1 / np.linalg.norm(e1)
     e2 = np.cross(gn, e1)
     out = {}
-    for f in members:
+    for f in members if only is None else only:
         xyz = positions[:, list(sheet.faces[f])] - origin[:, None]
         out[int(f)] = np.stack([e1 @ xyz, e2 @ xyz], axis=1)
     return out
@@ -117,31 +119,88 @@ def ties(sheet: Sheet) -> list[tuple[int, int]]:
 def _clip(subject: np.ndarray, clip: np.ndarray, clip_ccw: bool | None = None) -> np.ndarray:
     """Intersection of two convex polygons (k, 2) (Sutherland-Hodgman); may be empty.
 
-    clip_ccw is _ccw(clip) if the caller knows it. The arithmetic is on Python floats, the same
-    IEEE operations numpy's scalars would do, without their overhead.
-    """
-    out = subject.tolist()
+    clip_ccw is _ccw(clip) if the caller knows it."""
+    return np.array(_clip_points(subject.tolist(), clip, clip_ccw), dtype=float).reshape(-1, 2)
+
+
+def _clip_points(out: list, clip: np.ndarray, clip_ccw: bool | None = None) -> list:
+    """_clip with the subject and the answer as lists of [x, y]. The arithmetic is on Python
+    floats, the same IEEE operations numpy's scalars would do, without their overhead."""
     c = (clip if (_ccw(clip) if clip_ccw is None else clip_ccw) else clip[::-1]).tolist()
     for i in range(len(c)):
         (ax, ay), (bx, by) = c[i], c[(i + 1) % len(c)]
         if len(out) == 0:
             break
         inp, out = out, []
-        for j in range(len(inp)):
-            p, q = inp[j], inp[(j + 1) % len(inp)]
-            sp = (bx - ax) * (p[1] - ay) - (by - ay) * (p[0] - ax)
-            sq = (bx - ax) * (q[1] - ay) - (by - ay) * (q[0] - ax)
+        dx, dy = bx - ax, by - ay
+        # Each point's side of the edge once (it is p's side, then q's side of the edge before).
+        side = [dx * (p[1] - ay) - dy * (p[0] - ax) for p in inp]
+        k = len(inp)
+        for j in range(k):
+            sp, sq = side[j], side[j + 1 if j + 1 < k else 0]
+            p = inp[j]
             if sp >= 0:
                 out.append(p)
             if sp * sq < 0:
+                q = inp[j + 1 if j + 1 < k else 0]
                 t = sp / (sp - sq)
                 out.append([p[0] + (q[0] - p[0]) * t, p[1] + (q[1] - p[1]) * t])
-    return np.array(out, dtype=float).reshape(-1, 2)
+    return out
+
+
+def _centre(points: list) -> tuple[float, float]:
+    """The mean of [x, y] points as numpy's mean over axis 0 computes it (a running sum from the
+    first point, then one division)."""
+    sx, sy = points[0]
+    for x, y in points[1:]:
+        sx += x
+        sy += y
+    return sx / len(points), sy / len(points)
+
+
+def _shared_centres(polys: list[np.ndarray], pairs: list[tuple[int, int]], ccw: list[bool]) -> list:
+    """For each pair (i, j), the centre (2,) of the region polys[i] and polys[j] share (the
+    subject clipped by the clip, ccw[j] its orientation), or None where it has under 3 corners.
+    All pairs in one compiled call when numba is there (bit for bit the Python clip)."""
+    kernel = clip_jit.compiled()
+    if kernel is None or not pairs:
+        out, as_lists = [], {}
+        for i, j in pairs:
+            if i not in as_lists:
+                as_lists[i] = polys[i].tolist()
+            region = _clip_points(as_lists[i], polys[j], ccw[j])
+            out.append(np.array(_centre(region)) if len(region) >= 3 else None)
+        return out
+    k = max(len(p) for p in polys)
+    verts = np.zeros((len(polys), k, 2))
+    for i, p in enumerate(polys):
+        verts[i, : len(p)] = p
+    counts = np.array([len(p) for p in polys], dtype=np.int64)
+    ii = np.array([i for i, _ in pairs], dtype=np.int64)
+    jj = np.array([j for _, j in pairs], dtype=np.int64)
+    sizes = np.empty(len(pairs), dtype=np.int64)
+    centres = np.empty((len(pairs), 2))
+    kernel(verts, counts, np.array(ccw, dtype=np.bool_), ii, jj, sizes, centres)
+    out = []
+    for m, (i, j) in enumerate(pairs):
+        if sizes[m] < 0:  # did not fit the kernel's buffers: the Python clip
+            region = _clip_points(polys[i].tolist(), polys[j], ccw[j])
+            out.append(np.array(_centre(region)) if len(region) >= 3 else None)
+        else:
+            out.append(centres[m] if sizes[m] >= 3 else None)  # a row of this call's own array
+    return out
+
+
+_NEXT: dict[int, np.ndarray] = {}  # k -> [1, ..., k-1, 0]: np.roll(v, -1) as an index
 
 
 def _ccw(poly: np.ndarray) -> bool:
     x, y = poly[:, 0], poly[:, 1]
-    return float(np.dot(x, np.roll(y, -1)) - np.dot(y, np.roll(x, -1))) >= 0
+    k = len(poly)
+    nxt = _NEXT.get(k)
+    if nxt is None:
+        nxt = _NEXT[k] = np.roll(np.arange(k), -1)
+    return float(np.dot(x, y[nxt]) - np.dot(y, x[nxt])) >= 0
 
 
 def order_from_approach(sheet: Sheet, end_positions: np.ndarray, approach_positions: np.ndarray) -> np.ndarray:
@@ -166,18 +225,21 @@ def order_from_approach(sheet: Sheet, end_positions: np.ndarray, approach_positi
         ccw: dict[int, bool] = {}
         frames: dict[int, tuple] = {}  # each face's affine frame, built once per call
         shared = []  # (f, g, centre of their shared region)
-        for i, j in overlapping_polygons([flat[f] for f in ms], eps):
-            f, g = ms[i], ms[j]
-            if g not in ccw:
-                ccw[g] = _ccw(flat[g])
-            region = _clip(flat[f], flat[g], ccw[g])
-            if len(region) < 3:
+        polys = [flat[f] for f in ms]
+        pairs = overlapping_polygons(polys, eps)
+        for i, j in pairs:
+            if ms[j] not in ccw:
+                ccw[ms[j]] = _ccw(flat[ms[j]])
+        for (i, j), centre in zip(pairs, _shared_centres(polys, pairs, [ccw.get(f, False) for f in ms])):
+            if centre is None:
                 continue
-            shared.append((f, g, region.mean(axis=0)))
+            f, g = ms[i], ms[j]
+            shared.append((f, g, centre))
             for h in (f, g):
                 if h not in frames:
                     frames[h] = _affine_frame(sheet, h, flat[h])
-        heights = _heights([(h, c2) for f, g, c2 in shared for h in (f, g)], frames, approach_positions, gn)
+        # As Python floats: the same values, compared pair by pair below without numpy's overhead.
+        heights = _heights([(h, c2) for f, g, c2 in shared for h in (f, g)], frames, approach_positions, gn).tolist()
         margin = 1e-10 * max(sheet.size, 1.0)
         for n, (f, g, c2) in enumerate(shared):
             hf, hg = heights[2 * n], heights[2 * n + 1]
@@ -203,13 +265,16 @@ def _affine_frame(sheet: Sheet, f: int, poly2: np.ndarray) -> tuple[np.ndarray, 
     its vertices). Affine weights in it place a point of the plane on the face (faces are rigid)."""
     cyc = list(sheet.faces[f])
     best, tri = -1.0, (0, 1, 2)
+    pts = poly2.tolist()  # Python floats: the same differences and products as numpy's scalars
+    x0, y0 = pts[0]
     for j in range(1, len(cyc) - 1):
         for k in range(j + 1, len(cyc)):
-            (x1, y1), (x2, y2) = poly2[j] - poly2[0], poly2[k] - poly2[0]
+            x1, y1, x2, y2 = pts[j][0] - x0, pts[j][1] - y0, pts[k][0] - x0, pts[k][1] - y0
             a = abs(x1 * y2 - y1 * x2)
             if a > best:
                 best, tri = a, (0, j, k)
-    m = np.vstack([poly2[list(tri)].T, np.ones(3)])
+    m = np.ones((3, 3))
+    m[:2] = poly2[list(tri)].T
     return m, [cyc[i] for i in tri]
 
 
@@ -228,10 +293,20 @@ def _heights(asks: list[tuple[int, np.ndarray]], frames: dict, approach: np.ndar
     one); order_from_approach asks _height itself where that rounding could tip a comparison."""
     if not asks:
         return np.zeros(0)
-    m = np.stack([frames[h][0] for h, _ in asks])
-    rhs = np.array([[c2[0], c2[1], 1.0] for _, c2 in asks])[:, :, None]
+    # Each face's frame once, then picked per ask: the same stacked arrays as building them ask
+    # by ask, so the same solves and products.
+    row: dict[int, int] = {}
+    for h, _ in asks:
+        row.setdefault(h, len(row))
+    at = np.fromiter((row[h] for h, _ in asks), dtype=np.intp, count=len(asks))
+    m = np.stack([frames[h][0] for h in row])[at]
+    rhs = np.ones((len(asks), 3, 1))
+    rhs[:, :2, 0] = [c2 for _, c2 in asks]
     w = np.linalg.solve(m, rhs)[:, :, 0]
-    corners = np.stack([approach[:, frames[h][1]] for h, _ in asks])  # (n, 3, 3): columns
+    corner_ids = np.array([frames[h][1] for h in row], dtype=np.intp)[at]  # (n, 3)
+    # (n, 3, 3): columns. Left as the transposed view: its memory layout is the one np.stack of
+    # the (3, 3) pieces had, and einsum's rounding follows the layout (a copy differs in a bit).
+    corners = approach[:, corner_ids].transpose(1, 0, 2)
     return np.einsum("nij,nj->ni", corners, w) @ gn
 
 
