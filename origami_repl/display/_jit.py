@@ -576,33 +576,42 @@ def compose(ids, line, table, face_count, low, high, row_lo, row_hi):
 @njit(cache=True, nogil=True, inline="always")
 def _compose_groups(ids, line, table, face_count, low, high, iw, lw, uniform_low, uniform_high,
                     background, outline, c, g_start, g_stop):
+    # unsigned indices throughout: no wraparound tests, fewer registers in the common path
+    bg = np.uint64(background)
     for gu in range(g_start, g_stop):
-        g = np.int64(gu)
-        w0 = iw[4 * gu]
+        w0 = iw[np.uint64(4) * gu]
         # one test, no short-circuit branches: no line, and all eight ids equal
-        if (lw[gu] | (iw[4 * gu + np.uint64(1)] ^ w0) | (iw[4 * gu + np.uint64(2)] ^ w0)
-                | (iw[4 * gu + np.uint64(3)] ^ w0)
+        if (lw[gu] | (iw[np.uint64(4) * gu + np.uint64(1)] ^ w0)
+                | (iw[np.uint64(4) * gu + np.uint64(2)] ^ w0)
+                | (iw[np.uint64(4) * gu + np.uint64(3)] ^ w0)
                 | ((w0 >> np.uint64(32)) ^ (w0 & np.uint64(0xFFFFFFFF)))) == 0:
-            k = np.int64(ids[8 * gu])
-            index = k if k >= 0 else background
-            low[g] = uniform_low[index]
-            high[g] = uniform_high[index]
-            continue
-        x = np.uint64(0)
-        h = np.uint64(0)
-        for i in range(8):
-            m = np.int64(line[8 * g + i])
-            k = np.int64(ids[8 * g + i])
-            # selects, not branches: outline, else background, else crease shade, else shade
-            index = k + (face_count if m & 2 else 0)
-            index = background if k < 0 else index
-            index = outline if m & 1 else index
-            code = np.uint64(table[index])
-            # packed as _pack_group does: pixel i in byte 7 - i, its bit 8 at bit 7 - i
-            x |= (code & _BYTE) << np.uint64(56 - 8 * i)
-            h |= (code >> np.uint64(8)) << np.uint64(7 - i)
-        low[g] = _transpose8(x)
-        high[g] = np.uint8(h & _BYTE)
+            k = ids[np.uint64(8) * gu]
+            index = np.uint64(k) if k >= 0 else bg
+            low[gu] = uniform_low[index]
+            high[gu] = uniform_high[index]
+        else:
+            _mixed_group(ids, line, table, face_count, low, high, background, outline, gu)
+
+
+@njit(cache=True, nogil=True, inline="always")
+def _mixed_group(ids, line, table, face_count, low, high, background, outline, gu):
+    """A group of eight pixels not all of one face, or with a line: pixel by pixel."""
+    x = np.uint64(0)
+    h = np.uint64(0)
+    b = np.uint64(8) * gu
+    for i in range(8):
+        m = np.int64(line[b + np.uint64(i)])
+        k = np.int64(ids[b + np.uint64(i)])
+        # selects, not branches: outline, else background, else crease shade, else shade
+        index = k + (face_count if m & 2 else 0)
+        index = background if k < 0 else index
+        index = outline if m & 1 else index
+        code = np.uint64(table[np.uint64(index)])
+        # packed as _pack_group does: pixel i in byte 7 - i, its bit 8 at bit 7 - i
+        x |= (code & _BYTE) << np.uint64(56 - 8 * i)
+        h |= (code >> np.uint64(8)) << np.uint64(7 - i)
+    low[gu] = _transpose8(x)
+    high[gu] = np.uint8(h & _BYTE)
 
 
 @njit(cache=True, nogil=True)
