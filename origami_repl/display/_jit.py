@@ -416,8 +416,9 @@ def outlines(ids, zbuf, face_count, slot_key, slot_start, bits, dense, keys, key
                     b = np.int64(trailing_zeros(w)) >> 3
                     w &= w - np.uint64(1)  # each flag is 0 or 1: this clears flag b
                     c = wj * 8 + b
-                    p = base + c
-                    q = p + step
+                    # unsigned pixel indices: no wraparound tests
+                    p = np.uint64(base + c)
+                    q = p + np.uint64(step)
                     ip, iq = ids[p], ids[q]
                     zp = zbuf[p] if ip >= 0 else -np.inf
                     zq = zbuf[q] if iq >= 0 else -np.inf
@@ -429,12 +430,12 @@ def outlines(ids, zbuf, face_count, slot_key, slot_start, bits, dense, keys, key
                             start = np.int64(dense[np.uint64(ip * np.int64(face_count) + iq)])
                             if start >= 0:
                                 if classed:
-                                    found = np.int64(cls[start])
+                                    found = np.int64(cls[np.uint64(start)])
                                     if found == UNKNOWN:
                                         found = pair_class(start, keys, key_edge, coplanar,
                                                            edge_a, edge_b, edge_v, edge_creased,
                                                            face_vstart, face_verts, X, Y)
-                                        cls[start] = found
+                                        cls[np.uint64(start)] = found
                                 else:
                                     found = TEST_EACH
                         else:
