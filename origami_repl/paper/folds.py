@@ -200,11 +200,15 @@ def basic_fold(sheet: Sheet, points: Mapping[str, PaperPoint], spec: FoldSpec, f
     chosen = _components(trial.sheet, plus, seeds, hinge)
     sense = 1.0 if spec.sense == VALLEY_SENSE else -1.0
     toward = crease.normal * sense
-    if hinge and _buried(trial.sheet, chosen, plus & ~chosen, toward):
+    buried = spec.flap and _buried(trial.sheet, chosen, plus & ~chosen, toward)
+    if buried:
         # The flap alone would turn up through layers lying over it: it takes them with it, as
-        # a hand turning a buried flap takes the pages above it.
-        chosen = _components(trial.sheet, plus, seeds)
-    if spec.flap and _buried(trial.sheet, chosen, plus & ~chosen, toward):
+        # a hand turning a buried flap takes the pages above it (when they are joined to it).
+        wider = _components(trial.sheet, plus, seeds)
+        if (wider != chosen).any():
+            chosen = wider
+            buried = _buried(trial.sheet, chosen, plus & ~chosen, toward)
+    if buried:
         where, way, other = ("under", "toward the viewer", "mountain") if sense > 0 else ("on", "away from the viewer", "valley")
         raise FoldError(
             f"the flap holding {flap_name} lies {where} other layers it is not joined to: turned {way} it would pass "

@@ -73,6 +73,13 @@ def cross3(a: np.ndarray, b: np.ndarray) -> np.ndarray:
     return np.array([a1 * b2 - a2 * b1, a2 * b0 - a0 * b2, a0 * b1 - a1 * b0])
 
 
+def orthonormal_frame(c: np.ndarray, t: np.ndarray) -> np.ndarray:
+    """The right-handed orthonormal frame (3, 3), columns c, then t made square to c, then their
+    cross product: the rotation taking one frame to another is frame_b @ frame_a.T."""
+    e2 = unit(t - (t @ c) * c)
+    return np.array([c, e2, cross3(c, e2)]).T
+
+
 def newell_normal(xyz: np.ndarray) -> np.ndarray:
     """Area-weighted normal (3,) of a planar polygon given as (3, k) vertices in cycle order."""
     nxt = np.roll(xyz, -1, axis=1)

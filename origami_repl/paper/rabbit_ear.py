@@ -39,7 +39,7 @@ from typing import Mapping
 import numpy as np
 
 from ..errors import FoldError
-from .geometry import convex_overlap, cross3 as _cross3, rotation_matrices, unit, viewer_facing
+from .geometry import convex_overlap, cross3 as _cross3, orthonormal_frame, rotation_matrices, unit, viewer_facing
 from .keyed import Path, keyed_fold
 from .motion import Step
 from .points import PaperPoint, lookup, position
@@ -322,12 +322,6 @@ def _rotation(axis: np.ndarray, angle: float) -> np.ndarray:
     return rotation_matrices(axis, np.array([angle]))[0]
 
 
-def _frame(u: np.ndarray, v: np.ndarray) -> np.ndarray:
-    """The right-handed orthonormal frame (3, 3) with u first and v in its first two axes."""
-    e2 = unit(v - (v @ u) * u)
-    return np.array([u, e2, _cross3(u, e2)]).T
-
-
 class _Vertex4:
     """The rigid motion of the degree-4 vertex at I, as rotations about I of the three regions.
 
@@ -363,7 +357,7 @@ class _Vertex4:
     def rotations(self, rho: float, psi: float) -> dict[str, np.ndarray]:
         rn = _rotation(self.a, self.sa * rho)
         rf = _rotation(self.c, self.sc * psi)
-        re = _frame(rf @ self.b, rn @ self.d) @ _frame(self.b, self.d).T
+        re = orthonormal_frame(rf @ self.b, rn @ self.d) @ orthonormal_frame(self.b, self.d).T
         return {FIXED: np.eye(3), NEAR: rn, FAR: rf, EAR: re}
 
     def ear_mountain(self, rho: float, psi: float) -> bool:

@@ -33,18 +33,12 @@ import numpy as np
 
 from ..errors import FoldError
 from .folds import _components
-from .geometry import cross3, rotation_matrices, unit
+from .geometry import cross3, orthonormal_frame, rotation_matrices, unit
 from .keyed import Path
 from .sheet import Sheet, edge_key
 from .split import split_faces
 
 SOFT_ANGLE = np.pi / 2  # the soft line's angle from the crease, always inside (alpha, 180 - alpha)
-
-
-def _frame(c: np.ndarray, t: np.ndarray) -> np.ndarray:
-    """Orthonormal frame (3, 3) with first axis c and second in the plane of c and t."""
-    e2 = unit(t - (t @ c) * c)
-    return np.array([c, e2, cross3(c, e2)]).T
 
 
 def _vertices(sheet: Sheet, faces: np.ndarray) -> np.ndarray:
@@ -118,7 +112,7 @@ def bent_reverse(start: Sheet, moving: np.ndarray, front: np.ndarray, crease, fi
     groups = [(_vertices(sheet, wedge & near), "wedge", False), (_vertices(sheet, wedge & ~near), "wedge", True),
               (_vertices(sheet, tip & near), "tip", False), (_vertices(sheet, tip & ~near), "tip", True)]
     mirror = np.eye(3) - 2.0 * np.outer(g, g)
-    base, home = sheet.positions, _frame(w0, s)
+    base, home = sheet.positions, orthonormal_frame(w0, s)
     cos_a, cos_d = np.cos(alpha), np.cos(SOFT_ANGLE)
     w0_off = w0 - (w0 @ soft) * soft
 
@@ -146,7 +140,7 @@ def bent_reverse(start: Sheet, moving: np.ndarray, front: np.ndarray, crease, fi
         u = p_ * a + q_ * soft + (r_ if lift @ g >= 0 else -r_) * lift  # the front's crease rises
         u_off = u - (u @ soft) * soft
         theta = np.arctan2(cross3(w0_off, u_off) @ soft, w0_off @ u_off)
-        turns = {"wedge": rotation_matrices(soft, np.array([theta]))[0], "tip": _frame(u, a) @ home.T}
+        turns = {"wedge": rotation_matrices(soft, np.array([theta]))[0], "tip": orthonormal_frame(u, a) @ home.T}
         out = base.copy()
         for idx, kind, back in groups:
             if len(idx):

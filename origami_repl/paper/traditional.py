@@ -28,7 +28,7 @@ import numpy as np
 from ..errors import FoldError
 from .folds import FoldSpec, _components, _lighter_side, _touching, resolve_crease
 from .compound import vertex_of
-from .geometry import unit
+from .geometry import orthonormal_frame, unit
 from .collapse import FoldKinematics
 from .keyed import Path, keyed_fold
 from .motion import Step
@@ -270,10 +270,6 @@ def _closing(sheet: Sheet, opened: np.ndarray, half_open: np.ndarray, moving, he
     rot = lambda ang: rotation_matrices(b, np.array([np.radians(ang)]))[0]
     sign = 1.0 if (rot(90.0) @ y_open) @ y_half > (rot(-90.0) @ y_open) @ y_half else -1.0
 
-    def frame(c, t):
-        e2 = unit(t - (t @ c) * c)
-        return np.array([c, e2, np.cross(c, e2)]).T
-
     groups = [(held & ~moving, None), (held & moving, "x"), (~held & ~moving, "ybody"), (~held & moving, "y")]
     def pose(psi: float) -> np.ndarray:
         r = rot(sign * psi)
@@ -294,9 +290,9 @@ def _closing(sheet: Sheet, opened: np.ndarray, half_open: np.ndarray, moving, he
             if kind == "ybody":
                 q = r
             elif kind == "x":
-                q = frame(cx, t) @ frame(cx0, t0).T
+                q = orthonormal_frame(cx, t) @ orthonormal_frame(cx0, t0).T
             else:
-                q = frame(cy, t) @ frame(cy0, t0).T
+                q = orthonormal_frame(cy, t) @ orthonormal_frame(cy0, t0).T
             pos[:, idx] = q @ (opened[:, idx] - v[:, None]) + v[:, None]
         return pos
 

@@ -44,14 +44,6 @@ def pierced(faces, pos, margin=1e-6):
     return out
 
 
-def _rigid(src, dst):
-    """Rotation r and translation t with dst ~ r @ src + t (Kabsch), for (3, k) point sets."""
-    cs, cd = src.mean(axis=1, keepdims=True), dst.mean(axis=1, keepdims=True)
-    u, _, vt = np.linalg.svd((dst - cd) @ (src - cs).T)
-    r = u @ np.diag([1.0, 1.0, np.linalg.det(u @ vt)]) @ vt
-    return r, cd - r @ cs
-
-
 def departures(step, frames=51):
     """Pairs (above, below) of faces lying on each other when the step starts that pass through
     each other as it starts (by its second frame): wherever two layers overlap, the upper one
@@ -59,6 +51,7 @@ def departures(step, frames=51):
     any edge crossing a face (a flap turned the wrong way off a stack), so `pierced` misses this."""
     from origami_repl.paper.geometry import convex_overlap
     from origami_repl.paper.layers import _clip, in_plane, plane_groups
+    from origami_repl.paper.traditional import _kabsch
 
     s = step.start
     pos0, pos1 = s.positions, step.all_frames(frames=frames)[1]
@@ -88,9 +81,44 @@ def departures(step, frames=51):
                 moved = []
                 for h in (top, low):
                     idx = list(s.faces[h])
-                    r, t = _rigid(pos0[:, idx], pos1[:, idx])
+                    r, t = _kabsch(pos0[:, idx], pos1[:, idx])
                     moved.append((r @ x[:, None] + t)[:, 0])
-                r_low, _ = _rigid(pos0[:, list(s.faces[low])], pos1[:, list(s.faces[low])])
+                r_low, _ = _kabsch(pos0[:, list(s.faces[low])], pos1[:, list(s.faces[low])])
                 if (moved[0] - moved[1]) @ (r_low @ gn) < -s.eps * 10:
                     out.append((top, low))
     return out
+
+
+def world_z(sheet):
+    """(f,) each face's stacking height seen from the viewer (+z)."""
+    return sheet.layer * sheet.face_normals[:, 2]
+
+
+def face_named(sheet, pts, *names):
+    """The one face whose corners are exactly the named points."""
+    from origami_repl.paper.compound import vertex_of
+
+    want = {vertex_of(sheet, pts, n) for n in names}
+    (f,) = [k for k, c in enumerate(sheet.faces) if set(c) == want]
+    return f
+
+
+def mirror(x, a, b):
+    """The point x mirrored in the line through a and b (all in one plane; a fold's end, by hand)."""
+    x, a, b = (np.asarray(v, dtype=float) for v in (x, a, b))
+    u = (b - a) / np.linalg.norm(b - a)
+    r = x - a
+    return a + 2 * (r @ u) * u - r
+
+
+def assert_unstretched_and_continuous(step):
+    """Every frame keeps the paper's distances to 1e-9, and the motion never jumps: the largest
+    move between frames shrinks when the frames double, and is near the typical one."""
+    from origami_repl.paper.isometry import report
+
+    frames = np.asarray(step.all_frames(frames=97))
+    assert report(step.start, frames).max_rel_err <= 1e-9, step.text
+    stride = lambda f: np.linalg.norm(np.diff(f, axis=0), axis=1).max()
+    finer = np.asarray(step.all_frames(frames=193))
+    assert stride(finer) <= 0.6 * stride(frames), step.text
+    assert stride(frames) <= 2.0 * np.median(np.linalg.norm(np.diff(frames, axis=0), axis=1).max(axis=1)), step.text

@@ -229,10 +229,11 @@ def test_a_flap_lifts_about_a_line_the_rest_lies_wholly_beside():
     assert np.allclose(o.point("A"), [0, 0, 0]) and np.allclose(o.point("B"), [200, 0, 0])
     assert not np.allclose(o.point("D"), d)
     # Without `flap` the fold would take the whole model, which is refused, nothing changed.
-    steps = o.steps
+    folded = Origami().run("point E mid A D", "point F mid B C", "parallel E F move D")
+    before = folded.positions().copy()
     with pytest.raises(OrigamiError, match="does not cross the paper|whole model"):
-        Origami().run("point E mid A D", "point F mid B C", "parallel E F move D", "parallel E F 90 move A")
-    assert o.steps == steps
+        folded.run("parallel E F 90 move A")
+    assert folded.steps == 1 and np.array_equal(folded.positions(), before)
 
 
 def test_a_flap_turned_up_through_layers_it_is_not_joined_to_is_refused():

@@ -9,9 +9,8 @@ import numpy as np
 import pytest
 
 from origami_repl import Origami
-from origami_repl.paper.isometry import report
 from origami_repl.paper.layers import ties
-from stacks import stack_at
+from stacks import assert_unstretched_and_continuous, stack_at
 
 SESSION = Path(__file__).resolve().parents[2] / "sessions" / "bird_base.ori"
 R2 = np.sqrt(2.0)
@@ -91,13 +90,7 @@ def test_every_frame_is_unstretched_and_continuous(bird):
     steps = bird.document.steps
     assert [s.kind for s in steps[-3:]] == ["petal", "flip", "petal"]
     for s in steps:
-        frames = np.asarray(s.all_frames(frames=97))
-        assert report(s.start, frames).max_rel_err <= 1e-9, s.text
-        # No jumps: the largest move between frames halves when the frames double.
-        stride = lambda f: np.linalg.norm(np.diff(f, axis=0), axis=1).max()
-        finer = np.asarray(s.all_frames(frames=193))
-        assert stride(finer) <= 0.6 * stride(frames), s.text
-        assert stride(frames) <= 2.0 * np.median(np.linalg.norm(np.diff(frames, axis=0), axis=1).max(axis=1)), s.text
+        assert_unstretched_and_continuous(s)  # no jumps: the largest move halves as frames double
     for s in (steps[-3], steps[-1]):
         assert s.info["residual"] <= 1e-10 and s.info["keys"] == 6
 

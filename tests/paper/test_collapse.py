@@ -8,18 +8,9 @@ from origami_repl import Origami
 from origami_repl.errors import OrigamiError
 from origami_repl.paper.compound import vertex_of
 from origami_repl.paper.layers import ties
+from stacks import face_named, world_z
 
 ROOT_LINES = ("point E mid A B", "point F mid B C", "point G mid C D", "point H mid D A", "point O cross AC BD")
-
-
-def _face(sheet, pts, *names):
-    want = {vertex_of(sheet, pts, n) for n in names}
-    (f,) = [k for k, c in enumerate(sheet.faces) if set(c) == want]
-    return f
-
-
-def _z(sheet):
-    return sheet.layer * sheet.face_normals[:, 2]
 
 
 def test_preliminary_base_collapse():
@@ -29,10 +20,10 @@ def test_preliminary_base_collapse():
     for names, where in (("ABCD", (200, 0)), ("EH", (100, 0)), ("FG", (200, 100)), ("O", (100, 100))):
         for n in names:
             assert np.allclose(o.point(n), [*where, 0], atol=1e-9), n
-    z = _z(end)
-    front, back = _face(end, pts, "E", "B", "F", "O"), _face(end, pts, "O", "G", "D", "H")
-    f_side = [_face(end, pts, "O", "F", "C"), _face(end, pts, "O", "C", "G")]
-    e_side = [_face(end, pts, "O", "A", "E"), _face(end, pts, "O", "H", "A")]
+    z = world_z(end)
+    front, back = face_named(end, pts, "E", "B", "F", "O"), face_named(end, pts, "O", "G", "D", "H")
+    f_side = [face_named(end, pts, "O", "F", "C"), face_named(end, pts, "O", "C", "G")]
+    e_side = [face_named(end, pts, "O", "A", "E"), face_named(end, pts, "O", "H", "A")]
     for side in (f_side, e_side):
         assert z[front] > z[side[0]] > z[side[1]] > z[back]
     assert ties(end) == []
@@ -46,10 +37,10 @@ def test_waterbomb_base_collapse():
     for names, where in (("AD", (0, 0)), ("BC", (200, 0)), ("EFGH", (100, 0)), ("O", (100, 100))):
         for n in names:
             assert np.allclose(o.point(n), [*where, 0], atol=1e-9), n
-    z = _z(end)
-    front, back = _face(end, pts, "A", "B", "O"), _face(end, pts, "C", "D", "O")
-    right = [_face(end, pts, "B", "F", "O"), _face(end, pts, "F", "C", "O")]
-    left = [_face(end, pts, "H", "A", "O"), _face(end, pts, "D", "H", "O")]
+    z = world_z(end)
+    front, back = face_named(end, pts, "A", "B", "O"), face_named(end, pts, "C", "D", "O")
+    right = [face_named(end, pts, "B", "F", "O"), face_named(end, pts, "F", "C", "O")]
+    left = [face_named(end, pts, "H", "A", "O"), face_named(end, pts, "D", "H", "O")]
     for side in (right, left):
         assert z[front] > z[side[0]] > z[side[1]] > z[back]
     assert o.check()["max_edge_rel_err"] <= 1e-9

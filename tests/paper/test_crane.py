@@ -11,7 +11,7 @@ import pytest
 from origami_repl import Origami
 from origami_repl.paper.isometry import report
 from origami_repl.paper.layers import ties
-from stacks import departures, pierced
+from stacks import departures, mirror, pierced
 
 SESSIONS = Path(__file__).resolve().parents[2] / "sessions"
 R = 200.0  # the square's side
@@ -27,12 +27,6 @@ def crane():
     return Origami.from_session(SESSIONS / "crane.ori")
 
 
-def _mirror(x, a, b):
-    u = (b - a) / np.linalg.norm(b - a)
-    r = x - a
-    return a + 2 * (r @ u) * u - r
-
-
 def test_every_frame_of_the_crane_is_unstretched(crane):
     assert crane.steps == 19
     assert crane.check()["max_edge_rel_err"] <= 1e-9
@@ -46,11 +40,11 @@ def test_neck_and_tail_turn_up_out_of_the_legs(crane):
     leg_tip = p("A", NARROWED)
     assert np.allclose(p("C", NARROWED), leg_tip)  # the two narrowed legs lie on each other
     # By hand: each leg's tip lands on its mirror image in its crease (KL, MN).
-    assert np.allclose(p("A", NECK), _mirror(leg_tip, p("K", NARROWED), p("L", NARROWED)), atol=1e-9)
-    assert np.allclose(p("C", TAIL), _mirror(leg_tip, p("M", NARROWED), p("N", NARROWED)), atol=1e-9)
+    assert np.allclose(p("A", NECK), mirror(leg_tip, p("K", NARROWED), p("L", NARROWED)), atol=1e-9)
+    assert np.allclose(p("C", TAIL), mirror(leg_tip, p("M", NARROWED), p("N", NARROWED)), atol=1e-9)
     # Neck and tail mirror each other in the body's middle line (through K and O).
     k, o = p("K", TAIL), p("O", TAIL)
-    assert np.allclose(_mirror(p("A", TAIL), k, o), p("C", TAIL), atol=1e-9)
+    assert np.allclose(mirror(p("A", TAIL), k, o), p("C", TAIL), atol=1e-9)
 
 
 def test_the_paper_never_passes_through_itself_from_the_bird_base_on(crane):
@@ -98,7 +92,7 @@ def test_the_final_state_is_a_crane(crane):
     # Folded down flat first (the book's picture before spreading): the tips at the petal tip's
     # mirror image in the wings' crease, the line through O square to the middle line.
     petal_tip = p("B", NARROWED)
-    down = _mirror(petal_tip, o, o + side)
+    down = mirror(petal_tip, o, o + side)
     assert np.allclose(p("B", WINGS_DOWN), down, atol=1e-9)
     assert np.allclose(p("D", WINGS_DOWN), down, atol=1e-9)
     # Everything but the wings lies in the body's plane, where it lay with the wings down; the

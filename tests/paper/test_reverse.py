@@ -18,7 +18,7 @@ from origami_repl.paper.compound import vertex_of
 from origami_repl.paper.isometry import report
 from origami_repl.paper.layers import ties
 from origami_repl.paper.sheet import edge_key
-from stacks import pierced, stack_at
+from stacks import face_named, mirror, pierced, stack_at, world_z
 
 # The square folded in half along AC (B onto D): a two-layer triangle ACD whose spine is AC, tip
 # A. S is a quarter of the way up the spine; P on the open edge DA, a quarter of the way down
@@ -28,24 +28,6 @@ TRIANGLE = (
     "new 200", "point S on A C 1/4", "point P on D A 1/4", "point Q on A B 3/4", "point H mid D A",
     "point E mid A B", "point O cross A C B D", "diag B D",
 )
-
-
-def _mirror(x, a, b):
-    """The point x (2,) mirrored in the line through a and b (the tip's end place, by hand)."""
-    x, a, b = (np.asarray(v, dtype=float) for v in (x, a, b))
-    u = (b - a) / np.linalg.norm(b - a)
-    r = x - a
-    return a + 2 * (r @ u) * u - r
-
-
-def _z(sheet):
-    return sheet.layer * sheet.face_normals[:, 2]
-
-
-def _face(sheet, pts, *names):
-    want = {vertex_of(sheet, pts, n) for n in names}
-    (f,) = [k for k, c in enumerate(sheet.faces) if set(c) == want]
-    return f
 
 
 def _crease(sheet, pts, a, b):
@@ -74,23 +56,23 @@ def test_outside_reverse_fold_of_a_triangles_corner():
     # By hand: the crease SP (2x + y = 150) meets the spine SC at 71.6 degrees, under 90: outside.
     # The tip ASP (with AEQ... above it) is mirrored in SP: A (0, 0) goes to (120, 60), past the
     # spine line y = x; E and H, both at (0, 100), to (40, 120); S, P, Q (on P) and the body stay.
-    a2 = _mirror((0, 0), (50, 50), (0, 150))
+    a2 = mirror((0, 0), (50, 50), (0, 150))
     assert np.allclose(a2, (120, 60))
-    for names, where in (("A", a2), ("EH", _mirror((0, 100), (50, 50), (0, 150))), ("S", (50, 50)),
+    for names, where in (("A", a2), ("EH", mirror((0, 100), (50, 50), (0, 150))), ("S", (50, 50)),
                          ("PQ", (0, 150)), ("BD", (0, 200)), ("C", (200, 200))):
         for n in names:
             assert np.allclose(o.point(n), [*where, 0], atol=1e-9), n
     # Top to bottom: the upper layer's tip ASQ turned up over it, the upper layer SBCQ, the
     # lower layer SCDP, the lower layer's tip ASP turned down under it: tip, body, body, tip.
-    z = _z(end)
-    asq, sbcq, scdp, asp = (_face(end, pts, *f) for f in ("ASQ", "SBCQ", "SCDP", "ASP"))
+    z = world_z(end)
+    asq, sbcq, scdp, asp = (face_named(end, pts, *f) for f in ("ASQ", "SBCQ", "SCDP", "ASP"))
     assert z[asq] > z[sbcq] > z[scdp] > z[asp]
     assert ties(end) == []
     # Where the turned tip lies over the body, the same from the paper's side: at x the upper
     # tip's paper point (x mirrored in SP, then in AC), the upper body's (x mirrored in AC),
     # the lower body's (x itself), the lower tip's (x mirrored in SP).
     x = np.array([170.0, 260.0]) / 3  # the middle of the turned tip's triangle S, P, A's place
-    back = _mirror(x, (50, 50), (0, 150))
+    back = mirror(x, (50, 50), (0, 150))
     want = [back[::-1], x[::-1], x, back]
     assert all(np.allclose(g, w, atol=1e-6) for g, w in zip(stack_at(end, x), want, strict=True))
     # The tip's spine is reversed (the body's stays a valley); both layers crease outward.
@@ -114,14 +96,14 @@ def test_outside_reverse_fold_of_a_folded_rectangles_corner():
     # By hand: the tip KMCF is mirrored in KM (x + 2y = 400): C and D (on C) go to (120, 40), F
     # to (60, 120), past the spine line x = 100; K, M and H (on M) stay.
     k, m = (100, 150), (200, 100)
-    for names, where in (("CD", _mirror((200, 200), k, m)), ("F", _mirror((100, 200), k, m)), ("K", k),
+    for names, where in (("CD", mirror((200, 200), k, m)), ("F", mirror((100, 200), k, m)), ("K", k),
                          ("MH", m), ("E", (100, 0)), ("AB", (200, 0))):
         for n in names:
             assert np.allclose(o.point(n), [*where, 0], atol=1e-9), n
-    assert np.allclose(_mirror((200, 200), k, m), (120, 40)) and np.allclose(_mirror((100, 200), k, m), (60, 120))
+    assert np.allclose(mirror((200, 200), k, m), (120, 40)) and np.allclose(mirror((100, 200), k, m), (60, 120))
     # Top to bottom: the upper layer's tip KFDH, the upper layer AEKH, the lower EBMK, its tip KMCF.
-    z = _z(end)
-    kfdh, aekh, ebmk, kmcf = (_face(end, pts, *f) for f in ("KFDH", "AEKH", "EBMK", "KMCF"))
+    z = world_z(end)
+    kfdh, aekh, ebmk, kmcf = (face_named(end, pts, *f) for f in ("KFDH", "AEKH", "EBMK", "KMCF"))
     assert z[kfdh] > z[aekh] > z[ebmk] > z[kmcf]
     assert ties(end) == []
     _rigid_and_continuous(o)
@@ -136,8 +118,8 @@ def test_a_crease_square_to_the_spine_takes_either_reverse_fold(mode):
     for names, where in (("AO", (100, 100)), ("EH", (0, 100)), ("S", (50, 50)), ("BD", (0, 200))):
         for n in names:
             assert np.allclose(o.point(n), [*where, 0], atol=1e-9), n
-    z = _z(end)
-    ash, scdh, ase, sbce = (_face(end, pts, *f) for f in ("ASH", "SCDH", "ASE", "SBCE"))
+    z = world_z(end)
+    ash, scdh, ase, sbce = (face_named(end, pts, *f) for f in ("ASH", "SCDH", "ASE", "SBCE"))
     if mode == "inside":  # bottom to top: body, tip, tip, body
         assert z[scdh] < z[ash] < z[ase] < z[sbce]
     else:  # top to bottom: tip, body, body, tip
@@ -191,8 +173,8 @@ def test_outside_reverse_fold_along_a_pre_made_crease_ends_as_without_it():
     for name in "ABCDEHPQS":
         assert np.allclose(plain.point(name), book.point(name), atol=1e-9), name
     end, pts = book.document.sheet, book.document.points
-    z = _z(end)
-    assert z[_face(end, pts, "A", "S", "Q")] > z[_face(end, pts, "S", "B", "C", "Q")] > z[_face(end, pts, "S", "C", "D", "P")] > z[_face(end, pts, "A", "S", "P")]
+    z = world_z(end)
+    assert z[face_named(end, pts, "A", "S", "Q")] > z[face_named(end, pts, "S", "B", "C", "Q")] > z[face_named(end, pts, "S", "C", "D", "P")] > z[face_named(end, pts, "A", "S", "P")]
     _rigid_and_continuous(book)
 
 

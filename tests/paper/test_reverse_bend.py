@@ -14,7 +14,7 @@ from origami_repl import Origami
 from origami_repl.errors import OrigamiError
 from origami_repl.paper.isometry import report
 from origami_repl.paper.layers import ties
-from stacks import departures, pierced
+from stacks import departures, mirror, pierced
 
 SESSIONS = Path(__file__).resolve().parents[2] / "sessions"
 KITE = "0.259891532474145"  # PX/PQ: the leg's lower edge folded onto the middle line
@@ -24,13 +24,6 @@ NARROWED = (
     "point K on A P 0.831491579260158", "point L on A U 0.8392405134440681",
     "point M on C S 0.831491579260158", "point N on C Y 0.8392405134440681", "frames 24",
 )
-
-
-def _mirror(x, a, b):
-    """x reflected in the line through a and b (all in the model's plane z = 0)."""
-    u = (b - a) / np.linalg.norm(b - a)
-    r = x - a
-    return a + 2 * (r @ u) * u - r
 
 
 def _faces_at(sheet, x):
@@ -59,7 +52,7 @@ def test_neck_inside_reverse_fold_ends_mirrored_in_its_crease_between_the_halves
     o.run("reverse inside K L")
     step = o.document.steps[-1]
     # By hand: the tip turns over the crease KL, so the leg's corner A lands on its mirror image.
-    assert np.allclose(o.point("A"), _mirror(xa, xk, xl), atol=1e-9)
+    assert np.allclose(o.point("A"), mirror(xa, xk, xl), atol=1e-9)
     end = step.end
     assert np.abs(end.positions[2]).max() < 1e-9  # lies flat: the bent wedges are closed again
     assert ties(end) == []
@@ -96,7 +89,7 @@ def test_tail_folds_the_same_way_to_the_other_side():
     o = Origami.from_session(SESSIONS / "bird_base.ori").run(*NARROWED, "reverse inside K L")
     xc, xm, xn = o.point("C"), o.point("M"), o.point("N")
     o.run("reverse inside M N")
-    assert np.allclose(o.point("C"), _mirror(xc, xm, xn), atol=1e-9)
+    assert np.allclose(o.point("C"), mirror(xc, xm, xn), atol=1e-9)
     # Neck and tail mirror each other in the model's middle line (x + y = 200 here).
     a, c = o.point("A"), o.point("C")
     assert np.allclose([200 - c[1], 200 - c[0]], a[:2], atol=1e-9)

@@ -12,7 +12,7 @@ from origami_repl.paper.compound import vertex_of
 from origami_repl.paper.isometry import report
 from origami_repl.paper.layers import ties
 from origami_repl.paper.sheet import edge_key
-from stacks import stack_at
+from stacks import face_named, stack_at, world_z
 
 SESSIONS = Path(__file__).resolve().parents[2] / "sessions"
 
@@ -23,16 +23,6 @@ GRID = (
     "new 200 corners A I G E", "point F mid A I", "point B mid I G", "point H mid G E",
     "point D mid E A", "point C cross AG IE", "parallel HF unfold", "parallel BD move E",
 )
-
-
-def _face(sheet, pts, *names):
-    want = {vertex_of(sheet, pts, n) for n in names}
-    (f,) = [k for k, c in enumerate(sheet.faces) if set(c) == want]
-    return f
-
-
-def _z(sheet):
-    return sheet.layer * sheet.face_normals[:, 2]
 
 
 def _unstretched(o, frames=97):
@@ -57,8 +47,8 @@ def test_inside_reverse_fold_of_a_triangles_corner():
             assert np.allclose(o.point(n), [*where, 0], atol=1e-9), n
     # Bottom to top: the lower layer HOCD, its tip AOH turned in, the upper layer's tip AEO, the
     # upper layer EBCO: the tip lies between the layers.
-    z = _z(end)
-    hocd, aoh, aeo, ebco = (_face(end, pts, *f) for f in ("HOCD", "AOH", "AEO", "EBCO"))
+    z = world_z(end)
+    hocd, aoh, aeo, ebco = (face_named(end, pts, *f) for f in ("HOCD", "AOH", "AEO", "EBCO"))
     assert z[hocd] < z[aoh] < z[aeo] < z[ebco]
     assert ties(end) == []
     # The spine beyond the crease is reversed; both layers crease toward the inside.
@@ -94,9 +84,9 @@ def test_squash_fold_of_the_papers_grid():
     for names, where in (("BHF", (100, 0)), ("GAE", (0, 0)), ("I", (200, 0)), ("C", (100, 100)), ("D", (0, 100))):
         for n in names:
             assert np.allclose(o.point(n), [*where, 0], atol=1e-9), n
-    z = _z(end)
-    afcd, dche, cgh, cbg = (_face(end, pts, *f) for f in ("AFCD", "DCHE", "CGH", "CBG"))
-    cfi, cib = _face(end, pts, "C", "F", "I"), _face(end, pts, "C", "I", "B")
+    z = world_z(end)
+    afcd, dche, cgh, cbg = (face_named(end, pts, *f) for f in ("AFCD", "DCHE", "CGH", "CBG"))
+    cfi, cib = face_named(end, pts, "C", "F", "I"), face_named(end, pts, "C", "I", "B")
     # Left: the two layers of the half that stayed, then the top layer's wedges turned over,
     # the spine's side CBG on top. Right: the lower layer, its wedge CIB folded onto it.
     assert z[afcd] < z[dche] < z[cgh] < z[cbg]
@@ -224,7 +214,7 @@ def test_inside_reverse_fold_of_a_narrowed_flap_keeps_its_narrowing_folds():
     jumps = np.max(np.linalg.norm(np.diff(frames, axis=0), axis=1))
     assert jumps < 25.0
     # The tip lies between the halves: inside, not wrapped round them.
-    z = _z(end)
+    z = world_z(end)
     tip = [f for f, c in enumerate(end.faces) if va in c]
     others = [f for f in range(end.face_count) if f not in tip]
     body_at_k = [f for f in others if vertex_of(end, pts, "K") in end.faces[f]]
