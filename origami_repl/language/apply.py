@@ -14,7 +14,7 @@ from ..errors import LimitError, OrigamiError
 from ..paper.collapse import collapse, crease_edges_on
 from ..paper.compound import CompoundSpec, Drive, compound_fold
 from ..paper.folds import FoldSpec, basic_fold, turn_over
-from ..paper.points import lookup, point_cross, point_mid, point_on
+from ..paper.points import lookup, point_bisect, point_cross, point_mid, point_on, point_square
 from ..paper.rabbit_ear import rabbit_fold
 from ..paper.traditional import petal_fold, reverse_fold, squash_fold
 from ..paper.unfold import unfold_step
@@ -77,6 +77,14 @@ def apply(doc: d.Document, cmd: c.Command, line: str) -> d.Document:
         _free_name(doc, cmd.name)
         p = point_cross(doc.sheet, doc.points, cmd.name, *cmd.first, *cmd.second)
         return doc.with_line(line, points={**doc.points, cmd.name: p})
+    if isinstance(cmd, c.PointBisect):
+        _free_name(doc, cmd.name)
+        p = point_bisect(doc.sheet, doc.points, cmd.name, cmd.first, cmd.vertex, cmd.last, cmd.line)
+        return doc.with_line(line, points={**doc.points, cmd.name: p})
+    if isinstance(cmd, c.PointSquare):
+        _free_name(doc, cmd.name)
+        p = point_square(doc.sheet, doc.points, cmd.name, cmd.to, cmd.through, cmd.line)
+        return doc.with_line(line, points={**doc.points, cmd.name: p})
     if isinstance(cmd, c.Diag):
         step = basic_fold(doc.sheet, doc.points, fold_spec("diag", *cmd.pair, cmd.options), s.frames, text)
         return _with_step(doc, step, line)
@@ -138,6 +146,8 @@ MODEL_COMMANDS = (
     c.PointOn,
     c.PointMid,
     c.PointCross,
+    c.PointBisect,
+    c.PointSquare,
     c.Diag,
     c.Parallel,
     c.Flip,

@@ -258,6 +258,34 @@ class Keyword(Element):
         return [(name, f"{self.doc}: {or_list(self.choices)}")]
 
 
+class Word(Element):
+    """A fixed word that joins two arguments and carries no value (`through` in
+    `point Z square BO through O`)."""
+
+    def __init__(self, word: str):
+        self.word = word
+        self.metavar = word
+
+    def accepts(self, tok, cur):
+        return tok.text == self.word
+
+    def expectation(self):
+        return Expectation("keyword", (self.word,), hint=self.word)
+
+    def words(self):
+        return {self.word}
+
+    def parse(self, cur):
+        tok = cur.require(self.expectation(), quote(self.word))
+        if tok.text != self.word:
+            raise error_at(tok, f"expected {quote(self.word)}, got {quote(tok.text)}"
+                           + did_you_mean(tok.text, (self.word,)))
+        cur.take("keyword")
+
+    def render(self, obj, reserved):
+        return [self.word]
+
+
 class Colour(Element):
     """A colour as typed: a code like 712 or a word; the display says which exist."""
 

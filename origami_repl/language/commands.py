@@ -96,6 +96,29 @@ class PointCross(Command):
 
 
 @dataclass(frozen=True)
+class PointBisect(Command):
+    """Where the bisector of the angle first-vertex-last (at `vertex`) crosses the segment from
+    first to last, or the line `line` when given (a kite fold's crease end)."""
+
+    name: str
+    first: str
+    vertex: str
+    last: str
+    line: Names | None = None
+
+
+@dataclass(frozen=True)
+class PointSquare(Command):
+    """On the line through `through` square to `to`: where it crosses `line`, or (no `line`)
+    where it meets `to` itself, the foot of the perpendicular."""
+
+    name: str
+    to: Names
+    through: str
+    line: Names | None = None
+
+
+@dataclass(frozen=True)
 class Diag(Command):
     pair: Names
     options: FoldOptions = field(default_factory=FoldOptions)

@@ -33,6 +33,7 @@ from .grammar import (
     Seq,
     StepFrame,
     Topic,
+    Word,
 )
 from .compound_syntax import CollapseBody, CompoundBody
 from .messages import did_you_mean, quote
@@ -141,11 +142,16 @@ _SPECS: tuple[CommandSpec, ...] = (
     ),
     CommandSpec(
         "point",
-        "Name a new point: along a segment, a midpoint, or where two lines cross.",
+        "Name a new point: along a segment, a midpoint, where two lines cross, on an angle's bisector or a square line.",
         "Defines a point to fold with. `on SEG T` is the point at fraction T of the way from the "
         "first to the second point of SEG; `mid PAIR` is the midpoint of two points; "
-        "`cross SEG SEG` is where the lines through the two segments meet.\n"
-        "Examples: point E on AB 1/2    point F mid C D    point G cross AC BD",
+        "`cross SEG SEG` is where the lines through the two segments meet; `bisect P V Q` is where "
+        "the bisector of the angle P-V-Q (its corner at V) crosses PQ, or the line through SEG "
+        "with `cross SEG`: the end of the crease that folds side VP onto side VQ (a kite fold); "
+        "`square SEG through P` is the foot of the line through P at right angles to SEG, or "
+        "with `cross SEG` where that line crosses another.\n"
+        "Examples: point E on AB 1/2    point F mid C D    point G cross AC BD    point P bisect E B O    "
+        "point Z square BO through O cross BU",
         "point E on AB 1/2",
         None,
         (
@@ -165,6 +171,47 @@ _SPECS: tuple[CommandSpec, ...] = (
                     ),
                     "mid": Form(c.PointMid, (Pair("pair"),), "point E mid A C"),
                     "cross": Form(c.PointCross, (Segment("first"), Segment("second")), "point E cross AC BD"),
+                    "bisect": Form(
+                        c.PointBisect,
+                        (
+                            Point("first", "P", needs="the angle's first point",
+                                  doc="a point on the angle's first side"),
+                            Point("vertex", "V", needs="the angle's corner",
+                                  doc="the corner of the angle, where the crease starts"),
+                            Point("last", "Q", needs="the angle's last point",
+                                  doc="a point on the angle's other side"),
+                            Options(
+                                Keyed(
+                                    "cross",
+                                    Segment("line", needs="two points on the line the bisector crosses"),
+                                    example="cross R S",
+                                    doc="where the bisector crosses the line through SEG (default: PQ)",
+                                ),
+                                noun="bisect option",
+                            ),
+                        ),
+                        "point P bisect E B O",
+                    ),
+                    "square": Form(
+                        c.PointSquare,
+                        (
+                            Segment("to", needs="two points on the line to stand square to"),
+                            Word("through"),
+                            Point("through", needs="the point the square line runs through",
+                                  doc="the point the new line runs through"),
+                            Options(
+                                Keyed(
+                                    "cross",
+                                    Segment("line", needs="two points on the line it crosses"),
+                                    example="cross B U",
+                                    doc="where the square line crosses the line through SEG "
+                                        "(default: where it meets the first line, the foot)",
+                                ),
+                                noun="square option",
+                            ),
+                        ),
+                        "point Z square BO through O cross BU",
+                    ),
                 }
             ),
         ),

@@ -170,6 +170,90 @@ def point_cross(sheet: Sheet, points, name: str, a: str, b: str, c: str, d: str)
     return _paper_point_at(sheet, target, preferred, name)
 
 
+def point_bisect(sheet: Sheet, points, name: str, a: str, v: str, b: str,
+                 line: tuple[str, str] | None = None) -> PaperPoint:
+    """Where the bisector of the angle a-v-b (its corner at v) crosses segment ab, or the line
+    through `line`, as the points lie now: the end of the crease that lays side va onto side vb.
+
+    Without `line` the crossing divides ab as va : vb (the angle-bisector theorem), which is
+    how it is computed, so a kite fold's point is exact along its edge.
+    """
+    names = (a, v, b)
+    ps = [lookup(points, n) for n in names]
+    xa, xv, xb = (position(sheet, p) for p in ps)
+    for n, x in ((a, xa), (b, xb)):
+        if np.linalg.norm(x - xv) <= sheet.eps:
+            raise FoldError(f"the angle {a}{v}{b} needs {n} apart from its corner {v}; they lie on each other",
+                            subject=n)
+    la, lb = float(np.linalg.norm(xa - xv)), float(np.linalg.norm(xb - xv))
+    side_a, side_b = (xa - xv) / la, (xb - xv) / lb
+    if np.linalg.norm(np.cross(side_a, side_b)) <= sheet.eps / sheet.size:
+        raise FoldError(f"{a}, {v} and {b} lie on one line: the angle {a}{v}{b} has no corner to bisect",
+                        subject=v)
+    if line is None:
+        t = la / (la + lb)
+        return _paper_point_at(sheet, xa + t * (xb - xa), ps[0].uv + t * (ps[2].uv - ps[0].uv), name)
+    c, d = line
+    pc, pd = lookup(points, c), lookup(points, d)
+    xc, xd = position(sheet, pc), position(sheet, pd)
+    if np.linalg.norm(xd - xc) <= sheet.eps:
+        raise FoldError(f"line {c}{d} needs two points apart; {c} and {d} lie on each other", subject=d)
+    direction = side_a + side_b
+    along = xd - xc
+    normal = np.cross(direction, along)
+    if np.linalg.norm(normal) <= sheet.eps * np.linalg.norm(direction) * np.linalg.norm(along) / sheet.size:
+        raise FoldError(f"the bisector of {a}{v}{b} runs parallel to {c}{d}; they do not cross", subject=c)
+    if abs(np.dot(normal / np.linalg.norm(normal), xc - xv)) > sheet.eps * 10:
+        raise FoldError(f"the bisector of {a}{v}{b} and line {c}{d} do not meet (they lie in different planes)",
+                        subject=c)
+    s, u = np.linalg.lstsq(np.stack([direction, -along], axis=1), xc - xv, rcond=None)[0]
+    if s < -sheet.eps / sheet.size:
+        raise FoldError(f"line {c}{d} crosses the bisector of {a}{v}{b} behind its corner {v}, "
+                        "not inside the angle", subject=c)
+    target = xv + s * direction
+    # The paper point on the line's own layer, as `on CD u` would name it.
+    preferred = pc.uv + u * (pd.uv - pc.uv)
+    return _paper_point_at(sheet, target, preferred, name)
+
+
+def point_square(sheet: Sheet, points, name: str, to: tuple[str, str], through: str,
+                 line: tuple[str, str] | None = None) -> PaperPoint:
+    """On the line through `through` at right angles to `to`, as the points lie now: where it
+    crosses `line`, or without one the foot of that line on `to`."""
+    a, b = to
+    pa, pb, pt = lookup(points, a), lookup(points, b), lookup(points, through)
+    xa, xb, xt = position(sheet, pa), position(sheet, pb), position(sheet, pt)
+    along = xb - xa
+    length = float(np.linalg.norm(along))
+    if length <= sheet.eps:
+        raise FoldError(f"line {a}{b} needs two points apart; {a} and {b} lie on each other", subject=b)
+    n = along / length
+    if line is None:
+        t = float((xt - xa) @ along) / (length * length)
+        return _paper_point_at(sheet, xa + t * along, pa.uv + t * (pb.uv - pa.uv), name)
+    c, d = line
+    pc, pd = lookup(points, c), lookup(points, d)
+    xc, xd = position(sheet, pc), position(sheet, pd)
+    other = xd - xc
+    if np.linalg.norm(other) <= sheet.eps:
+        raise FoldError(f"line {c}{d} needs two points apart; {c} and {d} lie on each other", subject=d)
+    # The square line lies in the plane through `through` normal to ab; cd crosses it there.
+    rate = float(other @ n)
+    if abs(rate) <= sheet.eps / sheet.size * np.linalg.norm(other):
+        raise FoldError(f"line {c}{d} runs square to {a}{b} too: it never crosses the square "
+                        f"line through {through}", subject=c)
+    u = float((xt - xc) @ n) / rate
+    target = xc + u * other
+    # Off the line ab, `through` and ab span the plane the square line lies in; on it, any
+    # direction square to ab will do, so cd only has to meet the normal plane.
+    plane = np.cross(n, xt - xa)
+    if np.linalg.norm(plane) > sheet.eps and \
+            abs(float((target - xa) @ plane) / np.linalg.norm(plane)) > sheet.eps * 10:
+        raise FoldError(f"line {c}{d} and the square line through {through} do not meet "
+                        "(they lie in different planes)", subject=c)
+    return _paper_point_at(sheet, target, pc.uv + u * (pd.uv - pc.uv), name)
+
+
 def corner_points(size: float, names: tuple[str, str, str, str] = ("A", "B", "C", "D")) -> dict[str, PaperPoint]:
     """The corners of a fresh square, counter-clockwise from the first at the origin (A, B, C, D)."""
     s = float(size)
@@ -183,8 +267,10 @@ __all__ = [
     "corner_points",
     "faces_holding",
     "lookup",
+    "point_bisect",
     "point_cross",
     "point_mid",
     "point_on",
+    "point_square",
     "position",
 ]

@@ -14,7 +14,7 @@ import re
 from collections.abc import Collection
 
 from ..errors import ParseError
-from ..language import New, PointCross, PointMid, PointOn, expected_at, lookup, parse_line
+from ..language import New, PointBisect, PointCross, PointSquare, PointMid, PointOn, expected_at, lookup, parse_line
 from ..language.tokens import Span, lex, split_names
 
 # Style class names; the REPL's style gives each a colour (widgets.STYLE).
@@ -57,7 +57,7 @@ def _defining_spans(command) -> set[int]:
     """Indexes of spans naming points that the command creates (not ones it uses)."""
     if isinstance(command, New):
         return {k for k, s in enumerate(command.spans) if s.role == "point"}
-    if isinstance(command, (PointOn, PointMid, PointCross)):
+    if isinstance(command, (PointOn, PointMid, PointCross, PointBisect, PointSquare)):
         return {1}
     return set()
 

@@ -31,6 +31,7 @@ from origami_repl.language.grammar import (
     Seq,
     StepFrame,
     Topic,
+    Word,
 )
 from origami_repl.language.numeric import in_range
 
@@ -92,6 +93,8 @@ def values_for(el) -> st.SearchStrategy:
         return _numbers(el).map(lambda v: {el.field: v})
     if isinstance(el, Keyword):
         return st.sampled_from(list(el.values.values())).map(lambda v: {el.field: v})
+    if isinstance(el, Word):
+        return st.just({})
     if isinstance(el, Colour):
         return colour_text.map(lambda v: {el.field: v})
     if isinstance(el, Path):

@@ -26,7 +26,7 @@ ERRORS = [
     ("diag   # nothing", 5, 1, "diag needs two points"),
     ("parallel", 9, 1, "parallel needs two points, e.g. 'parallel EF'"),
     ("point", 6, 1, "point needs a name for the new point"),
-    ("point E", 8, 1, "point needs 'on', 'mid' or 'cross'"),
+    ("point E", 8, 1, "point needs 'on', 'mid', 'cross', 'bisect' or 'square'"),
     ("point E on AB", 14, 1, "point needs the fraction T (from 0 to 1), e.g. 'point E on AB 1/2'"),
     ("point E mid A", 14, 1, "e.g. 'point E mid A C'"),
     ("point E cross AB", 17, 1, "e.g. 'point E cross AC BD'"),
@@ -64,6 +64,8 @@ ERRORS = [
     ("undo x", 6, 1, "unexpected 'x' after 'undo'"),
     ("colors 712 000 777 7", 20, 1, "unexpected '7' after 'colors 712 000 777'"),
     ("point E mid A C D", 17, 1, "usage: point NAME mid PAIR"),
+    ("point Z square BO", 18, 1, "e.g. 'point Z square BO through O cross BU'"),
+    ("point Z square BO thru O", 19, 4, "expected 'through', got 'thru'"),
     ("point E on AB 1/2 x", 19, 1, "usage: point NAME on SEG T"),
     ("load a.ori force", 12, 5, "unexpected 'force' after 'load a.ori'"),
     # fold options
@@ -99,8 +101,8 @@ ERRORS = [
     ('diag "A" C', 6, 3, "expected two points"),
     ("point AB on CD 1/2", 7, 2, "'AB' is 2 points (A B); expected a name for the new point"),
     ("point on on AB 1/2", 7, 2, "expected a name for the new point, got the keyword 'on'"),
-    ("point E onn AB 1/2", 9, 3, "expected 'on', 'mid' or 'cross', got 'onn'; did you mean 'on'?"),
-    ("point E at AB 1/2", 9, 2, "expected 'on', 'mid' or 'cross', got 'at'"),
+    ("point E onn AB 1/2", 9, 3, "expected 'on', 'mid', 'cross', 'bisect' or 'square', got 'onn'; did you mean 'on'?"),
+    ("point E at AB 1/2", 9, 2, "expected 'on', 'mid', 'cross', 'bisect' or 'square', got 'at'"),
     ("point G cross AC BCD", 18, 3, "'BCD' is 3 points"),
     # numbers
     ("point E on AB 1.5", 15, 3, "the fraction T must be from 0 to 1, got '1.5'"),

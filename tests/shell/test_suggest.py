@@ -31,7 +31,7 @@ TABLE = [
     ("diag A C valley ", ["move", "all", "flap", "unfold"]),
     ("interp ", ["conditional", "linear"]),
     ("preview o", ["on", "off"]),
-    ("point E ", ["on", "mid", "cross"]),
+    ("point E ", ["on", "mid", "cross", "bisect", "square"]),
     ("export out.gif ", ["png", "gif", "apng", "fold", "text", "scale", "delay", "loop", "force"]),
     # points: only those that exist, in name order
     ("diag ", ["A", "B", "C", "D", "E", "E1", "F"]),
