@@ -40,7 +40,7 @@ class Settings:
     background: tuple[int, int, int] = (1, 1, 2)
     preview: bool = True
     outlines: bool = True
-    fit: bool = False
+    fit: bool | str = False  # False, True (the whole animation) or "follow"
 
 
 class LineLog:

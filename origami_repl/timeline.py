@@ -96,7 +96,8 @@ def palette_of(doc: Document) -> Palette:
 
 
 def view_of(doc: Document) -> View:
-    """The view: rotation about the sheet's centre line, or a fit of the whole animation.
+    """The view: rotation about the sheet's centre line, or a fit of the whole animation (also
+    what `fit follow` falls back to where one view must serve every frame, e.g. the check).
     Computed once per document (documents never change), since a fit evaluates every frame."""
     cached = doc.__dict__.get("_view")
     if cached is None:
@@ -105,32 +106,84 @@ def view_of(doc: Document) -> View:
     return cached
 
 
-def _compute_view(doc: Document) -> View:
+def _pivot(doc: Document) -> tuple[float, float, float]:
     size = doc.sheet.size
-    pivot = (size / 2.0, size / 2.0, 0.0)
+    return (size / 2.0, size / 2.0, 0.0)
+
+
+def _step_clouds(doc: Document) -> list[np.ndarray]:
+    """Each step's frames as one (3, frames x n) cloud: fit_view only needs the points."""
+    return [f.transpose(1, 0, 2).reshape(3, -1)
+            for f in (step.all_frames(doc.settings.interp) for step in doc.steps)]
+
+
+def _compute_view(doc: Document) -> View:
+    pivot = _pivot(doc)
     if not doc.settings.fit:
         return View(theta_deg=doc.settings.view, pivot=pivot)
-    frames = [step.all_frames(doc.settings.interp) for step in doc.steps]
-    if not frames:
-        frames = [doc.sheet.positions[None]]
-    # Meshes differ between steps; fit_view only needs the points, so stack them side by side.
-    cloud = np.concatenate([f.transpose(1, 0, 2).reshape(3, -1) for f in frames], axis=1)[None]
-    return fit_view(cloud, doc.settings.view, pivot)
+    clouds = _step_clouds(doc) or [doc.sheet.positions]
+    return fit_view(np.concatenate(clouds, axis=1)[None], doc.settings.view, pivot)
+
+
+def _follow_keys(doc: Document) -> list[View]:
+    """`fit follow`: one view per key (the flat sheet, then each step's end). Key k fits the
+    steps on either side of it, so both views a step glides between hold all of its frames."""
+    cached = doc.__dict__.get("_follow_keys")
+    if cached is None:
+        clouds = _step_clouds(doc)
+        pivot = _pivot(doc)
+        cached = [fit_view(np.concatenate(clouds[max(k - 1, 0):k + 1], axis=1)[None],
+                           doc.settings.view, pivot) for k in range(len(clouds) + 1)]
+        doc.__dict__["_follow_keys"] = cached
+    return cached
+
+
+def _glide(a: View, b: View, t: float) -> View:
+    """The view a fraction t of the way from a to b, eased in and out (smoothstep), so the
+    camera starts and stops gently at every key. Screen coordinates are affine in scale and
+    centre, so a point inside the screen under both a and b stays inside all the way."""
+    w = t * t * (3.0 - 2.0 * t)
+    if w == 0.0:
+        return a
+    if w == 1.0:
+        return b
+    scale = a.scale + w * (b.scale - a.scale)
+    centre = tuple(ca + w * (cb - ca) for ca, cb in zip(a.centre, b.centre))
+    return View(theta_deg=a.theta_deg, pivot=a.pivot, scale=scale, centre=centre)
+
+
+def _follows(doc: Document) -> bool:
+    return doc.settings.fit == "follow" and bool(doc.steps)
+
+
+def view_at(doc: Document, ref: FrameRef) -> View:
+    """The view one frame is drawn with: the document's view, or with `fit follow` the
+    camera's place at that frame."""
+    if not _follows(doc):
+        return view_of(doc)
+    keys = _follow_keys(doc)
+    if ref.step < 0:
+        return keys[0]
+    step = doc.steps[ref.step]
+    return _glide(keys[ref.step], keys[ref.step + 1], (ref.j - 1) / (step.frames - 1))
 
 
 def render_ref(doc: Document, ref: FrameRef, view: View | None = None):
     """The frame store image of one frame."""
     mesh, pos, layer = positions_at(doc, ref)
-    return render(scene_for(mesh, layer), pos, view or view_of(doc), palette_of(doc), outlines=doc.settings.outlines)
+    return render(scene_for(mesh, layer), pos, view or view_at(doc, ref), palette_of(doc),
+                  outlines=doc.settings.outlines)
 
 
 def iter_frames(doc: Document, view: View | None = None) -> Iterator:
     """Every frame store image of the animation, in order, each step evaluated at once."""
-    view = view or view_of(doc)
     pal = palette_of(doc)
     if not doc.steps:
-        yield render(scene_for(doc.sheet), doc.sheet.positions, view, pal, outlines=doc.settings.outlines)
+        yield render(scene_for(doc.sheet), doc.sheet.positions, view or view_of(doc), pal,
+                     outlines=doc.settings.outlines)
         return
+    follow = view is None and _follows(doc)
+    view = view or view_of(doc)
     for i, step in enumerate(doc.steps):
         poses = step.all_frames(doc.settings.interp)
         scenes: dict[tuple, Scene] = {}  # one scene per layer order the step draws with
@@ -142,7 +195,8 @@ def iter_frames(doc: Document, view: View | None = None) -> Iterator:
             key = (id(layer), mesh is step.end)
             if key not in scenes:
                 scenes[key] = scene_for(mesh, layer)
-            yield render(scenes[key], poses[j], view, pal, outlines=doc.settings.outlines)
+            here = view_at(doc, FrameRef(i, j + 1)) if follow else view
+            yield render(scenes[key], poses[j], here, pal, outlines=doc.settings.outlines)
 
 
 def step_of_frame(doc: Document, number: int) -> FrameRef:
@@ -162,4 +216,4 @@ def steps_table(doc: Document) -> list[tuple[int, str, int, int]]:
     return out
 
 
-__all__ = ["FrameRef", "frame_refs", "iter_frames", "positions_at", "render_ref", "resolve", "scene_for", "view_of", "steps_table", "step_of_frame", "Step"]
+__all__ = ["FrameRef", "frame_refs", "iter_frames", "positions_at", "render_ref", "resolve", "scene_for", "view_at", "view_of", "steps_table", "step_of_frame", "Step"]

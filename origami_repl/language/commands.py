@@ -244,7 +244,7 @@ class Outlines(Command):
 
 @dataclass(frozen=True)
 class Fit(Command):
-    enabled: bool
+    enabled: bool | str  # True (on), False (off) or "follow"
 
 
 @dataclass(frozen=True)

@@ -420,12 +420,17 @@ _SPECS: tuple[CommandSpec, ...] = (
     ),
     CommandSpec(
         "fit",
-        "Fit the whole animation into the screen, or not.",
-        "With fit on, the view is scaled so every frame of the animation stays on screen.\n"
-        "Example: fit on",
+        "Fit the whole animation into the screen, follow the model step by step, or neither.",
+        "With fit on, the view is scaled so every frame of the animation stays on screen. With "
+        "fit follow, the camera follows the model: each step's frames fill the screen together "
+        "with its neighbours', and the view glides (eased in and out) from one step's framing to "
+        "the next, so a model that ends small, like the crane, ends large; every frame stays on "
+        "screen. fit off keeps the sheet's own framing.\n"
+        "Examples: fit on    fit follow",
         "fit on",
         c.Fit,
-        (_switch("enabled", "fit the whole animation into the screen"),),
+        (Keyword("enabled", ("on", "off", "follow"), values={"on": True, "off": False, "follow": "follow"},
+                 doc="on: one view for the whole animation; follow: a camera that follows each step"),),
     ),
     CommandSpec(
         "show",

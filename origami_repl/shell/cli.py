@@ -38,6 +38,9 @@ def _refuse(error: SessionFileError, path: Path | None) -> None:
     sys.exit(2)
 
 
+_FIT = {"on": True, "off": False, "follow": "follow"}  # --fit as the `fit` command sets it
+
+
 def _load(session: str | None, **overrides):
     """(document, the session file's path) or exit 2 with the refusal on stderr."""
     from .session_files import default_session, load_session
@@ -77,14 +80,16 @@ def main(ctx: click.Context, resume: bool) -> None:
 @click.option("--format", "fmt", type=click.Choice(FORMATS), help="Export format (default: from --out, else gif).")
 @click.option("--view", type=click.FloatRange(-180, 180), metavar="THETA", help="View angle in degrees, overriding the session's.")
 @click.option("--frames", type=click.IntRange(FRAMES_MIN, FRAMES_MAX), metavar="N", help="Frames per step, overriding the session's.")
+@click.option("--fit", type=click.Choice(("on", "off", "follow")),
+              help="Framing, overriding the session's: on fits the whole animation, follow lets the camera follow each step.")
 @click.option("--scale", type=click.IntRange(1, SCALE_MAX), metavar="K", help="Enlarge images K times.")
 @click.option("--delay", type=click.IntRange(1, DELAY_MAX), metavar="MS", help="Milliseconds per frame (gif, apng).")
 @click.option("--force", is_flag=True, help="Overwrite an existing output.")
-def replay(session, out, fmt, view, frames, scale, delay, force):
+def replay(session, out, fmt, view, frames, fit, scale, delay, force):
     """Replay SESSION (default: a bundled example) and export its animation."""
     from ..exporting import export
 
-    doc, path = _load(session, frames=frames, view=view)
+    doc, path = _load(session, frames=frames, view=view, fit=_FIT.get(fit))
     if out is None:
         out = Path(path.stem + _SUFFIX[fmt or "gif"])
         fmt = fmt or "gif"

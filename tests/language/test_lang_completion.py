@@ -52,7 +52,7 @@ TABLE = [
     ("colors 712 000 ", "colour", (), True),
     ("preview ", "keyword", ("on", "off"), False),
     ("outlines ", "keyword", ("on", "off"), False),
-    ("fit ", "keyword", ("on", "off"), False),
+    ("fit ", "keyword", ("on", "off", "follow"), False),
     ("show ", "number", (), True),
     ("play ", "number", (), True),
     ("steps ", "any", (), True),

@@ -146,7 +146,7 @@ ERRORS = [
     ("interp cond", 8, 4, "did you mean 'conditional'?"),
     ("interp A", 8, 1, "expected 'conditional' or 'linear', got 'A'"),
     ("preview maybe", 9, 5, "expected 'on' or 'off', got 'maybe'"),
-    ("fit yes", 5, 3, "expected 'on' or 'off'"),
+    ("fit yes", 5, 3, "expected 'on', 'off' or 'follow'"),
     ("outlines of", 10, 2, "did you mean 'off'?"),
     ("help daig", 6, 4, "unknown command 'daig'; did you mean 'diag'?"),
     ("help me", 6, 2, "unknown command 'me'"),

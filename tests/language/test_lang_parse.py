@@ -107,6 +107,7 @@ CASES = [
     ("outlines off", Outlines(False)),
     ("fit on", Fit(True)),
     ("fit off", Fit(False)),
+    ("fit follow", Fit("follow")),
     ("show", Show()),
     ("show 3", Show(3)),
     ("show 3.5", Show(3, 5)),

@@ -39,7 +39,7 @@ USAGES = {
     "colors": "colors FRONT BACK [BACKGROUND]",
     "preview": "preview on|off",
     "outlines": "outlines on|off",
-    "fit": "fit on|off",
+    "fit": "fit on|off|follow",
     "show": "show [STEP[.FRAME]]",
     "play": "play [STEP]",
     "steps": "steps",

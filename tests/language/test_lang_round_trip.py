@@ -64,6 +64,7 @@ CANONICAL = [
     "outlines off",
     "fit on",
     "fit off",
+    "fit follow",
     "show",
     "show 3",
     "show 3.5",

@@ -5,6 +5,7 @@ import subprocess
 import sys
 from pathlib import Path
 
+import numpy as np
 import pytest
 from click.testing import CliRunner
 from PIL import Image
@@ -102,6 +103,27 @@ def test_frames_override_reaches_the_sessions_a_session_loads(run, tmp_path):
     r = run("replay", outer, "--frames", 4, "--format", "png", "--out", "f")
     assert r.exit_code == 0, r.output
     assert len(list((tmp_path / "f").glob("*.png"))) == 1 + 3 + 3  # both steps at 4 frames
+
+
+def test_fit_override_frames_a_small_model_large(run, tmp_path):
+    # A square folded in half three times ends an eighth of its size. --fit on frames the whole
+    # animation (the flat square sets the scale); --fit follow frames the last step alone, which
+    # starts as a quarter square, so the finished model is drawn twice as large.
+    small = tmp_path / "small.ori"
+    small.write_text("new 200\npoint E mid A B\npoint F mid D C\nparallel EF\npoint G mid E F\n"
+                     "point H mid A D\nparallel GH\npoint J mid A E\npoint K mid H G\nparallel JK\n")
+
+    def paper_width(fit):
+        r = run("replay", small, "--fit", fit, "--format", "png", "--out", fit, "--view", 0)
+        assert r.exit_code == 0, r.output
+        last = sorted((tmp_path / fit).glob("*.png"))[-1]
+        pixels = np.asarray(Image.open(last).convert("RGB"))
+        paper = (pixels != pixels[0, 0]).any(axis=2)  # the corner is background
+        columns = np.flatnonzero(paper.any(axis=0))
+        return columns[-1] - columns[0]
+
+    assert paper_width("follow") > 1.8 * paper_width("on")
+    assert run("replay", small, "--fit", "sideways").exit_code == 2
 
 
 def test_frames_override_keeps_error_lines(run, bad_session, tmp_path):
