@@ -90,12 +90,15 @@ def replay_stages(path: Path) -> tuple[int, dict]:
     writes the PNG (Pillow, as export.write_png does).
     """
     from origami_repl.language.interpreter import Interpreter
-    from origami_repl.timeline import palette_of, scene_for, view_of
+    from origami_repl.timeline import FrameRef, palette_of, scene_for, view_at
 
     t = {"engine": 0.0, "render": 0.0, "encode": 0.0}
     c0 = time.perf_counter()
     doc = Interpreter(base_dir=path.parent).load_file(path)
-    view, pal = view_of(doc), palette_of(doc)
+    pal = palette_of(doc)
+    # Each frame's view, as iter_frames draws it (one view, or `fit follow`'s camera).
+    views = [[view_at(doc, FrameRef(i, j + 1)) for j in range(step.frames)]
+             for i, step in enumerate(doc.steps)]
     c1 = time.perf_counter()
     t["engine"] += c1 - c0
     frames = 0
@@ -108,7 +111,7 @@ def replay_stages(path: Path) -> tuple[int, dict]:
         stores = []
         for j in range(0 if i == 0 else 1, step.frames):
             scene = end_scene if j == step.frames - 1 else start_scene
-            stores.append(render(scene, poses[j], view, pal, outlines=doc.settings.outlines))
+            stores.append(render(scene, poses[j], views[i][j], pal, outlines=doc.settings.outlines))
         c2 = time.perf_counter()
         for store in stores:
             to_image(store).save(io.BytesIO(), format="PNG")
