@@ -160,7 +160,14 @@ def reverse_fold(
         # up through the model. Rigid faces open that spine flat only by opening the whole model
         # about it, like a book, every layer keeping its own folds; the tip, opened with it, turns
         # over and the book closes on it.
-        check_reverse_sense(flap_corner(start, moving, half, crease, root, what), inside, what, f"{a}{b}")
+        corner = flap_corner(start, moving, half, crease, root, what)
+        try:
+            check_reverse_sense(corner, inside, what, f"{a}{b}")
+        except FoldError as refusal:
+            if inside:
+                _refuse_leaning_back_on_a_wrapped_spine(start, moving, half, on_line, angles, root, what, corner,
+                                                        refusal)
+            raise
         try:
             book, part, x0, d = _book_opening(start, moving, half, on_line, angles, root, what)
         except _WrappedSpine as e:
@@ -186,6 +193,27 @@ def reverse_fold(
         step = keyed_fold(start, points, keys, root, frames, text, "reverse", what)
     step.info.update(crease=f"{a}{b}")
     return step
+
+
+def _refuse_leaning_back_on_a_wrapped_spine(start, moving, half, on_line, angles, root, what, corner,
+                                            refusal: FoldError) -> None:
+    """An inside reverse fold refused for a crease that leans back (it takes only an outside
+    one): where the spine runs on into the model, the outside fold cannot be made either (only
+    inside folds bend the paper beside the crease), so say what does work instead of suggesting
+    `reverse outside`. Returns (and the caller raises `refusal`) where the model opens flat."""
+    try:
+        _book_opening(start, moving, half, on_line, angles, root, what)
+    except _WrappedSpine as e:
+        angle = f"{corner.beta:.1f}".rstrip("0").rstrip(".")
+        why = str(e).removeprefix(f"{what}: ").split(";")[0]  # "the flap's spine runs on ..."
+        raise FoldError(
+            f"{what}: the crease meets the flap's folded edge at {angle} degrees on the body's side, under 90, so "
+            "the reversed tip would stick out past that folded edge, which takes an outside reverse fold; but "
+            f"{why}, and there the paper can only bend beside the crease for an inside reverse fold. Lean the "
+            "crease toward the tip instead (over 90 degrees to the folded edge on the body's side)"
+        ) from None
+    except FoldError:
+        return
 
 
 class _WrappedSpine(FoldError):

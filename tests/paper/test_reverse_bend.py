@@ -101,11 +101,16 @@ def test_bent_reverse_fold_needs_a_crease_that_turns_the_tip_back():
     o = Origami.from_session(SESSIONS / "bird_base.ori").run(*NARROWED)
     steps = o.steps
     # Leaning back from the tip (U at the end of the open edge: 63 degrees on the body's side),
-    # the tip could only wrap round the outside: said so, with the command that works.
-    with pytest.raises(OrigamiError, match=r"This crease takes an outside reverse fold \(reverse outside KU\)"):
+    # the tip could only wrap round the outside, which this model cannot open for: said so,
+    # with what works instead, and without suggesting `reverse outside`.
+    with pytest.raises(OrigamiError) as refused:
         o.run("reverse inside K U")
+    message = str(refused.value)
+    assert "63" in message and "takes an outside reverse fold" in message
+    assert "Lean the crease toward the tip instead (over 90 degrees" in message
+    assert "reverse outside" not in message
     assert o.steps == steps
-    # ... which on this model says plainly that it is not built (bending is for inside folds).
+    # ... and `reverse outside` on this model says plainly that it is not built.
     with pytest.raises(OrigamiError, match="built for inside reverse folds only"):
         o.run("reverse outside K U")
     assert o.steps == steps
