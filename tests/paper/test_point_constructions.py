@@ -113,3 +113,22 @@ def test_bad_constructions_are_refused_and_change_nothing(line, message, subject
     assert message in str(info.value)
     assert info.value.subject == subject
     assert it.document is before
+
+
+def test_the_kite_base_session_lays_both_edges_on_the_diagonal():
+    # sessions/kite_base.ori: B and D land on AC at the edge's length from A, and the kite
+    # narrows to 22.5 degrees each side of the diagonal at A.
+    from pathlib import Path
+
+    from origami_repl.api import Origami
+
+    o = Origami.from_session(Path(__file__).resolve().parents[2] / "sessions" / "kite_base.ori")
+    a, c = o.point("A"), o.point("C")
+    axis = (c - a) / np.linalg.norm(c - a)
+    for corner in ("B", "D"):
+        x = o.point(corner)
+        assert np.allclose(x, a + 200 * axis, atol=1e-9)
+    for side in ("P", "Q"):
+        p = o.point(side)
+        assert math.degrees(math.acos((p - a) @ axis / np.linalg.norm(p - a))) == pytest.approx(22.5, abs=1e-9)
+    assert o.check()["max_edge_rel_err"] <= 1e-12
