@@ -15,7 +15,7 @@ from .display import export as images
 from .display.preview import preview_text
 from .document import Document
 from .errors import ExportError, LimitError, OrigamiError
-from .timeline import iter_frames
+from .timeline import frame_refs, iter_frames
 
 FORMATS = ("png", "gif", "apng", "fold", "text")
 DEFAULT_DELAY_MS = 80
@@ -40,6 +40,20 @@ def format_for(path: Path, fmt: str | None) -> str:
     )
 
 
+def key_frame_delays(doc: Document, delay: int, hold: int | None) -> list[int]:
+    """Milliseconds for each frame in order: `delay`, plus `hold` on each key frame (the first
+    frame and every step's last)."""
+    extra = 0 if hold is None else hold
+    if isinstance(extra, bool) or not isinstance(extra, int) or extra < 0:
+        raise ValueError(f"hold must be a whole number of milliseconds >= 0, got {hold!r}")
+    return [delay + (extra if ref.step < 0 or ref.j in (1, _frames_of(doc, ref)) else 0)
+            for ref in frame_refs(doc)]
+
+
+def _frames_of(doc: Document, ref) -> int:
+    return doc.steps[ref.step].frames if ref.step >= 0 else 1
+
+
 def export(
     doc: Document,
     path: Path,
@@ -47,11 +61,14 @@ def export(
     *,
     scale: int | None = None,
     delay: int | None = None,
+    hold: int | None = None,
     loop: int | None = None,
     overwrite: bool = False,
     progress: Callable[[int, int], None] | None = None,
 ) -> list[Path]:
-    """Write the whole animation to `path`; returns the files written."""
+    """Write the whole animation to `path`; returns the files written. `hold` (milliseconds,
+    GIF and APNG) is added to every key frame's delay: the flat sheet and each step's end stay
+    on screen a while, as a book's diagrams do, before the next fold starts."""
     path = Path(path)
     fmt = format_for(path, fmt)
     scale = 1 if scale is None else scale
@@ -61,6 +78,9 @@ def export(
         raise LimitError(f"the animation has {doc.frame_count} frames; an export holds at most {MAX_EXPORT_FRAMES}")
     delay = DEFAULT_DELAY_MS if delay is None else delay
     loop = 0 if loop is None else loop
+    if hold is not None and fmt not in ("gif", "apng"):
+        raise ExportError(f"hold is for animations (gif, apng); a {fmt} export has no frame timing",
+                          subject="hold")
     if fmt == "fold":
         from .fold_export import write_fold
 
@@ -78,10 +98,11 @@ def export(
             if path.exists() and not path.is_dir():
                 raise ExportError(f"{path} is a file; a PNG sequence needs a folder", subject=str(path))
             return images.write_png_sequence(frames, path, scale=scale, progress=progress, overwrite=overwrite)
+        delays = key_frame_delays(doc, delay, hold)
         if fmt == "gif":
-            return [images.write_gif(frames, path, delay_ms=delay, loop=loop, scale=scale, progress=progress, overwrite=overwrite)]
+            return [images.write_gif(frames, path, delay_ms=delays, loop=loop, scale=scale, progress=progress, overwrite=overwrite)]
         if fmt == "apng":
-            return [images.write_apng(frames, path, delay_ms=delay, loop=loop, scale=scale, progress=progress, overwrite=overwrite)]
+            return [images.write_apng(frames, path, delay_ms=delays, loop=loop, scale=scale, progress=progress, overwrite=overwrite)]
     except ValueError as e:  # the writers' own argument checks
         raise OrigamiError(str(e)) from None
     raise ExportError(f"unknown export format '{fmt}'; use one of {', '.join(FORMATS)}", subject=fmt)

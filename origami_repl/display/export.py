@@ -8,7 +8,8 @@ A frame store holds at most 512 colours, each exactly representable in 24 bits, 
 are exact. GIF gets a palette built from the colours the frames actually use, never dithered or
 approximated; more than 256 distinct colours cannot be a GIF and fail with a LimitError.
 
-Animations: `delay_ms` per frame; `loop` is how many times the animation plays, 0 = forever.
+Animations: `delay_ms` per frame (one for all, or one for each frame, as `export ... hold MS`
+gives key frames longer); `loop` is how many times the animation plays, 0 = forever.
 GIF stores delays in hundredths of a second, so its delay is rounded to the nearest 10 ms.
 Pillow merges a frame identical to the one before it into that frame, adding their delays:
 the file has fewer frames but plays exactly the same.
@@ -17,7 +18,7 @@ the file has fewer frames but plays exactly the same.
 from __future__ import annotations
 
 import os
-from collections.abc import Callable, Iterable, Iterator
+from collections.abc import Callable, Iterable, Iterator, Sequence
 from pathlib import Path
 
 import numpy as np
@@ -77,11 +78,18 @@ def _frames_list(frames: Iterable[FrameStore]) -> list[FrameStore]:
     return frames
 
 
-def _check_timing(delay_ms: int, loop: int) -> None:
-    if isinstance(delay_ms, bool) or not isinstance(delay_ms, (int, np.integer)) or delay_ms < 1:
-        raise ValueError(f"delay_ms must be a whole number of milliseconds >= 1, got {delay_ms!r}")
+def _check_timing(delay_ms, loop: int, count: int) -> list[int]:
+    """Each frame's delay in milliseconds: `delay_ms` is one for every frame, or one per frame
+    (a longer one holds a key frame on screen)."""
+    delays = [delay_ms] * count if isinstance(delay_ms, (int, np.integer, bool)) else list(delay_ms)
+    for d in delays:
+        if isinstance(d, bool) or not isinstance(d, (int, np.integer)) or d < 1:
+            raise ValueError(f"delay_ms must be a whole number of milliseconds >= 1, got {d!r}")
+    if len(delays) != count:
+        raise ValueError(f"delay_ms lists {len(delays)} delays for {count} frames")
     if isinstance(loop, bool) or not isinstance(loop, (int, np.integer)) or loop < 0:
         raise ValueError(f"loop must be a whole number >= 0 (0 = forever), got {loop!r}")
+    return [int(d) for d in delays]
 
 
 def _report(progress: Progress | None, done: int, total: int) -> None:
@@ -154,7 +162,7 @@ def _gif_palette(codes: list[np.ndarray]) -> tuple[np.ndarray, np.ndarray]:
     return used, lookup
 
 
-def write_gif(frames: Iterable[FrameStore], path, delay_ms: int = 80, loop: int = 0,
+def write_gif(frames: Iterable[FrameStore], path, delay_ms: int | Sequence[int] = 80, loop: int = 0,
               scale: int = 1, progress: Progress | None = None, *,
               overwrite: bool = False) -> Path:
     """Write frames as an animated GIF with an exact palette; returns the path written.
@@ -163,8 +171,8 @@ def write_gif(frames: Iterable[FrameStore], path, delay_ms: int = 80, loop: int 
     """
     frames = _frames_list(frames)
     scale = _check_scale(scale)
-    _check_timing(delay_ms, loop)
-    hundredths = max(1, (delay_ms + 5) // 10)  # nearest hundredth, halves rounded up
+    delays = _check_timing(delay_ms, loop, len(frames))
+    hundredths = [max(1, (d + 5) // 10) for d in delays]  # nearest hundredth, halves rounded up
     codes = [_colour_codes(frame) for frame in frames]
     used, lookup = _gif_palette(codes)
     rgb = np.stack([LEVEL_TO_BYTE[(used >> 6) & 7], LEVEL_TO_BYTE[(used >> 3) & 7],
@@ -178,7 +186,7 @@ def write_gif(frames: Iterable[FrameStore], path, delay_ms: int = 80, loop: int 
         images.append(image)
         _report(progress, done, len(codes))
     # optimize=False: write the palette exactly as built here rather than let Pillow remap it.
-    options = {"save_all": True, "append_images": images[1:], "duration": hundredths * 10,
+    options = {"save_all": True, "append_images": images[1:], "duration": [h * 10 for h in hundredths],
                "optimize": False}
     # GIF's loop count is extra plays after the first; no count at all means play once.
     if loop == 0:
@@ -191,7 +199,7 @@ def write_gif(frames: Iterable[FrameStore], path, delay_ms: int = 80, loop: int 
     return path
 
 
-def write_apng(frames: Iterable[FrameStore], path, delay_ms: int = 80, loop: int = 0,
+def write_apng(frames: Iterable[FrameStore], path, delay_ms: int | Sequence[int] = 80, loop: int = 0,
                scale: int = 1, progress: Progress | None = None, *,
                overwrite: bool = False) -> Path:
     """Write frames as an animated PNG (exact colours) via Pillow; returns the path written.
@@ -200,7 +208,7 @@ def write_apng(frames: Iterable[FrameStore], path, delay_ms: int = 80, loop: int
     """
     frames = _frames_list(frames)
     scale = _check_scale(scale)
-    _check_timing(delay_ms, loop)
+    delays = _check_timing(delay_ms, loop, len(frames))
     images = []
     for done, frame in enumerate(frames, start=1):
         images.append(to_image(frame, scale))
@@ -208,5 +216,5 @@ def write_apng(frames: Iterable[FrameStore], path, delay_ms: int = 80, loop: int
     path = Path(path)
     with atomic_path(path, overwrite) as temporary:
         images[0].save(temporary, format="PNG", save_all=True, append_images=images[1:],
-                       duration=delay_ms, loop=loop, default_image=False)
+                       duration=delays, loop=loop, default_image=False)
     return path

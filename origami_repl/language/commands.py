@@ -281,6 +281,7 @@ class Export(Command):
     delay: int | None = None  # milliseconds per frame
     loop: int | None = None  # 0 = forever
     force: bool = False
+    hold: int | None = None  # extra milliseconds on each key frame (gif, apng)
 
 
 @dataclass(frozen=True)

@@ -169,7 +169,7 @@ class Interpreter:
 
             path = self._path(cmd.path)
             try:
-                written = export(doc, path, cmd.format, scale=cmd.scale, delay=cmd.delay, loop=cmd.loop,
+                written = export(doc, path, cmd.format, scale=cmd.scale, delay=cmd.delay, hold=cmd.hold, loop=cmd.loop,
                                  overwrite=cmd.force, progress=self.progress)
             except KeyboardInterrupt:
                 # Single-file writers remove their temporary file; nothing sits under the name.

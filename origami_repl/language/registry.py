@@ -464,9 +464,10 @@ _SPECS: tuple[CommandSpec, ...] = (
         "export",
         "Write the animation or the model to a file.",
         "Writes to PATH; FORMAT is png gif apng fold or text (guessed from PATH when left out). "
-        "scale K enlarges images K times, delay MS sets milliseconds per frame, loop N repeats "
-        "(0 = forever), force overwrites an existing file. Quote paths with spaces.\n"
-        'Example: export "crane steps.gif" gif scale 2 delay 40 loop 0',
+        "scale K enlarges images K times, delay MS sets milliseconds per frame, hold MS keeps "
+        "each key frame (the flat sheet and every step's end) that much longer on screen, loop N "
+        "repeats (0 = forever), force overwrites an existing file. Quote paths with spaces.\n"
+        'Example: export "crane steps.gif" gif scale 2 delay 40 hold 600 loop 0',
         "export out.gif",
         c.Export,
         (
@@ -480,6 +481,10 @@ _SPECS: tuple[CommandSpec, ...] = (
                 Keyed(
                     "delay", Integer("delay", "MS", noun="the delay", lo=1, hi=DELAY_MAX, unit="milliseconds"),
                     example="delay 40", doc=f"milliseconds per frame, 1 to {DELAY_MAX}",
+                ),
+                Keyed(
+                    "hold", Integer("hold", "MS", noun="the hold", lo=0, hi=DELAY_MAX, unit="milliseconds"),
+                    example="hold 500", doc="extra milliseconds on each key frame (gif, apng)",
                 ),
                 Keyed(
                     "loop", Integer("loop", "N", noun="the loop count", lo=0),

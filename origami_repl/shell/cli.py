@@ -84,8 +84,10 @@ def main(ctx: click.Context, resume: bool) -> None:
               help="Framing, overriding the session's: on fits the whole animation, follow lets the camera follow each step.")
 @click.option("--scale", type=click.IntRange(1, SCALE_MAX), metavar="K", help="Enlarge images K times.")
 @click.option("--delay", type=click.IntRange(1, DELAY_MAX), metavar="MS", help="Milliseconds per frame (gif, apng).")
+@click.option("--hold", type=click.IntRange(0, DELAY_MAX), metavar="MS",
+              help="Extra milliseconds on each key frame: the flat sheet and every step's end (gif, apng).")
 @click.option("--force", is_flag=True, help="Overwrite an existing output.")
-def replay(session, out, fmt, view, frames, fit, scale, delay, force):
+def replay(session, out, fmt, view, frames, fit, scale, delay, hold, force):
     """Replay SESSION (default: a bundled example) and export its animation."""
     from ..exporting import export
 
@@ -102,7 +104,8 @@ def replay(session, out, fmt, view, frames, fit, scale, delay, force):
                 def progress(done, total):
                     bar.update(done - bar.pos)
 
-                written = export(doc, out, fmt, scale=scale, delay=delay, overwrite=force, progress=progress)
+                written = export(doc, out, fmt, scale=scale, delay=delay, hold=hold, overwrite=force,
+                                 progress=progress)
     except OrigamiError as e:
         hint = " (--force overwrites)" if isinstance(e, FileExistsRefusal) else ""
         click.echo(f"origami-repl: {e}{hint}", err=True)

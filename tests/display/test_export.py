@@ -265,6 +265,19 @@ def test_apng_frames_duration_loop_and_exact_colours(tmp_path):
 
 
 @pytest.mark.parametrize("writer, suffix", [(write_gif, "gif"), (write_apng, "png")])
+def test_a_delay_per_frame_is_kept_frame_by_frame(tmp_path, writer, suffix):
+    """One delay for each frame (how `hold` keeps key frames longer on screen)."""
+    frames = folding_frames(4)
+    _, durations, _ = read_frames(writer(frames, tmp_path / f"a.{suffix}", delay_ms=[500, 80, 80, 600]))
+    assert durations == [500, 80, 80, 600]
+    with pytest.raises(ValueError, match="3 delays for 4 frames"):
+        writer(frames, tmp_path / f"b.{suffix}", delay_ms=[80, 80, 80])
+    with pytest.raises(ValueError, match=">= 1"):
+        writer(frames, tmp_path / f"c.{suffix}", delay_ms=[80, 0, 80, 80])
+    assert not (tmp_path / f"b.{suffix}").exists() and not (tmp_path / f"c.{suffix}").exists()
+
+
+@pytest.mark.parametrize("writer, suffix", [(write_gif, "gif"), (write_apng, "png")])
 def test_identical_frames_merge_but_play_the_same(tmp_path, writer, suffix):
     """A repeated frame (a held key state) is merged with the delays added: same playback."""
     a, b = folding_frames(2)

@@ -10,7 +10,7 @@ from origami_repl.language.completion import _expected_at
 from origami_repl.language.grammar import KINDS
 
 FOLD_WORDS = ("valley", "mountain", "move", "all", "flap", "unfold")
-EXPORT_WORDS = ("png", "gif", "apng", "fold", "text", "scale", "delay", "loop", "force")
+EXPORT_WORDS = ("png", "gif", "apng", "fold", "text", "scale", "delay", "hold", "loop", "force")
 
 # (line before the cursor, kind, choices (None: don't check), can_end)
 TABLE = [
@@ -59,7 +59,7 @@ TABLE = [
     ("export ", "path", (), False),
     ('export "my fi', "path", (), False),
     ("export out.gif ", "keyword", EXPORT_WORDS, True),
-    ("export out.gif gif ", "keyword", ("scale", "delay", "loop", "force"), True),
+    ("export out.gif gif ", "keyword", ("scale", "delay", "hold", "loop", "force"), True),
     ("export out.gif scale ", "number", (), False),
     ("save ", "path", (), False),
     ("save crane.ori ", "keyword", ("force",), True),

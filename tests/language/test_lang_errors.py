@@ -44,6 +44,7 @@ ERRORS = [
     ("export out.gif scale", 21, 1, "'scale' needs the scale (from 1 to 16), e.g. 'scale 2'"),
     ("export out.gif delay", 21, 1, "'delay' needs the delay"),
     ("export out.gif loop", 20, 1, "'loop' needs the loop count"),
+    ("export out.gif hold", 20, 1, "'hold' needs the hold"),
     ("rabbit A B", 11, 1, "rabbit needs the triangle's third corner, e.g. 'rabbit A B C'"),
     ("rabbit A B C toward", 20, 1, "'toward' needs the corner the ear is laid toward, e.g. 'toward C'"),
     ("rabbit ABC", 8, 3, "'ABC' is 3 points (A B C); expected the triangle's first corner"),
@@ -155,7 +156,7 @@ ERRORS = [
     ("colors 712 7.1", 12, 3, "expected a back colour"),
     # export options
     ("export out.gif jpg", 16, 3, "unknown export option 'jpg'"),
-    ("export out.gif jpg", 16, 3, "(valid: FORMAT, scale K, delay MS, loop N, force)"),
+    ("export out.gif jpg", 16, 3, "(valid: FORMAT, scale K, delay MS, hold MS, loop N, force)"),
     ("export out.gif gifs", 16, 4, "did you mean 'gif'?"),
     ("export out.gif gif png", 20, 3, "'png' conflicts with 'gif'"),
     ("export out.gif scale 0", 22, 1, "the scale must be from 1 to 16, got '0'"),

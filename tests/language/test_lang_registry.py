@@ -45,7 +45,7 @@ USAGES = {
     "steps": "steps",
     "check": "check",
     "points": "points",
-    "export": "export PATH [FORMAT] [scale K] [delay MS] [loop N] [force]",
+    "export": "export PATH [FORMAT] [scale K] [delay MS] [hold MS] [loop N] [force]",
     "creases": "creases [PATH] [scale K] [force]",
     "save": "save PATH [force]",
     "load": "load PATH",
