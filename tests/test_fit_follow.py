@@ -47,13 +47,18 @@ def test_the_camera_never_jumps_at_a_key(followed):
         end = view_at(followed, FrameRef(i, followed.steps[i].frames))
         start = view_at(followed, FrameRef(i + 1, 1))
         assert (end.scale, end.centre) == (start.scale, start.centre)
-    # Eased: the first and last moves of a step are its smallest (smoothstep starts and stops at rest).
-    step = 5
+    # Eased: in the step whose framing changes most, the first and last moves are the smallest
+    # (smoothstep starts and stops at rest; a linear glide would move evenly).
+    def change(i):
+        return abs(view_at(followed, FrameRef(i, followed.steps[i].frames)).scale
+                   - view_at(followed, FrameRef(i, 1)).scale)
+
+    step = max(range(len(followed.steps)), key=change)
+    assert change(step) > 0.5  # the zoom the crane's camera makes somewhere
     n = followed.steps[step].frames
     scales = [view_at(followed, FrameRef(step, j)).scale for j in range(1, n + 1)]
     moves = np.abs(np.diff(scales))
-    if moves.max() > 0:
-        assert moves[0] < moves.max() and moves[-1] < moves.max()
+    assert moves[0] < 0.25 * moves.max() and moves[-1] < 0.25 * moves.max()
 
 
 def test_the_finished_crane_fills_the_screen_instead_of_a_corner():
@@ -67,12 +72,17 @@ def test_the_finished_crane_fills_the_screen_instead_of_a_corner():
     assert followed >= 0.8 * (256 - 1 - 2 * MARGIN)
 
 
-def test_a_typed_fit_follow_and_the_command_line_override_draw_the_same(followed):
-    typed = Interpreter(base_dir=SESSIONS).load_text(
-        "fit follow\n" + (SESSIONS / "crane.ori").read_text(), "crane.ori")
-    for ref in (FrameRef(0, 1), FrameRef(7, 5), FrameRef(len(typed.steps) - 1, typed.steps[-1].frames)):
-        a, b = view_at(typed, ref), view_at(followed, ref)
+def test_a_typed_fit_follow_and_the_command_line_override_draw_the_same():
+    # bird_base.ori has no fit line of its own: the override alone makes it follow.
+    session = SESSIONS / "bird_base.ori"
+    typed = Interpreter(base_dir=SESSIONS).load_text("fit follow\n" + session.read_text(), "bird_base.ori")
+    overridden = load_session(session, fit="follow")
+    plain = load_session(session)
+    last = FrameRef(len(typed.steps) - 1, typed.steps[-1].frames)
+    for ref in (FrameRef(0, 1), FrameRef(5, 5), last):
+        a, b = view_at(typed, ref), view_at(overridden, ref)
         assert (a.scale, a.centre) == (b.scale, b.centre)
+    assert view_at(overridden, last).scale > 1.2 * view_at(plain, last).scale
 
 
 def test_without_steps_follow_draws_the_sheet_with_the_documents_view():

@@ -170,6 +170,12 @@ def point_cross(sheet: Sheet, points, name: str, a: str, b: str, c: str, d: str)
     return _paper_point_at(sheet, target, preferred, name)
 
 
+def _typed(names: list[str], k: int) -> dict:
+    """subject and occurrence for the k-th name typed on the line (names in typing order), so
+    the caret goes under that word even where a name is typed twice (`bisect R A O cross R S`)."""
+    return {"subject": names[k], "occurrence": names[:k].count(names[k]) + 1}
+
+
 def point_bisect(sheet: Sheet, points, name: str, a: str, v: str, b: str,
                  line: tuple[str, str] | None = None) -> PaperPoint:
     """Where the bisector of the angle a-v-b (its corner at v) crosses segment ab, or the line
@@ -178,18 +184,18 @@ def point_bisect(sheet: Sheet, points, name: str, a: str, v: str, b: str,
     Without `line` the crossing divides ab as va : vb (the angle-bisector theorem), which is
     how it is computed, so a kite fold's point is exact along its edge.
     """
-    names = (a, v, b)
-    ps = [lookup(points, n) for n in names]
+    typed = [name, a, v, b, *(line or ())]
+    ps = [lookup(points, n) for n in (a, v, b)]
     xa, xv, xb = (position(sheet, p) for p in ps)
-    for n, x in ((a, xa), (b, xb)):
+    for k, x in ((1, xa), (3, xb)):
         if np.linalg.norm(x - xv) <= sheet.eps:
-            raise FoldError(f"the angle {a}{v}{b} needs {n} apart from its corner {v}; they lie on each other",
-                            subject=n)
+            raise FoldError(f"the angle {a}{v}{b} needs {typed[k]} apart from its corner {v}; they lie on each "
+                            "other", **_typed(typed, k))
     la, lb = float(np.linalg.norm(xa - xv)), float(np.linalg.norm(xb - xv))
     side_a, side_b = (xa - xv) / la, (xb - xv) / lb
     if np.linalg.norm(np.cross(side_a, side_b)) <= sheet.eps / sheet.size:
         raise FoldError(f"{a}, {v} and {b} lie on one line: the angle {a}{v}{b} has no corner to bisect",
-                        subject=v)
+                        **_typed(typed, 2))
     if line is None:
         t = la / (la + lb)
         return _paper_point_at(sheet, xa + t * (xb - xa), ps[0].uv + t * (ps[2].uv - ps[0].uv), name)
@@ -197,19 +203,23 @@ def point_bisect(sheet: Sheet, points, name: str, a: str, v: str, b: str,
     pc, pd = lookup(points, c), lookup(points, d)
     xc, xd = position(sheet, pc), position(sheet, pd)
     if np.linalg.norm(xd - xc) <= sheet.eps:
-        raise FoldError(f"line {c}{d} needs two points apart; {c} and {d} lie on each other", subject=d)
+        raise FoldError(f"line {c}{d} needs two points apart; {c} and {d} lie on each other", **_typed(typed, 5))
     direction = side_a + side_b
     along = xd - xc
     normal = np.cross(direction, along)
     if np.linalg.norm(normal) <= sheet.eps * np.linalg.norm(direction) * np.linalg.norm(along) / sheet.size:
-        raise FoldError(f"the bisector of {a}{v}{b} runs parallel to {c}{d}; they do not cross", subject=c)
+        off = np.cross(direction / np.linalg.norm(direction), xc - xv)
+        if np.linalg.norm(off) <= sheet.eps * 10:
+            raise FoldError(f"the bisector of {a}{v}{b} is the line {c}{d} itself; name a line that crosses it",
+                            **_typed(typed, 4))
+        raise FoldError(f"the bisector of {a}{v}{b} runs parallel to {c}{d}; they do not cross", **_typed(typed, 4))
     if abs(np.dot(normal / np.linalg.norm(normal), xc - xv)) > sheet.eps * 10:
         raise FoldError(f"the bisector of {a}{v}{b} and line {c}{d} do not meet (they lie in different planes)",
-                        subject=c)
+                        **_typed(typed, 4))
     s, u = np.linalg.lstsq(np.stack([direction, -along], axis=1), xc - xv, rcond=None)[0]
     if s < -sheet.eps / sheet.size:
         raise FoldError(f"line {c}{d} crosses the bisector of {a}{v}{b} behind its corner {v}, "
-                        "not inside the angle", subject=c)
+                        "not inside the angle", **_typed(typed, 4))
     target = xv + s * direction
     # The paper point on the line's own layer, as `on CD u` would name it.
     preferred = pc.uv + u * (pd.uv - pc.uv)
@@ -221,12 +231,13 @@ def point_square(sheet: Sheet, points, name: str, to: tuple[str, str], through: 
     """On the line through `through` at right angles to `to`, as the points lie now: where it
     crosses `line`, or without one the foot of that line on `to`."""
     a, b = to
+    typed = [name, a, b, through, *(line or ())]
     pa, pb, pt = lookup(points, a), lookup(points, b), lookup(points, through)
     xa, xb, xt = position(sheet, pa), position(sheet, pb), position(sheet, pt)
     along = xb - xa
     length = float(np.linalg.norm(along))
     if length <= sheet.eps:
-        raise FoldError(f"line {a}{b} needs two points apart; {a} and {b} lie on each other", subject=b)
+        raise FoldError(f"line {a}{b} needs two points apart; {a} and {b} lie on each other", **_typed(typed, 2))
     n = along / length
     if line is None:
         t = float((xt - xa) @ along) / (length * length)
@@ -236,21 +247,25 @@ def point_square(sheet: Sheet, points, name: str, to: tuple[str, str], through: 
     xc, xd = position(sheet, pc), position(sheet, pd)
     other = xd - xc
     if np.linalg.norm(other) <= sheet.eps:
-        raise FoldError(f"line {c}{d} needs two points apart; {c} and {d} lie on each other", subject=d)
-    # The square line lies in the plane through `through` normal to ab; cd crosses it there.
-    rate = float(other @ n)
-    if abs(rate) <= sheet.eps / sheet.size * np.linalg.norm(other):
-        raise FoldError(f"line {c}{d} runs square to {a}{b} too: it never crosses the square "
-                        f"line through {through}", subject=c)
-    u = float((xt - xc) @ n) / rate
-    target = xc + u * other
+        raise FoldError(f"line {c}{d} needs two points apart; {c} and {d} lie on each other", **_typed(typed, 5))
     # Off the line ab, `through` and ab span the plane the square line lies in; on it, any
     # direction square to ab will do, so cd only has to meet the normal plane.
     plane = np.cross(n, xt - xa)
-    if np.linalg.norm(plane) > sheet.eps and \
-            abs(float((target - xa) @ plane) / np.linalg.norm(plane)) > sheet.eps * 10:
+    plane = plane / np.linalg.norm(plane) if np.linalg.norm(plane) > sheet.eps else None
+    # The square line lies in the plane through `through` normal to ab; cd crosses it there.
+    rate = float(other @ n)
+    if abs(rate) <= sheet.eps / sheet.size * np.linalg.norm(other):
+        if abs(float((xc - xt) @ n)) <= sheet.eps * 10 and (plane is None or max(
+                abs(float((xc - xa) @ plane)), abs(float((xd - xa) @ plane))) <= sheet.eps * 10):
+            raise FoldError(f"line {c}{d} is the square line through {through} itself; name a line that "
+                            "crosses it", **_typed(typed, 4))
+        raise FoldError(f"line {c}{d} runs square to {a}{b} too: it never crosses the square "
+                        f"line through {through}", **_typed(typed, 4))
+    u = float((xt - xc) @ n) / rate
+    target = xc + u * other
+    if plane is not None and abs(float((target - xa) @ plane)) > sheet.eps * 10:
         raise FoldError(f"line {c}{d} and the square line through {through} do not meet "
-                        "(they lie in different planes)", subject=c)
+                        "(they lie in different planes)", **_typed(typed, 4))
     return _paper_point_at(sheet, target, pc.uv + u * (pd.uv - pc.uv), name)
 
 

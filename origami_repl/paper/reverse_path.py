@@ -88,6 +88,13 @@ def _all_but_square(corner: FlapCorner, what: str) -> FoldError:
     )
 
 
+def wrong_sense(corner: FlapCorner, inside: bool) -> bool:
+    """Whether `check_reverse_sense` refuses this fold for its sense: the crease leans the way
+    that takes only the other reverse fold (not square, and not all but square)."""
+    c = corner.cos_beta
+    return abs(c) >= NEAR_SQUARE and (c < 0) != inside
+
+
 def check_reverse_sense(corner: FlapCorner, inside: bool, what: str, crease_name: str) -> None:
     """Refuse the reverse fold that would pass the paper through itself at the corner (the rule
     in the module docstring): outside needs beta <= 90, inside beta >= 90. A crease within

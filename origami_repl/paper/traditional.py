@@ -34,7 +34,7 @@ from .keyed import Path, keyed_fold
 from .motion import Step
 from .points import PaperPoint, lookup, position
 from .reverse_bend import bent_reverse
-from .reverse_path import check_layers_told, check_reverse_sense, flap_corner, reverse_keys
+from .reverse_path import check_layers_told, check_reverse_sense, flap_corner, reverse_keys, wrong_sense
 from .sheet import Sheet, edge_key
 from .split import split_faces
 
@@ -161,13 +161,9 @@ def reverse_fold(
         # about it, like a book, every layer keeping its own folds; the tip, opened with it, turns
         # over and the book closes on it.
         corner = flap_corner(start, moving, half, crease, root, what)
-        try:
-            check_reverse_sense(corner, inside, what, f"{a}{b}")
-        except FoldError as refusal:
-            if inside:
-                _refuse_leaning_back_on_a_wrapped_spine(start, moving, half, on_line, angles, root, what, corner,
-                                                        refusal)
-            raise
+        if inside and wrong_sense(corner, inside):
+            _refuse_leaning_back_on_a_wrapped_spine(start, moving, half, on_line, angles, root, what, corner)
+        check_reverse_sense(corner, inside, what, f"{a}{b}")
         try:
             book, part, x0, d = _book_opening(start, moving, half, on_line, angles, root, what)
         except _WrappedSpine as e:
@@ -195,12 +191,11 @@ def reverse_fold(
     return step
 
 
-def _refuse_leaning_back_on_a_wrapped_spine(start, moving, half, on_line, angles, root, what, corner,
-                                            refusal: FoldError) -> None:
-    """An inside reverse fold refused for a crease that leans back (it takes only an outside
-    one): where the spine runs on into the model, the outside fold cannot be made either (only
-    inside folds bend the paper beside the crease), so say what does work instead of suggesting
-    `reverse outside`. Returns (and the caller raises `refusal`) where the model opens flat."""
+def _refuse_leaning_back_on_a_wrapped_spine(start, moving, half, on_line, angles, root, what, corner) -> None:
+    """An inside reverse fold whose crease leans back (it takes only an outside one): where the
+    spine runs on into the model, the outside fold cannot be made either (only inside folds
+    bend the paper beside the crease), so say what does work instead of suggesting `reverse
+    outside`. Returns where the model opens flat (the sense check then refuses as usual)."""
     try:
         _book_opening(start, moving, half, on_line, angles, root, what)
     except _WrappedSpine as e:

@@ -67,6 +67,11 @@ def test_bisector_crossing_another_line_narrows_the_leg():
     assert angle(it, "X", "A", "O") == pytest.approx(11.25, abs=1e-10)
     # The fraction the crane session used to type for it.
     assert np.linalg.norm(x - r) / np.linalg.norm(s - r) == pytest.approx(0.259891532474145, abs=1e-12)
+    # Several layers lie under X; the new point is on the line's own layer, where `on RS t`
+    # puts it (the crane folds that layer's flap along AX next).
+    it.run_line("point X2 on R S 0.259891532474145")
+    points = it.document.points
+    assert np.allclose(points["X"].uv, points["X2"].uv, atol=1e-9)
 
 
 def test_square_line_through_a_point_crosses_another_line():
@@ -79,6 +84,9 @@ def test_square_line_through_a_point_crosses_another_line():
     assert (z - o) @ (b - o) == pytest.approx(0, abs=1e-9)
     assert np.linalg.norm(np.cross(z - b, u - b)) == pytest.approx(0, abs=1e-9)
     assert np.linalg.norm(z - b) / np.linalg.norm(u - b) == pytest.approx(2 - math.sqrt(2), abs=1e-12)
+    it.run_line(f"point Z2 on B U {2 - math.sqrt(2)!r}")  # on BU's own layer, of several there
+    points = it.document.points
+    assert np.allclose(points["Z"].uv, points["Z2"].uv, atol=1e-9)
 
 
 def test_square_without_cross_is_the_foot_on_the_line():
@@ -87,22 +95,25 @@ def test_square_without_cross_is_the_foot_on_the_line():
 
 
 @pytest.mark.parametrize(
-    "line, message, subject",
+    "line, message, column",
     [
-        ("point X bisect A A B", "the angle AAB needs A apart from its corner A", "A"),
+        # The caret goes under the word at fault, the right one where a name is typed twice.
+        ("point X bisect A A B", "the angle AAB needs A apart from its corner A", 16),
         ("point X bisect A B C", None, None),  # a right angle: fine
-        ("point X bisect A E B", "A, E and B lie on one line: the angle AEB has no corner to bisect", "E"),
-        ("point X bisect D A B cross A C", "the bisector of DAB runs parallel to AC; they do not cross", "A"),
+        ("point X bisect A E B", "A, E and B lie on one line: the angle AEB has no corner to bisect", 18),
+        ("point X bisect D A B cross E G", "the bisector of DAB runs parallel to EG; they do not cross", 28),
+        ("point X bisect D A B cross A C", "the bisector of DAB is the line AC itself; name a line that crosses it", 28),
         ("point X bisect D A B cross C E", None, None),
-        ("point X bisect A E D cross B C", "line BC crosses the bisector of AED behind its corner E", "B"),
-        ("point X square AA through C", "line AA needs two points apart", "A"),
-        ("point X square AB through E cross B C", "line BC runs square to AB too", "B"),
+        ("point X bisect A E D cross B C", "line BC crosses the bisector of AED behind its corner E", 28),
+        ("point X square AA through C", "line AA needs two points apart", 17),
+        ("point X square AB through E cross B C", "line BC runs square to AB too", 35),
+        ("point X square AB through E cross E F", "line EF is the square line through E itself", 35),
         ("point X square AB through E cross D C", None, None),
-        ("point X bisect A B Q", "unknown point 'Q'", "Q"),
+        ("point X bisect A B Q", "unknown point 'Q'", 20),
     ],
 )
-def test_bad_constructions_are_refused_and_change_nothing(line, message, subject):
-    it = run("new 200", "point E mid A B")
+def test_bad_constructions_are_refused_and_change_nothing(line, message, column):
+    it = run("new 200", "point E mid A B", "point F mid D C", "point G mid B C")
     before = it.document
     if message is None:
         it.run_line(line)
@@ -111,7 +122,7 @@ def test_bad_constructions_are_refused_and_change_nothing(line, message, subject
     with pytest.raises(OrigamiError) as info:
         it.run_line(line)
     assert message in str(info.value)
-    assert info.value.subject == subject
+    assert info.value.column == column
     assert it.document is before
 
 

@@ -121,3 +121,10 @@ def test_bent_reverse_fold_needs_a_crease_that_turns_the_tip_back():
     with pytest.raises(OrigamiError, match="square to the flap's folded edge"):
         o.run("reverse inside K W")
     assert o.steps == steps
+    # A hair off square (0.032 degrees, on the tip's side or back) is refused as all but
+    # square, not as leaning back.
+    for t in ("0.8999", "0.9001"):
+        o = Origami.from_session(SESSIONS / "bird_base.ori").run(*NARROWED, f"point W on A U {t}")
+        with pytest.raises(OrigamiError, match="0.032 degrees off square") as refused:
+            o.run("reverse inside K W")
+        assert "outside" not in str(refused.value)
