@@ -27,6 +27,7 @@ INSIDE_EPS = 1e-9
 DEGENERATE_AREA2 = 1e-12
 SPAN_EPS = 1e-9
 ON_EDGE = 1.0
+PAD = 8  # work buffers' length beyond the 65536 pixels (see rasterise)
 
 _M1 = np.uint64(0x00AA00AA00AA00AA)
 _M2 = np.uint64(0x0000CCCC0000CCCC)
@@ -79,12 +80,16 @@ def _clip_int(v, low, high):
 @njit(cache=True, nogil=True)
 def rasterise(X, Y, depth, tri, tri_id, tri_offset_face, face_offset, ids, zbuf, row_lo,
               row_hi):
-    """Z-buffer the triangles into flat (65536,) ids (int32) and zbuf (float64), in place.
+    """Z-buffer the triangles into flat ids (int32) and zbuf (float64), in place.
 
     Reference: raster.rasterise and raster._samples. tri_offset_face[t] indexes face_offset
     (the layer tie-break of the triangle's face). Nearest sample wins; on an exact tie of depth
     the larger id, as the reference's two np.maximum.at passes decide.
 
+    ids and zbuf hold the 65536 pixels and at least PAD more (which the kernels never read):
+    each row's span is walked in whole chunks of four samples, the lanes beyond the span
+    writing back what they read, so there is no scalar remainder loop and no branch on a
+    span's length modulo 4 (short spans are most spans of a finely triangulated scene).
     zbuf is only meaningful where ids >= 0 (it is never cleared); `depth_at` reads it as -inf
     elsewhere, as the reference's buffer holds it. The inner loop has no branches, so it is
     vectorised; it computes every sample exactly as the reference does.
@@ -99,25 +104,23 @@ def rasterise(X, Y, depth, tri, tri_id, tri_offset_face, face_offset, ids, zbuf,
             ids[i] = -1
         row_lo[r] = SIZE
         row_hi[r] = -1
-    xs = np.empty(3)
-    ys = np.empty(3)
     for t in range(tri.shape[0]):
         off = face_offset[tri_offset_face[t]]
-        for j in range(3):
-            xs[j] = X[tri[t, j]]
-            ys[j] = Y[tri[t, j]]
-        z0 = depth[tri[t, 0]] + off
-        z1 = depth[tri[t, 1]] + off
-        z2 = depth[tri[t, 2]] + off
-        ex1 = xs[1] - xs[0]
-        ey1 = ys[1] - ys[0]
-        ex2 = xs[2] - xs[0]
-        ey2 = ys[2] - ys[0]
+        v0, v1, v2 = tri[t, 0], tri[t, 1], tri[t, 2]
+        x0, x1, x2 = X[v0], X[v1], X[v2]
+        y0, y1, y2 = Y[v0], Y[v1], Y[v2]
+        z0 = depth[v0] + off
+        z1 = depth[v1] + off
+        z2 = depth[v2] + off
+        ex1 = x1 - x0
+        ey1 = y1 - y0
+        ex2 = x2 - x0
+        ey2 = y2 - y0
         area2 = ex1 * ey2 - ex2 * ey1
         if not abs(area2) > DEGENERATE_AREA2:
             continue
-        k0 = xs[0]
-        k1 = ys[0]
+        k0 = x0
+        k1 = y0
         k2 = ey2 / area2
         k3 = -ex2 / area2
         k4 = -ey1 / area2
@@ -126,31 +129,49 @@ def rasterise(X, Y, depth, tri, tri_id, tri_offset_face, face_offset, ids, zbuf,
         k7 = z1 - z0
         k8 = z2 - z0
         sid = np.int32(tri_id[t])
-        ymin = min(ys[0], min(ys[1], ys[2]))
-        ymax = max(ys[0], max(ys[1], ys[2]))
+        ymin = min(y0, min(y1, y2))
+        ymax = max(y0, max(y1, y2))
         row0 = _clip_int(np.ceil(ymin), 1.0, SIZE + 1.0)
         row1 = _clip_int(np.floor(ymax), 0.0, float(SIZE))
-        xmin = min(xs[0], min(xs[1], xs[2]))
-        xmax = max(xs[0], max(xs[1], xs[2]))
-        absmax = max(abs(xs[0]), max(abs(xs[1]), abs(xs[2])))
+        xmin = min(x0, min(x1, x2))
+        xmax = max(x0, max(x1, x2))
+        absmax = max(abs(x0), max(abs(x1), abs(x2)))
         slack = SPAN_EPS * (1 + absmax)
+        # the edges a -> b as the reference rolls them: 0 -> 1, 1 -> 2, 2 -> 0
+        dy0 = y1 - y0
+        dy1 = y2 - y1
+        dy2 = y0 - y2
+        dx0 = x1 - x0
+        dx1 = x2 - x1
+        dx2 = x0 - x2
         for r in range(row0, row1 + 1):
             row = float(r)
             lo = np.inf
             hi = -np.inf
-            for e in range(3):
-                xa, ya = xs[e], ys[e]
-                e2 = e + 1 if e < 2 else 0
-                xb, yb = xs[e2], ys[e2]
-                dy = yb - ya
-                if dy != 0:
-                    tt = (row - ya) / dy
-                    if tt >= 0 and tt <= 1:
-                        at = xa + tt * (xb - xa)
-                        if at < lo:
-                            lo = at
-                        if at > hi:
-                            hi = at
+            if dy0 != 0:
+                tt = (row - y0) / dy0
+                if tt >= 0 and tt <= 1:
+                    at = x0 + tt * dx0
+                    if at < lo:
+                        lo = at
+                    if at > hi:
+                        hi = at
+            if dy1 != 0:
+                tt = (row - y1) / dy1
+                if tt >= 0 and tt <= 1:
+                    at = x1 + tt * dx1
+                    if at < lo:
+                        lo = at
+                    if at > hi:
+                        hi = at
+            if dy2 != 0:
+                tt = (row - y2) / dy2
+                if tt >= 0 and tt <= 1:
+                    at = x2 + tt * dx2
+                    if at < lo:
+                        lo = at
+                    if at > hi:
+                        hi = at
             left = lo - slack
             right = hi + slack
             if not (np.isfinite(left) and np.isfinite(right)):
@@ -158,26 +179,31 @@ def rasterise(X, Y, depth, tri, tri_id, tri_offset_face, face_offset, ids, zbuf,
                 right = xmax
             col0 = _clip_int(np.ceil(left), 1.0, SIZE + 1.0)
             col1 = _clip_int(np.floor(right), 0.0, float(SIZE))
-            if col0 <= col1:
-                if col0 - 1 < row_lo[r - 1]:
-                    row_lo[r - 1] = col0 - 1
-                if col1 - 1 > row_hi[r - 1]:
-                    row_hi[r - 1] = col1 - 1
+            if col0 > col1:
+                continue
+            if col0 - 1 < row_lo[r - 1]:
+                row_lo[r - 1] = col0 - 1
+            if col1 - 1 > row_hi[r - 1]:
+                row_hi[r - 1] = col1 - 1
             dyr = row - k1
             k3d = k3 * dyr  # the same product for every sample of the row
             k5d = k5 * dyr
-            base = (r - 1) * SIZE - 1
-            for c in range(col0, col1 + 1):
+            base = np.uint64((r - 1) * SIZE - 1)
+            # whole chunks of four: lanes past col1 (at most three, into the padding or the
+            # next row) keep their pixel as it is
+            stop = col0 + ((col1 - col0 + 4) & ~np.int64(3))
+            for c in range(col0, stop):
                 dx = c - k0
                 b1 = k2 * dx + k3d
                 b2 = k4 * dx + k5d
                 d = k6 + b1 * k7 + b2 * k8
-                pix = np.uint64(base + c)
+                pix = base + np.uint64(c)
                 ic = ids[pix]
-                zc = zbuf[pix] if ic >= 0 else -np.inf
-                take = ((b1 >= -INSIDE_EPS) & (b2 >= -INSIDE_EPS) & (b1 + b2 <= 1 + INSIDE_EPS)
-                        & ((d > zc) | ((d == zc) & (sid > ic))))
-                zbuf[pix] = d if take else zc
+                zr = zbuf[pix]  # read whatever it holds: a select, not a masked load
+                zc = zr if ic >= 0 else -np.inf
+                take = ((c <= col1) & (b1 >= -INSIDE_EPS) & (b2 >= -INSIDE_EPS)
+                        & (b1 + b2 <= 1 + INSIDE_EPS) & ((d > zc) | ((d == zc) & (sid > ic))))
+                zbuf[pix] = d if take else zr
                 ids[pix] = sid if take else ic
 
 

@@ -176,13 +176,16 @@ class _Buffers(threading.local):
     def __init__(self):
         # ids is -1 outside the columns row_lo..row_hi of each row (see _jit.rasterise), which
         # the kernels keep true from frame to frame; zbuf and line need no initial values.
-        self.ids = np.full(SIZE * SIZE, -1, dtype=np.int32)
-        self.zbuf = np.empty(SIZE * SIZE, dtype=float)
+        # ids and zbuf run PAD entries past the last pixel: the raster walks spans in whole
+        # chunks of four samples (see _jit.rasterise), never reading what it left there
+        self.ids = np.full(SIZE * SIZE + _PAD, -1, dtype=np.int32)
+        self.zbuf = np.empty(SIZE * SIZE + _PAD, dtype=float)
         self.line = np.empty(SIZE * SIZE, dtype=np.uint8)
         self.row_lo = np.full(SIZE, SIZE, dtype=np.int64)
         self.row_hi = np.full(SIZE, -1, dtype=np.int64)
 
 
+_PAD = 8  # _jit.PAD (not imported: _jit imports numba)
 _buffers = _Buffers()
 
 
@@ -319,5 +322,6 @@ def draw_packed(scene: Scene, positions: np.ndarray, view, palette, outlines: bo
     if want_buffers:
         zbuf = np.empty(SIZE * SIZE)
         K.depth_at(buf.ids, buf.zbuf, zbuf)
-        return (low, high), buf.ids.astype(np.int64).reshape(SIZE, SIZE), zbuf.reshape(SIZE, SIZE)
+        ids = buf.ids[:SIZE * SIZE].astype(np.int64).reshape(SIZE, SIZE)
+        return (low, high), ids, zbuf.reshape(SIZE, SIZE)
     return (low, high), None, None
