@@ -384,9 +384,11 @@ def _one_band(e, edge_a, edge_b, edge_v, face_vstart, face_verts, X, Y):
 
 
 @njit(cache=True, nogil=True)
-def outlines(ids, zbuf, face_count, slot_key, slot_start, bits, dense, keys, key_edge, coplanar,
-             edge_a, edge_b, edge_v, edge_creased, face_vstart, face_verts, X, Y, line, row_lo, row_hi):
-    """Mark outline (bit 1) and crease-line (bit 2) pixels in line (65536,) uint8, zeroed here.
+def outlines(ids, zbuf, face_count, slot_key, slot_start, bits, keys, key_edge, coplanar, edge_v,
+             edge_creased, X, Y, line, row_lo, row_hi):
+    """Mark outline (bit 1) and crease-line (bit 2) pixels in line (65536,) uint8, for scenes
+    whose face pairs are in the hash (bits > 0: more than fast.DENSE_FACES faces; fewer go to
+    `outline_compose`).
 
     Reference: outline.outline_masks. Between two 4-neighbours showing different faces the
     nearer pixel carries the mark (on an exact tie the larger id); a boundary on a flat interior
@@ -395,14 +397,10 @@ def outlines(ids, zbuf, face_count, slot_key, slot_start, bits, dense, keys, key
     flag at a time (trailing zeros of eight flags as a word). Only the words of each row that
     rasterise's row_lo..row_hi reach are looked at (ids is -1 beyond them, so no face changes
     there); line must be zero in the groups of eight pixels those spans touch (`clear_lines`).
-    Most face pairs are decided once per frame (`pair_class`); only TEST_EACH pairs test each
-    boundary's distance to their edges.
-    bits == 0: the pairs are looked up in dense (f * f,) int32 instead of the hash, the first
-    index in keys of face pair (a, b) at a f + b and b f + a, -1 where the pair has no edge.
+    Each boundary of a pair with an interior edge is tested against the pair's flat edges.
+    (Kept apart from outline_compose: there, numba counted references around the hash's calls
+    at every boundary, 2048 triangles 384 -> 865 us.)
     """
-    # each pair's class, worked out when a boundary of the pair is first met this frame
-    classed = bits == 0 and face_count <= CLASS_FACES
-    cls = np.full(keys.shape[0] if classed else 0, UNKNOWN, dtype=np.uint8)
     flags = np.zeros(SIZE, dtype=np.uint8)
     words = flags.view(np.uint64)
     last_want = np.int64(-1)
@@ -452,25 +450,12 @@ def outlines(ids, zbuf, face_count, slot_key, slot_start, bits, dense, keys, key
                     found = OUTLINE
                     if ip >= 0 and iq >= 0:
                         want = min(ip, iq) * np.int64(face_count) + max(ip, iq)
-                        if bits == 0:  # a dense table: one load, no branch on the pair
-                            start = np.int64(dense[np.uint64(ip * np.int64(face_count) + iq)])
-                            if start >= 0:
-                                if classed:
-                                    found = np.int64(cls[np.uint64(start)])
-                                    if found == UNKNOWN:
-                                        found = pair_class(start, keys, key_edge, coplanar,
-                                                           edge_a, edge_b, edge_v, edge_creased,
-                                                           face_vstart, face_verts, X, Y)
-                                        cls[np.uint64(start)] = found
-                                else:
-                                    found = TEST_EACH
-                        else:
-                            if want != last_want:  # boundaries come in runs of one pair
-                                last_want = want
-                                last_start = _pair_start(slot_key, slot_start, bits, want)
-                            start = last_start
-                            if start >= 0:
-                                found = TEST_EACH
+                        if want != last_want:  # boundaries come in runs of one pair
+                            last_want = want
+                            last_start = _pair_start(slot_key, slot_start, bits, want)
+                        start = last_start
+                        if start >= 0:
+                            found = TEST_EACH
                         if found == TEST_EACH:
                             mid_x = c + 1.5 if half == 0 else c + 1.0
                             mid_y = r + 1.0 if half == 0 else r + 1.5
@@ -480,6 +465,187 @@ def outlines(ids, zbuf, face_count, slot_key, slot_start, bits, dense, keys, key
                         line[mark] |= 1
                     elif found == CREASE_LINE:
                         line[mark] |= 2
+
+
+# The 8-byte word of a group's horizontal flags with the last byte (the flag between the
+# group's last pixel and the next group's first) masked off: zero iff all eight ids are equal.
+_INNER_FLAGS = np.uint64(0x00FFFFFFFFFFFFFF)
+
+
+@njit(cache=True, nogil=True)
+def reset_classes(classes, keys, face_count, value):
+    """Set the class of every face pair with an interior edge to `value` (UNKNOWN: worked out
+    when first met this frame; TEST_EACH: each boundary tested) in classes ((f + 1)^2,) uint8,
+    indexed (a + 1) (f + 1) + (b + 1) with -1 the background. The other entries stay OUTLINE:
+    a boundary between faces that share no edge, or with the background, is always one."""
+    f1 = np.uint64(face_count + 1)
+    for i in range(keys.shape[0]):
+        a = np.uint64(keys[i] // face_count + 1)
+        b = np.uint64(keys[i] % face_count + 1)
+        classes[a * f1 + b] = value
+        classes[b * f1 + a] = value
+
+
+@njit(cache=True, nogil=True)
+def outline_compose(ids, zbuf, face_count, dense, classes, keys, key_edge, coplanar, edge_a,
+                    edge_b, edge_v, edge_creased, face_vstart, face_verts, X, Y, table, low, high,
+                    row_lo, row_hi):
+    """The outlines (as `outlines` marks them) and `compose`, row by row in one pass: the marks
+    of row r are final once its own boundaries and those with rows r - 1 and r + 1 are
+    visited, so row r is composed right then, while its ids are in cache, and the marks need
+    only two rows of bytes (no 65536-byte line buffer to clear and walk again). The same marks
+    as `outlines` (each is an or of bits, so the order of the visits does not matter) and the
+    same planes as `compose`; a group's "all eight ids equal" is read off the row's flags.
+
+    For scenes of up to fast.DENSE_FACES faces (dense (f * f,) int32: the first index in keys
+    of face pair (a, b) at a f + b and b f + a, -1 where the pair has no edge). classes
+    ((f + 1)^2,) uint8 (see reset_classes; OUTLINE outside the edge pairs, which this resets):
+    one load decides most boundaries, background ones included, without a branch on which.
+    Up to CLASS_FACES faces an edge pair's class is worked out when it is first met
+    (`pair_class`), above it each of its boundaries is tested (`_flat_edge`).
+    """
+    f = face_count
+    reset_classes(classes, keys, f, UNKNOWN if f <= CLASS_FACES else TEST_EACH)
+    n = table.shape[0]
+    uniform_low = np.empty(n, dtype=np.uint64)
+    uniform_high = np.empty(n, dtype=np.uint8)
+    spread_table(table, uniform_low, uniform_high)
+    background = np.int64(2 * f)
+    outline = background + 1
+    bg_low = uniform_low[background]
+    bg_high = uniform_high[background]
+    # the boundary flags of a row: within it (bytes 0..255), with the next row (256..511)
+    flags = np.zeros(2 * SIZE, dtype=np.uint8)
+    words = flags.view(np.uint64)
+    lines = np.zeros(2 * SIZE, dtype=np.uint8)  # the marks of rows r (cur) and r + 1 (nxt)
+    lw = lines.view(np.uint64)
+    wlist = np.empty(SIZE // 8, dtype=np.uint64)  # the words of flags with a flag set
+    pos = np.empty(SIZE, dtype=np.uint64)  # the columns of the flags set
+    f1 = np.uint64(f + 1)
+    groups = SIZE // 8
+    for r in range(SIZE):
+        cur = np.uint64((r & 1) * SIZE)
+        nxt = np.uint64(SIZE) - cur
+        base = np.uint64(r * SIZE)
+        # the boundaries within row r (half 0), then those between rows r and r + 1 (half 1)
+        for half in range(2):
+            if half == 0:
+                if row_lo[r] > row_hi[r]:
+                    continue
+                lo = row_lo[r] - 1 if row_lo[r] > 0 else 0
+                hi = row_hi[r]
+                step = np.uint64(1)
+                lq = cur + np.uint64(1)  # pixel c + 1's mark byte is lq + c
+            else:
+                if r == SIZE - 1:
+                    continue
+                lo = min(row_lo[r], row_lo[r + 1])
+                hi = max(row_hi[r], row_hi[r + 1])
+                if lo > hi:
+                    continue
+                step = np.uint64(SIZE)
+                lq = nxt
+            w0 = lo // 8
+            w1 = hi // 8
+            # unsigned indices: no wraparound test, so the comparisons are vectorised
+            c0 = np.uint64(8 * w0)
+            if half == 0:
+                c1 = np.uint64(min(8 * w1 + 8, SIZE - 1))
+                for c in range(c0, c1):
+                    flags[c] = ids[base + c] != ids[base + c + np.uint64(1)]
+                flags[SIZE - 1] = 0
+            else:
+                c1 = np.uint64(8 * w1 + 8)
+                up = base + np.uint64(SIZE)
+                for c in range(c0, c1):
+                    flags[np.uint64(SIZE) + c] = ids[base + c] != ids[up + c]
+            # the flags' positions listed without a branch on any flag (a test per word
+            # of flags was a mispredicted branch at about every boundary), then visited
+            wbase = np.uint64(half * (SIZE // 8))
+            m = np.uint64(0)
+            for wj in range(np.uint64(w0), np.uint64(w1 + 1)):
+                wlist[m] = wj
+                m += np.uint64(words[wbase + wj] != 0)
+            n = np.uint64(0)
+            for i in range(m):
+                wj = wlist[i]
+                w = words[wbase + wj]
+                for k in range(8):
+                    pos[n] = np.uint64(8) * wj + np.uint64(k)
+                    n += (w >> np.uint64(8 * k)) & np.uint64(1)
+            for i in range(n):
+                cu = pos[i]
+                c = np.int64(cu)
+                p = base + cu
+                q = p + step
+                ip = np.int64(ids[p])
+                iq = np.int64(ids[q])
+                # both depths read whatever they hold, then the background's -inf
+                # selected: no branches
+                zp = zbuf[p]
+                zq = zbuf[q]
+                zp = zp if ip >= 0 else -np.inf
+                zq = zq if iq >= 0 else -np.inf
+                mark = cur + cu if (zp > zq) | ((zp == zq) & (ip > iq)) else lq + cu
+                # one byte per ordered pair, the background included: OUTLINE unless
+                # the pair has an edge, whose class is worked out when first met
+                slot = np.uint64(ip + 1) * f1 + np.uint64(iq + 1)
+                found = np.int64(classes[slot])
+                if found >= TEST_EACH:  # UNKNOWN or TEST_EACH: rare
+                    start = np.int64(dense[np.uint64(ip * np.int64(f) + iq)])
+                    if found == UNKNOWN:
+                        found = pair_class(start, keys, key_edge, coplanar, edge_a,
+                                           edge_b, edge_v, edge_creased, face_vstart,
+                                           face_verts, X, Y)
+                        classes[slot] = found
+                        classes[np.uint64(iq + 1) * f1 + np.uint64(ip + 1)] = found
+                    if found == TEST_EACH:
+                        want = min(ip, iq) * np.int64(f) + max(ip, iq)
+                        found = _flat_edge(start, want, c + 1.5 if half == 0 else c + 1.0,
+                                           r + 1.0 if half == 0 else r + 1.5, keys,
+                                           key_edge, coplanar, edge_v, edge_creased, X, Y)
+                # OUTLINE (0) -> bit 1, HIDDEN (1) -> nothing, CREASE_LINE (3) -> bit 2
+                lines[mark] |= np.uint8(found == OUTLINE) | np.uint8(found & 2)
+        # row r's marks are final: compose it
+        if row_lo[r] <= row_hi[r]:
+            g0 = row_lo[r] // 8
+            g1 = row_hi[r] // 8
+        else:
+            g0 = groups
+            g1 = groups - 1
+        for g in range(np.uint64(r * groups), np.uint64(r * groups + g0)):
+            low[g] = bg_low
+            high[g] = bg_high
+        for g in range(np.uint64(r * groups + g1 + 1), np.uint64((r + 1) * groups)):
+            low[g] = bg_low
+            high[g] = bg_high
+        lrow = cur // np.uint64(8)
+        bg = np.uint64(background)
+        for j in range(np.uint64(g0), np.uint64(g1 + 1)):
+            gu = np.uint64(r * groups) + j
+            # one test: no mark, and no boundary inside the group (all eight ids equal)
+            if (lw[lrow + j] | (words[j] & _INNER_FLAGS)) == 0:
+                k = ids[np.uint64(8) * gu]
+                index = np.uint64(k) if k >= 0 else bg
+                low[gu] = uniform_low[index]
+                high[gu] = uniform_high[index]
+            else:
+                x = np.uint64(0)
+                h = np.uint64(0)
+                pb = np.uint64(8) * gu
+                lb = cur + np.uint64(8) * j
+                for i in range(8):
+                    m = np.int64(lines[lb + np.uint64(i)])
+                    k = np.int64(ids[pb + np.uint64(i)])
+                    index = k + (f if m & 2 else 0)
+                    index = background if k < 0 else index
+                    index = outline if m & 1 else index
+                    code = np.uint64(table[np.uint64(index)])
+                    x |= (code & _BYTE) << np.uint64(56 - 8 * i)
+                    h |= (code >> np.uint64(8)) << np.uint64(7 - i)
+                low[gu] = _transpose8(x)
+                high[gu] = np.uint8(h & _BYTE)
+            lw[lrow + j] = 0  # row r's bytes become row r + 2's
 
 
 @njit(cache=True, nogil=True)
@@ -748,26 +914,36 @@ def face_quantities(face_cross, length, half_scale2, scale2, face_area, face_lay
 
 
 @njit(cache=True, nogil=True)
-def draw(X, Y, depth, tri, tri_face, face_offset, face_count, slot_key, slot_start, bits, dense, keys,
+def draw(X, Y, depth, tri, tri_face, face_offset, face_count, slot_key, slot_start, bits, dense,
+         classes, keys,
          key_edge, coplanar, edge_a, edge_b, edge_v, edge_creased, face_vstart, face_verts, table, with_outlines, ids, zbuf, line, low,
          high, row_lo, row_hi):
     """One frame into the planes: rasterise, outline, look up colours, pack.
 
-    ids (65536,) int32, zbuf (65536,) float64 and line (65536,) uint8 are work buffers kept
-    from frame to frame with row_lo, row_hi (256,) int64 (see rasterise: ids must be -1
-    outside the spans they give); low (8192,) uint64 and high (8192,) uint8 receive the planes.
+    ids (65536 + PAD,) int32, zbuf (65536 + PAD,) float64 and line (65536,) uint8 are work
+    buffers kept from frame to frame with row_lo, row_hi (256,) int64 (see rasterise: ids must
+    be -1 outside the spans they give); low (8192,) uint64 and high (8192,) uint8 receive the
+    planes. With outlines, scenes of up to fast.DENSE_FACES faces go through `outline_compose`
+    (classes: their face-pair classes, kept per thread, see reset_classes), larger ones through
+    `outlines` (the face pairs' hash) and `compose`.
     """
     rasterise(X, Y, depth, tri, tri_face, tri_face, face_offset, ids, zbuf, row_lo, row_hi)
-    clear_lines(line, row_lo, row_hi)
-    if with_outlines:
-        outlines(ids, zbuf, face_count, slot_key, slot_start, bits, dense, keys, key_edge, coplanar,
-                 edge_a, edge_b, edge_v, edge_creased, face_vstart, face_verts, X, Y, line, row_lo, row_hi)
-    compose(ids, line, table, face_count, low, high, row_lo, row_hi)
+    if with_outlines and bits == 0:
+        outline_compose(ids, zbuf, face_count, dense, classes, keys, key_edge, coplanar, edge_a,
+                        edge_b, edge_v, edge_creased, face_vstart, face_verts, X, Y, table, low,
+                        high, row_lo, row_hi)
+    else:
+        clear_lines(line, row_lo, row_hi)
+        if with_outlines:
+            outlines(ids, zbuf, face_count, slot_key, slot_start, bits, keys, key_edge, coplanar,
+                     edge_v, edge_creased, X, Y, line, row_lo, row_hi)
+        compose(ids, line, table, face_count, low, high, row_lo, row_hi)
 
 
 @njit(cache=True, nogil=True)
 def frame(p, scale, cx, cy, half_scale2, scale2, tri, tri_face, face_count, face_area,
-          face_layer, layer_eps, nudge, coplanar_limit, edge_a, edge_b, slot_key, slot_start, bits, dense, keys, key_edge, edge_v,
+          face_layer, layer_eps, nudge, coplanar_limit, edge_a, edge_b, slot_key, slot_start, bits,
+          dense, classes, keys, key_edge, edge_v,
           edge_creased, face_vstart, face_verts, colours, with_outlines, ids, zbuf, line, low, high, row_lo, row_hi):
     """One whole frame from view-space positions p (3, n): everything `fast.draw_packed` did
     around `draw` (face_cross, the norms, face_quantities, the coplanarity dot products,
@@ -816,7 +992,8 @@ def frame(p, scale, cx, cy, half_scale2, scale2, tri, tri_face, face_count, face
     table = np.empty(2 * f + 2, dtype=np.uint16)
     colour_table(front, brightness, colours[0], colours[1], colours[2], colours[3], colours[4],
                  table)
-    draw(X, Y, depth, tri, tri_face, offset, f, slot_key, slot_start, bits, dense, keys, key_edge,
+    draw(X, Y, depth, tri, tri_face, offset, f, slot_key, slot_start, bits, dense, classes, keys,
+         key_edge,
          coplanar, edge_a, edge_b, edge_v, edge_creased, face_vstart, face_verts, table, with_outlines, ids, zbuf, line, low, high,
          row_lo, row_hi)
     return 0

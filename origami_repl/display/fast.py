@@ -183,6 +183,16 @@ class _Buffers(threading.local):
         self.line = np.empty(SIZE * SIZE, dtype=np.uint8)
         self.row_lo = np.full(SIZE, SIZE, dtype=np.int64)
         self.row_hi = np.full(SIZE, -1, dtype=np.int64)
+        # each scene's face-pair classes ((f + 1)^2 bytes, see _jit.reset_classes): written by
+        # the kernels every frame, so one per thread
+        self.classes = weakref.WeakKeyDictionary()
+
+    def classes_of(self, arrays: "SceneArrays", K) -> np.ndarray:
+        got = self.classes.get(arrays)
+        if got is None:
+            size = (arrays.face_count + 1) ** 2 if arrays.bits == 0 else 0
+            got = self.classes[arrays] = np.full(size, K.OUTLINE, dtype=np.uint8)
+        return got
 
 
 _PAD = 8  # _jit.PAD (not imported: _jit imports numba)
@@ -253,7 +263,8 @@ def draw_frame(scene: Scene, positions, view, palette, outlines: bool):
     status = K.frame(p, scale, cx, cy, half_scale2, scale2, arrays.tri, arrays.tri_face, arrays.face_count,
                      arrays.face_area, arrays.face_layer, layer_eps, nudge, coplanar,
                      arrays.edge_a, arrays.edge_b, arrays.slot_key, arrays.slot_start,
-                     arrays.bits, arrays.dense, arrays.keys, arrays.key_edge, arrays.edge_v,
+                     arrays.bits, arrays.dense, buf.classes_of(arrays, K), arrays.keys,
+                     arrays.key_edge, arrays.edge_v,
                      arrays.edge_creased, arrays.face_vstart, arrays.face_verts,
                      _palette_colours(palette), bool(outlines), buf.ids,
                      buf.zbuf, buf.line, low, high, buf.row_lo, buf.row_hi)
@@ -316,7 +327,8 @@ def draw_packed(scene: Scene, positions: np.ndarray, view, palette, outlines: bo
     high = np.empty(SIZE * SIZE // 8, dtype=np.uint8)
     buf = _buffers
     K.draw(X, Y, depth, arrays.tri, arrays.tri_face, face_offset, f, arrays.slot_key,
-           arrays.slot_start, arrays.bits, arrays.dense, arrays.keys, arrays.key_edge, coplanar, arrays.edge_a, arrays.edge_b, arrays.edge_v,
+           arrays.slot_start, arrays.bits, arrays.dense, buf.classes_of(arrays, K), arrays.keys,
+           arrays.key_edge, coplanar, arrays.edge_a, arrays.edge_b, arrays.edge_v,
            arrays.edge_creased, arrays.face_vstart, arrays.face_verts, table, bool(outlines), buf.ids, buf.zbuf, buf.line, low, high,
            buf.row_lo, buf.row_hi)
     if want_buffers:

@@ -96,6 +96,24 @@ def test_random_crumpled_sheets_match_the_reference(seed, numpy_only):
                           numpy_only(render_ids_reference, scene, positions, view))
 
 
+@pytest.mark.parametrize("n, seed", [(12, 0), (12, 1), (17, 2), (17, 3)])
+def test_sheets_past_the_class_and_dense_limits_match_the_reference(n, seed, numpy_only):
+    """The kernels look face pairs up three ways by face count: classes per pair (up to
+    _jit.CLASS_FACES = 256), the dense table testing each boundary (up to fast.DENSE_FACES =
+    512: n = 12 gives 288 faces), the hash (above: n = 17 gives 578); each must give the
+    reference's frame, outlines and crease lines included."""
+    from origami_repl.display import _jit
+
+    assert 2 * 11 ** 2 <= _jit.CLASS_FACES < 2 * 12 ** 2 <= fast.DENSE_FACES < 2 * 17 ** 2
+    rng = np.random.default_rng(500 + seed)
+    scene, positions = random_sheet(rng, n)
+    for theta in (-30.0, 0.0, 150.0):
+        view = View(theta_deg=theta, pivot=(0.5, 0.5, 0.0), scale=180.0, centre=(128.0, 128.0))
+        palette = Palette(crease=None if seed % 2 else (0, 7, 0))
+        same_frame(render(scene, positions, view, palette),
+                   numpy_only(render_reference, scene, positions, view, palette))
+
+
 def test_pixel_centres_on_edges_and_grid_aligned_sheets(numpy_only):
     """Scale 1 and whole-number positions put vertices and edges exactly on pixel centres."""
     rng = np.random.default_rng(99)
