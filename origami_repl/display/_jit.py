@@ -521,6 +521,7 @@ def outline_compose(ids, zbuf, face_count, dense, classes, keys, key_edge, copla
     lw = lines.view(np.uint64)
     wlist = np.empty(SIZE // 8, dtype=np.uint64)  # the words of flags with a flag set
     pos = np.empty(SIZE, dtype=np.uint64)  # the columns of the flags set
+    glist = np.empty(SIZE // 8, dtype=np.uint64)  # the groups of a row not of one face
     f1 = np.uint64(f + 1)
     groups = SIZE // 8
     for r in range(SIZE):
@@ -621,30 +622,38 @@ def outline_compose(ids, zbuf, face_count, dense, classes, keys, key_edge, copla
             high[g] = bg_high
         lrow = cur // np.uint64(8)
         bg = np.uint64(background)
+        rowg = np.uint64(r * groups)
+        # every group as if of one face, the others listed (no branch on which: that was a
+        # mispredicted branch at about every group with a boundary), then drawn pixel by pixel
+        m = np.uint64(0)
         for j in range(np.uint64(g0), np.uint64(g1 + 1)):
-            gu = np.uint64(r * groups) + j
-            # one test: no mark, and no boundary inside the group (all eight ids equal)
-            if (lw[lrow + j] | (words[j] & _INNER_FLAGS)) == 0:
-                k = ids[np.uint64(8) * gu]
-                index = np.uint64(k) if k >= 0 else bg
-                low[gu] = uniform_low[index]
-                high[gu] = uniform_high[index]
-            else:
-                x = np.uint64(0)
-                h = np.uint64(0)
-                pb = np.uint64(8) * gu
-                lb = cur + np.uint64(8) * j
-                for i in range(8):
-                    m = np.int64(lines[lb + np.uint64(i)])
-                    k = np.int64(ids[pb + np.uint64(i)])
-                    index = k + (f if m & 2 else 0)
-                    index = background if k < 0 else index
-                    index = outline if m & 1 else index
-                    code = np.uint64(table[np.uint64(index)])
-                    x |= (code & _BYTE) << np.uint64(56 - 8 * i)
-                    h |= (code >> np.uint64(8)) << np.uint64(7 - i)
-                low[gu] = _transpose8(x)
-                high[gu] = np.uint8(h & _BYTE)
+            gu = rowg + j
+            k = ids[np.uint64(8) * gu]
+            index = np.uint64(k) if k >= 0 else bg
+            low[gu] = uniform_low[index]
+            high[gu] = uniform_high[index]
+            glist[m] = j
+            # no mark, and no boundary inside the group (all eight ids equal): one face
+            m += np.uint64((lw[lrow + j] | (words[j] & _INNER_FLAGS)) != 0)
+        for i in range(m):
+            j = glist[i]
+            gu = rowg + j
+            x = np.uint64(0)
+            h = np.uint64(0)
+            pb = np.uint64(8) * gu
+            lb = cur + np.uint64(8) * j
+            for e in range(8):
+                mk = np.int64(lines[lb + np.uint64(e)])
+                k = np.int64(ids[pb + np.uint64(e)])
+                index = k + (f if mk & 2 else 0)
+                index = background if k < 0 else index
+                index = outline if mk & 1 else index
+                code = np.uint64(table[np.uint64(index)])
+                x |= (code & _BYTE) << np.uint64(56 - 8 * e)
+                h |= (code >> np.uint64(8)) << np.uint64(7 - e)
+            low[gu] = _transpose8(x)
+            high[gu] = np.uint8(h & _BYTE)
+        for j in range(np.uint64(g0), np.uint64(g1 + 1)):
             lw[lrow + j] = 0  # row r's bytes become row r + 2's
 
 
