@@ -288,24 +288,25 @@ def _flat_edge(start, want, mid_x, mid_y, keys, key_edge, coplanar, edge_v, edge
     return result
 
 
-# Per-pair classes of `pair_class`: what every boundary between two faces is, this frame.
-OUTLINE, HIDDEN, CREASE_LINE, TEST_EACH, UNKNOWN = 0, 1, 3, 4, 255
-# Screen coordinates beyond this leave the pair test to each boundary (see pair_class).
+# Per-pair classes of `classify_pairs`: what every boundary between two faces is, this frame.
+OUTLINE, HIDDEN, CREASE_LINE, TEST_EACH = 0, 1, 3, 4
+# Screen coordinates beyond this leave the pair test to each boundary (see classify_pairs).
 PAIR_COORD_LIMIT = 1e6
 PAIR_TOL = 1e-6  # screen units a face's vertex may lie beyond the edge's band or line
-# Up to this many faces pairs are classed (above, too few boundaries per pair to repay it:
-# 512 faces, about 14 a pair in the benchmark, was 4% slower with classes, 128 faces 4% faster).
-CLASS_FACES = 256
 
 
 @njit(cache=True, nogil=True)
-def pair_class(start, keys, key_edge, coplanar, edge_a, edge_b, edge_v, edge_creased,
-               face_vstart, face_verts, X, Y):
-    """What every boundary between the two faces of the pair whose keys start at `start` is
-    this frame: OUTLINE when none of the pair's edges is coplanar (the reference then never
-    hides a boundary of it), HIDDEN / CREASE_LINE when every boundary of the pair is provably
-    on its one flat edge, TEST_EACH otherwise (each boundary tested as the reference does,
-    `_flat_edge`).
+def classify_pairs(classes, face_count, keys, key_edge, coplanar, edge_a, edge_b, edge_v,
+                   edge_creased, face_vstart, face_verts, X, Y):
+    """Each face pair with an interior edge, its class this frame in classes ((f + 1)^2,)
+    uint8, indexed (a + 1) (f + 1) + (b + 1) with -1 the background. The other entries stay
+    OUTLINE: a boundary between faces that share no edge, or with the background, is always
+    one.
+
+    What every boundary between the two faces of a pair is: OUTLINE when none of the pair's
+    edges is coplanar (the reference then never hides a boundary of it), HIDDEN / CREASE_LINE
+    when every boundary of the pair is provably on its one flat edge, TEST_EACH otherwise
+    (each boundary tested as the reference does, `_flat_edge`).
 
     Why a whole pair can be decided at once: let the pair share exactly one edge UV, coplanar,
     face a lie (all its vertices, within PAIR_TOL) on one side of line UV and b on the other,
@@ -316,71 +317,73 @@ def pair_class(start, keys, key_edge, coplanar, edge_a, edge_b, edge_v, edge_cre
     boundary are 1 apart, so the segment pq crosses line UV inside the band, within 0.5 of its
     midpoint: the midpoint is within 0.5 + 0.02 of segment UV, and the reference's test
     (distance <= ON_EDGE = 1) holds for every such boundary.
+
+    Written out in one loop, no helper taking arrays: numba counted the references of a
+    helper's dozen array arguments at every call (~120 ns a pair, 21 us a frame at 128
+    triangles, against ~1 us without deciding).
     """
     n = keys.shape[0]
-    want = keys[start]
-    j = start
-    flat = 0
-    while j < n and keys[j] == want:
-        if coplanar[key_edge[j]]:
-            flat += 1
-        j += 1
-    if flat == 0:
-        return OUTLINE
-    e = key_edge[start]
-    if j - start == 1 and _one_band(e, edge_a, edge_b, edge_v, face_vstart, face_verts, X, Y):
-        return CREASE_LINE if edge_creased[e] else HIDDEN
-    return TEST_EACH
-
-
-@njit(cache=True, nogil=True, inline="always")
-def _face_extent(g, ux, uy, vx, vy, face_vstart, face_verts, X, Y):
-    """(ok, min side, max side, min along, max along) over face g's vertices W: side is
-    (V - U) x (W - U), along (V - U) . (W - U), both |V - U| times the distance they stand
-    for; ok False if a coordinate is beyond PAIR_COORD_LIMIT."""
-    s0 = np.inf
-    s1 = -np.inf
-    a0 = np.inf
-    a1 = -np.inf
-    ok = True
-    for k in range(face_vstart[g], face_vstart[g + 1]):
-        w = face_verts[k]
-        wx = X[w]
-        wy = Y[w]
-        ok = ok and abs(wx) < PAIR_COORD_LIMIT and abs(wy) < PAIR_COORD_LIMIT
-        side = vx * (wy - uy) - vy * (wx - ux)
-        along = vx * (wx - ux) + vy * (wy - uy)
-        s0 = min(s0, side)
-        s1 = max(s1, side)
-        a0 = min(a0, along)
-        a1 = max(a1, along)
-    return ok, s0, s1, a0, a1
-
-
-@njit(cache=True, nogil=True)
-def _one_band(e, edge_a, edge_b, edge_v, face_vstart, face_verts, X, Y):
-    """The geometric condition of `pair_class` for edge e and its two faces."""
-    a = edge_a[e]
-    b = edge_b[e]
-    u = edge_v[e, 0]
-    v = edge_v[e, 1]
-    ux = X[u]
-    uy = Y[u]
-    if not (abs(ux) < PAIR_COORD_LIMIT and abs(uy) < PAIR_COORD_LIMIT
-            and abs(X[v]) < PAIR_COORD_LIMIT and abs(Y[v]) < PAIR_COORD_LIMIT):
-        return False
-    vx = X[v] - ux
-    vy = Y[v] - uy
-    length2 = vx * vx + vy * vy
-    if not length2 > 1e-6:
-        return False
-    tol = PAIR_TOL * math.sqrt(length2)  # PAIR_TOL screen units, times |V - U|
-    ok_a, sa0, sa1, aa0, aa1 = _face_extent(a, ux, uy, vx, vy, face_vstart, face_verts, X, Y)
-    ok_b, sb0, sb1, ab0, ab1 = _face_extent(b, ux, uy, vx, vy, face_vstart, face_verts, X, Y)
-    if not (ok_a and ok_b and aa0 >= -tol and ab0 >= -tol
-            and aa1 <= length2 + tol and ab1 <= length2 + tol):
-        return False
-    return (sa0 >= -tol and sb1 <= tol) or (sa1 <= tol and sb0 >= -tol)
+    f1 = np.uint64(face_count + 1)
+    for i in range(n):
+        if i > 0 and keys[i - 1] == keys[i]:
+            continue  # a pair's first key stands for all of its keys
+        value = TEST_EACH
+        want = keys[i]
+        j = i
+        flat = 0
+        while j < n and keys[j] == want:
+            if coplanar[key_edge[j]]:
+                flat += 1
+            j += 1
+        if flat == 0:
+            value = OUTLINE
+        elif j - i == 1:
+            # the one edge UV's band (see above)
+            e = key_edge[i]
+            u = edge_v[e, 0]
+            v = edge_v[e, 1]
+            ux = X[u]
+            uy = Y[u]
+            vx = X[v] - ux
+            vy = Y[v] - uy
+            length2 = vx * vx + vy * vy
+            if (abs(ux) < PAIR_COORD_LIMIT and abs(uy) < PAIR_COORD_LIMIT
+                    and abs(X[v]) < PAIR_COORD_LIMIT and abs(Y[v]) < PAIR_COORD_LIMIT
+                    and length2 > 1e-6):
+                tol = PAIR_TOL * math.sqrt(length2)  # PAIR_TOL screen units, times |V - U|
+                # each face's vertices W: side = (V - U) x (W - U), along = (V - U) . (W - U),
+                # both |V - U| times the distance they stand for
+                ok = True
+                sa0 = sb0 = np.inf
+                sa1 = sb1 = -np.inf
+                for side_of in range(2):
+                    g = edge_a[e] if side_of == 0 else edge_b[e]
+                    s0 = np.inf
+                    s1 = -np.inf
+                    a0 = np.inf
+                    a1 = -np.inf
+                    for k in range(face_vstart[g], face_vstart[g + 1]):
+                        w = face_verts[k]
+                        wx = X[w]
+                        wy = Y[w]
+                        ok = ok and abs(wx) < PAIR_COORD_LIMIT and abs(wy) < PAIR_COORD_LIMIT
+                        side = vx * (wy - uy) - vy * (wx - ux)
+                        along = vx * (wx - ux) + vy * (wy - uy)
+                        s0 = min(s0, side)
+                        s1 = max(s1, side)
+                        a0 = min(a0, along)
+                        a1 = max(a1, along)
+                    ok = ok and a0 >= -tol and a1 <= length2 + tol
+                    if side_of == 0:
+                        sa0, sa1 = s0, s1
+                    else:
+                        sb0, sb1 = s0, s1
+                if ok and ((sa0 >= -tol and sb1 <= tol) or (sa1 <= tol and sb0 >= -tol)):
+                    value = CREASE_LINE if edge_creased[e] else HIDDEN
+        a = np.uint64(keys[i] // face_count + 1)
+        b = np.uint64(keys[i] % face_count + 1)
+        classes[a * f1 + b] = value
+        classes[b * f1 + a] = value
 
 
 @njit(cache=True, nogil=True)
@@ -473,20 +476,6 @@ _INNER_FLAGS = np.uint64(0x00FFFFFFFFFFFFFF)
 
 
 @njit(cache=True, nogil=True)
-def reset_classes(classes, keys, face_count, value):
-    """Set the class of every face pair with an interior edge to `value` (UNKNOWN: worked out
-    when first met this frame; TEST_EACH: each boundary tested) in classes ((f + 1)^2,) uint8,
-    indexed (a + 1) (f + 1) + (b + 1) with -1 the background. The other entries stay OUTLINE:
-    a boundary between faces that share no edge, or with the background, is always one."""
-    f1 = np.uint64(face_count + 1)
-    for i in range(keys.shape[0]):
-        a = np.uint64(keys[i] // face_count + 1)
-        b = np.uint64(keys[i] % face_count + 1)
-        classes[a * f1 + b] = value
-        classes[b * f1 + a] = value
-
-
-@njit(cache=True, nogil=True)
 def outline_compose(ids, zbuf, face_count, dense, classes, keys, key_edge, coplanar, edge_a,
                     edge_b, edge_v, edge_creased, face_vstart, face_verts, X, Y, table, low, high,
                     row_lo, row_hi):
@@ -499,13 +488,14 @@ def outline_compose(ids, zbuf, face_count, dense, classes, keys, key_edge, copla
 
     For scenes of up to fast.DENSE_FACES faces (dense (f * f,) int32: the first index in keys
     of face pair (a, b) at a f + b and b f + a, -1 where the pair has no edge). classes
-    ((f + 1)^2,) uint8 (see reset_classes; OUTLINE outside the edge pairs, which this resets):
-    one load decides most boundaries, background ones included, without a branch on which.
-    Up to CLASS_FACES faces an edge pair's class is worked out when it is first met
-    (`pair_class`), above it each of its boundaries is tested (`_flat_edge`).
+    ((f + 1)^2,) uint8 (see classify_pairs; OUTLINE outside the edge pairs, which it sets
+    each frame): one load decides most boundaries, background ones included, without a
+    branch on which. An edge pair's class is worked out once a frame (`classify_pairs`); only
+    a TEST_EACH pair's boundaries are tested one by one (`_flat_edge`).
     """
     f = face_count
-    reset_classes(classes, keys, f, UNKNOWN if f <= CLASS_FACES else TEST_EACH)
+    classify_pairs(classes, f, keys, key_edge, coplanar, edge_a, edge_b, edge_v, edge_creased,
+                   face_vstart, face_verts, X, Y)
     n = table.shape[0]
     uniform_low = np.empty(n, dtype=np.uint64)
     uniform_high = np.empty(n, dtype=np.uint8)
@@ -592,19 +582,12 @@ def outline_compose(ids, zbuf, face_count, dense, classes, keys, key_edge, copla
                 # the pair has an edge, whose class is worked out when first met
                 slot = np.uint64(ip + 1) * f1 + np.uint64(iq + 1)
                 found = np.int64(classes[slot])
-                if found >= TEST_EACH:  # UNKNOWN or TEST_EACH: rare
+                if found == TEST_EACH:  # rare
                     start = np.int64(dense[np.uint64(ip * np.int64(f) + iq)])
-                    if found == UNKNOWN:
-                        found = pair_class(start, keys, key_edge, coplanar, edge_a,
-                                           edge_b, edge_v, edge_creased, face_vstart,
-                                           face_verts, X, Y)
-                        classes[slot] = found
-                        classes[np.uint64(iq + 1) * f1 + np.uint64(ip + 1)] = found
-                    if found == TEST_EACH:
-                        want = min(ip, iq) * np.int64(f) + max(ip, iq)
-                        found = _flat_edge(start, want, c + 1.5 if half == 0 else c + 1.0,
-                                           r + 1.0 if half == 0 else r + 1.5, keys,
-                                           key_edge, coplanar, edge_v, edge_creased, X, Y)
+                    want = min(ip, iq) * np.int64(f) + max(ip, iq)
+                    found = _flat_edge(start, want, c + 1.5 if half == 0 else c + 1.0,
+                                       r + 1.0 if half == 0 else r + 1.5, keys, key_edge,
+                                       coplanar, edge_v, edge_creased, X, Y)
                 # OUTLINE (0) -> bit 1, HIDDEN (1) -> nothing, CREASE_LINE (3) -> bit 2
                 lines[mark] |= np.uint8(found == OUTLINE) | np.uint8(found & 2)
         # row r's marks are final: compose it
@@ -933,7 +916,7 @@ def draw(X, Y, depth, tri, tri_face, face_offset, face_count, slot_key, slot_sta
     buffers kept from frame to frame with row_lo, row_hi (256,) int64 (see rasterise: ids must
     be -1 outside the spans they give); low (8192,) uint64 and high (8192,) uint8 receive the
     planes. With outlines, scenes of up to fast.DENSE_FACES faces go through `outline_compose`
-    (classes: their face-pair classes, kept per thread, see reset_classes), larger ones through
+    (classes: their face-pair classes, kept per thread, see classify_pairs), larger ones through
     `outlines` (the face pairs' hash) and `compose`.
     """
     rasterise(X, Y, depth, tri, tri_face, tri_face, face_offset, ids, zbuf, row_lo, row_hi)

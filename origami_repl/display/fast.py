@@ -127,7 +127,7 @@ def scene_arrays(scene: Scene) -> SceneArrays:
             dense = np.empty(0, dtype=np.int32)
         tri = np.asarray(scene.triangles, dtype=np.int64).reshape(-1, 3)
         tri_face = np.asarray(scene.triangle_face, dtype=np.int64)
-        # each face's distinct vertices (face-major, then vertex index), for _jit.pair_class
+        # each face's distinct vertices (face-major, then vertex index), for _jit.classify_pairs
         pairs = np.unique(np.stack([np.repeat(tri_face, 3), tri.ravel()], axis=1), axis=0)
         face_vstart = np.zeros(f + 1, dtype=np.int64)
         np.cumsum(np.bincount(pairs[:, 0], minlength=f), out=face_vstart[1:])
@@ -183,7 +183,7 @@ class _Buffers(threading.local):
         self.line = np.empty(SIZE * SIZE, dtype=np.uint8)
         self.row_lo = np.full(SIZE, SIZE, dtype=np.int64)
         self.row_hi = np.full(SIZE, -1, dtype=np.int64)
-        # each scene's face-pair classes ((f + 1)^2 bytes, see _jit.reset_classes): written by
+        # each scene's face-pair classes ((f + 1)^2 bytes, see _jit.classify_pairs): written by
         # the kernels every frame, so one per thread
         self.classes = weakref.WeakKeyDictionary()
 

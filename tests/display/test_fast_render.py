@@ -97,14 +97,12 @@ def test_random_crumpled_sheets_match_the_reference(seed, numpy_only):
 
 
 @pytest.mark.parametrize("n, seed", [(12, 0), (12, 1), (17, 2), (17, 3)])
-def test_sheets_past_the_class_and_dense_limits_match_the_reference(n, seed, numpy_only):
-    """The kernels look face pairs up three ways by face count: classes per pair (up to
-    _jit.CLASS_FACES = 256), the dense table testing each boundary (up to fast.DENSE_FACES =
-    512: n = 12 gives 288 faces), the hash (above: n = 17 gives 578); each must give the
-    reference's frame, outlines and crease lines included."""
-    from origami_repl.display import _jit
-
-    assert 2 * 11 ** 2 <= _jit.CLASS_FACES < 2 * 12 ** 2 <= fast.DENSE_FACES < 2 * 17 ** 2
+def test_sheets_either_side_of_the_dense_limit_match_the_reference(n, seed, numpy_only):
+    """The kernels look face pairs up two ways by face count: one class per pair and frame (up
+    to fast.DENSE_FACES = 512: n = 12 gives 288 faces), or the hash, each boundary of a pair
+    with an edge tested (above: n = 17 gives 578); each must give the reference's frame,
+    outlines and crease lines included."""
+    assert 2 * 12 ** 2 <= fast.DENSE_FACES < 2 * 17 ** 2
     rng = np.random.default_rng(500 + seed)
     scene, positions = random_sheet(rng, n)
     for theta in (-30.0, 0.0, 150.0):
@@ -159,7 +157,7 @@ def test_frame_store_packing_matches_numpy(numpy_only):
 @pytest.mark.parametrize("seed", range(12))
 def test_face_pairs_decided_per_frame_agree_with_each_boundarys_test(seed):
     """outline.py hides a boundary on a flat interior edge (its midpoint within ON_EDGE of the
-    edge). The kernels decide most face pairs once per frame (`_jit.pair_class`); wherever
+    edge). The kernels decide most face pairs once per frame (`_jit.classify_pairs`); wherever
     they do, every boundary of the pair in the id buffer gets the reference's own answer.
     Sheets flat with their vertices jittered in the plane (obtuse triangles), or folded flat
     over themselves (coplanar faces overlapping), are where a per-pair rule could go wrong."""
@@ -187,15 +185,20 @@ def test_face_pairs_decided_per_frame_agree_with_each_boundarys_test(seed):
     coplanar = np.abs(np.einsum("ij,ij->i", n[arrays.edge_a], n[arrays.edge_b])) > 1 - 1e-9
     f = scene.face_count
     want = np.minimum(ip, iq) * f + np.maximum(ip, iq)
+    classes = np.full((f + 1) ** 2, _jit.OUTLINE, dtype=np.uint8)
+    _jit.classify_pairs(classes, f, arrays.keys, arrays.key_edge, coplanar, arrays.edge_a,
+                        arrays.edge_b, arrays.edge_v, arrays.edge_creased, arrays.face_vstart,
+                        arrays.face_verts, faces.X, faces.Y)
     decided = 0
     for key in np.unique(want):
         start = int(np.searchsorted(arrays.keys, key))
+        a, b = divmod(int(key), f)
+        got = classes[(a + 1) * (f + 1) + b + 1]
         if start == arrays.keys.size or arrays.keys[start] != key:
             assert not hidden[want == key].any()  # no shared edge: always an outline
+            assert got == _jit.OUTLINE
             continue
-        got = _jit.pair_class(start, arrays.keys, arrays.key_edge, coplanar, arrays.edge_a,
-                              arrays.edge_b, arrays.edge_v, arrays.edge_creased,
-                              arrays.face_vstart, arrays.face_verts, faces.X, faces.Y)
+        assert classes[(b + 1) * (f + 1) + a + 1] == got  # either order of the pair
         at = want == key
         if got == _jit.TEST_EACH:
             continue
