@@ -18,8 +18,9 @@ from __future__ import annotations
 import math
 
 import numpy as np
-from numba import njit
+from numba import njit, types
 from numba.cpython.unsafe.numbers import trailing_zeros
+from numba.extending import intrinsic
 
 SIZE = 256
 
@@ -35,6 +36,36 @@ _M3 = np.uint64(0x00000000F0F0F0F0)
 _PACK = np.uint64(0x8040201008040201)
 _BYTE = np.uint64(0xFF)
 _HASH = np.uint64(0x9E3779B97F4A7C15)  # Fibonacci hashing of face-pair keys
+
+
+@intrinsic
+def _fma(typingctx, a, b, c):
+    """a * b + c rounded once (LLVM's fma: the CPU's fused multiply-add, else libm's fma)."""
+    sig = types.float64(types.float64, types.float64, types.float64)
+
+    def codegen(context, builder, signature, args):
+        return builder.fma(*args)
+
+    return sig, codegen
+
+
+@njit(cache=True, nogil=True)
+def view_space(positions, rotation, pivot, out):
+    """out (3, n) = rotation @ (positions - pivot[:, None]), projection.view_space's numbers:
+    the differences as numpy takes them, each product as this numpy's matmul computes it
+    (OpenBLAS here: each element an FMA chain over k = 0, 1, 2, the first term a plain
+    product), which `fast` checks against numpy's own matmul before using this (`matmul`).
+
+    Why not call numpy's matmul: OpenBLAS's dgemm, 1.5 us alone, evicted enough of the
+    renderer's buffers to cost the kernels after it ~12 us a frame (32 triangles 132 -> 148).
+    """
+    n = positions.shape[1]
+    for v in range(n):
+        d0 = positions[0, v] - pivot[0]
+        d1 = positions[1, v] - pivot[1]
+        d2 = positions[2, v] - pivot[2]
+        for i in range(3):
+            out[i, v] = _fma(rotation[i, 2], d2, _fma(rotation[i, 1], d1, rotation[i, 0] * d0))
 
 
 @njit(cache=True, nogil=True)
@@ -989,6 +1020,22 @@ def frame(p, scale, cx, cy, half_scale2, scale2, tri, tri_face, face_count, face
          coplanar, edge_a, edge_b, edge_v, edge_creased, face_vstart, face_verts, table, with_outlines, ids, zbuf, line, low, high,
          row_lo, row_hi)
     return 0
+
+
+@njit(cache=True, nogil=True)
+def frame_from(positions, rotation, pivot, scale, cx, cy, half_scale2, scale2, tri, tri_face,
+               face_count, face_area, face_layer, layer_eps, nudge, coplanar_limit, edge_a,
+               edge_b, slot_key, slot_start, bits, dense, classes, keys, key_edge, edge_v,
+               edge_creased, face_vstart, face_verts, colours, with_outlines, ids, zbuf, line,
+               low, high, row_lo, row_hi):
+    """`frame` from model positions (3, n): view_space here, then the frame."""
+    p = np.empty((3, positions.shape[1]))
+    view_space(positions, rotation, pivot, p)
+    return frame(p, scale, cx, cy, half_scale2, scale2, tri, tri_face, face_count, face_area,
+                 face_layer, layer_eps, nudge, coplanar_limit, edge_a, edge_b, slot_key,
+                 slot_start, bits, dense, classes, keys, key_edge, edge_v, edge_creased,
+                 face_vstart, face_verts, colours, with_outlines, ids, zbuf, line, low, high,
+                 row_lo, row_hi)
 
 
 @njit(cache=True, nogil=True)

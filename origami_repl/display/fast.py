@@ -37,6 +37,7 @@ def kernels():
             else:
                 _kernels = _jit
                 _check_reduction_orders(_jit)
+                _check_matmul(_jit)
     return _kernels or None
 
 
@@ -60,6 +61,33 @@ def _check_reduction_orders(K) -> None:
             ok = False
             break
     _fused = ok
+
+
+_matmul = False  # whether `_jit.frame_from` may do view_space's matmul itself
+
+
+def _check_matmul(K) -> None:
+    """Let `_jit.frame_from` do view_space's (3, 3) @ (3, n) itself only if it gives this
+    numpy's matmul bit for bit (the BLAS numpy calls chooses its own arithmetic: here each
+    element is a fused multiply-add chain) on a probe of sizes, rotations and magnitudes."""
+    global _matmul
+    from origami_repl.display.projection import rotation_x
+
+    rng = np.random.default_rng(54321)
+    ok = True
+    for count in (1, 2, 3, 4, 5, 6, 7, 8, 9, 15, 16, 17, 25, 31, 33, 64, 81, 100, 257, 289,
+                  1000, 1089, 4099):
+        for rotation in (rotation_x(float(rng.uniform(-180, 180))), rng.normal(size=(3, 3))):
+            positions = rng.normal(size=(3, count)) * np.exp(rng.normal(size=(3, count)) * 3)
+            pivot = rng.normal(size=3) * 50
+            got = np.empty((3, count))
+            K.view_space(positions, rotation, pivot, got)
+            if not np.array_equal(got, rotation @ (positions - pivot[:, None])):
+                ok = False
+                break
+        if not ok:
+            break
+    _matmul = ok
 
 
 def use_kernels(enabled: bool) -> None:
@@ -229,14 +257,15 @@ def _palette_colours(palette) -> np.ndarray:
 
 
 def _view_of(view):
-    """(R_x(theta) (3, 3), pivot (3, 1), scale, centre X, centre Y, 0.5 scale**2, scale**2) as
-    view_space and draw_packed compute them."""
+    """(R_x(theta) (3, 3), pivot (3, 1), scale, centre X, centre Y, 0.5 scale**2, scale**2,
+    pivot (3,)) as view_space and draw_packed compute them."""
     key = (view.theta_deg, view.pivot, view.scale, view.centre)
     got = _views.get(key)
     if got is None:
         rotation_x = _constants()[3]
-        got = (rotation_x(view.theta_deg), np.asarray(view.pivot)[:, None], view.scale,
-               view.centre[0], view.centre[1], 0.5 * view.scale**2, view.scale**2)
+        pivot = np.asarray(view.pivot)
+        got = (rotation_x(view.theta_deg), pivot[:, None], view.scale, view.centre[0],
+               view.centre[1], 0.5 * view.scale**2, view.scale**2, np.ascontiguousarray(pivot))
         if len(_views) > 256:
             _views.clear()
         _views[key] = got
@@ -254,20 +283,22 @@ def draw_frame(scene: Scene, positions, view, palette, outlines: bool):
     if K is None:
         return None
     arrays = scene_arrays(scene)
-    rotation, pivot, scale, cx, cy, half_scale2, scale2 = _view_of(view)
+    rotation, pivot, scale, cx, cy, half_scale2, scale2, pivot_flat = _view_of(view)
     layer_eps, nudge, coplanar, _ = _constants()
-    p = rotation @ (positions - pivot)  # view_space, as the reference computes it
     low = np.empty(SIZE * SIZE // 8, dtype=np.uint64)
     high = np.empty(SIZE * SIZE // 8, dtype=np.uint8)
     buf = _buffers
-    status = K.frame(p, scale, cx, cy, half_scale2, scale2, arrays.tri, arrays.tri_face, arrays.face_count,
-                     arrays.face_area, arrays.face_layer, layer_eps, nudge, coplanar,
-                     arrays.edge_a, arrays.edge_b, arrays.slot_key, arrays.slot_start,
-                     arrays.bits, arrays.dense, buf.classes_of(arrays, K), arrays.keys,
-                     arrays.key_edge, arrays.edge_v,
-                     arrays.edge_creased, arrays.face_vstart, arrays.face_verts,
-                     _palette_colours(palette), bool(outlines), buf.ids,
-                     buf.zbuf, buf.line, low, high, buf.row_lo, buf.row_hi)
+    rest = (scale, cx, cy, half_scale2, scale2, arrays.tri, arrays.tri_face, arrays.face_count,
+            arrays.face_area, arrays.face_layer, layer_eps, nudge, coplanar, arrays.edge_a,
+            arrays.edge_b, arrays.slot_key, arrays.slot_start, arrays.bits, arrays.dense,
+            buf.classes_of(arrays, K), arrays.keys, arrays.key_edge, arrays.edge_v,
+            arrays.edge_creased, arrays.face_vstart, arrays.face_verts,
+            _palette_colours(palette), bool(outlines), buf.ids, buf.zbuf, buf.line, low, high,
+            buf.row_lo, buf.row_hi)
+    if _matmul:  # view_space in the kernel, the same bits as numpy's matmul (_check_matmul)
+        status = K.frame_from(positions, rotation, pivot_flat, *rest)
+    else:
+        status = K.frame(rotation @ (positions - pivot), *rest)  # view_space, as numpy does
     if status:
         return None
     return low, high

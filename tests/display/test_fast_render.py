@@ -208,3 +208,22 @@ def test_face_pairs_decided_per_frame_agree_with_each_boundarys_test(seed):
         assert (creased[at] == (got == _jit.CREASE_LINE)).all(), (key, got)
     if seed % 2 == 0:  # the flat sheets have pairs decided flat: the rule was put to the test
         assert decided > 0
+
+
+def test_view_space_in_the_kernel_is_numpys_matmul_bit_for_bit():
+    """projection.view_space is R_x(theta) (p - pivot) by numpy's matmul (BLAS, here a fused
+    multiply-add chain per element); the kernel computes it itself only when fast's probe
+    found the two equal, and then it must be equal on the views and models drawn."""
+    from origami_repl.display import _jit
+    from origami_repl.display.projection import view_space
+
+    if not fast._matmul:
+        pytest.skip("this numpy's matmul is not the kernel's arithmetic: numpy does it")
+    rng = np.random.default_rng(77)
+    for n in (1, 3, 10, 121, 578):
+        positions = rng.normal(0, 80, size=(3, n))
+        view = View(theta_deg=float(rng.uniform(-180, 180)),
+                    pivot=tuple(rng.normal(0, 50, 3)), scale=1.0, centre=(128.0, 128.0))
+        got = np.empty((3, n))
+        _jit.view_space(positions, fast._view_of(view)[0], np.asarray(view.pivot), got)
+        assert np.array_equal(got, view_space(positions, view))
