@@ -296,7 +296,8 @@ def draw_frame(scene: Scene, positions, view, palette, outlines: bool):
             _palette_colours(palette), bool(outlines), buf.ids, buf.zbuf, buf.line, low, high,
             buf.row_lo, buf.row_hi)
     if _matmul:  # view_space in the kernel, the same bits as numpy's matmul (_check_matmul)
-        status = K.frame_from(positions, rotation, pivot_flat, *rest)
+        # C order, as the kernel was compiled for (another layout would compile anew)
+        status = K.frame_from(np.ascontiguousarray(positions), rotation, pivot_flat, *rest)
     else:
         status = K.frame(rotation @ (positions - pivot), *rest)  # view_space, as numpy does
     if status:
