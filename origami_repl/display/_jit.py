@@ -18,8 +18,9 @@ from __future__ import annotations
 import math
 
 import numpy as np
-from numba import njit
+from numba import njit, types
 from numba.cpython.unsafe.numbers import trailing_zeros
+from numba.extending import intrinsic
 
 SIZE = 256
 
@@ -27,6 +28,7 @@ INSIDE_EPS = 1e-9
 DEGENERATE_AREA2 = 1e-12
 SPAN_EPS = 1e-9
 ON_EDGE = 1.0
+PAD = 8  # work buffers' length beyond the 65536 pixels (see rasterise)
 
 _M1 = np.uint64(0x00AA00AA00AA00AA)
 _M2 = np.uint64(0x0000CCCC0000CCCC)
@@ -34,6 +36,36 @@ _M3 = np.uint64(0x00000000F0F0F0F0)
 _PACK = np.uint64(0x8040201008040201)
 _BYTE = np.uint64(0xFF)
 _HASH = np.uint64(0x9E3779B97F4A7C15)  # Fibonacci hashing of face-pair keys
+
+
+@intrinsic
+def _fma(typingctx, a, b, c):
+    """a * b + c rounded once (LLVM's fma: the CPU's fused multiply-add, else libm's fma)."""
+    sig = types.float64(types.float64, types.float64, types.float64)
+
+    def codegen(context, builder, signature, args):
+        return builder.fma(*args)
+
+    return sig, codegen
+
+
+@njit(cache=True, nogil=True)
+def view_space(positions, rotation, pivot, out):
+    """out (3, n) = rotation @ (positions - pivot[:, None]), projection.view_space's numbers:
+    the differences as numpy takes them, each product as this numpy's matmul computes it
+    (OpenBLAS here: each element an FMA chain over k = 0, 1, 2, the first term a plain
+    product), which `fast` checks against numpy's own matmul before using this (`matmul`).
+
+    Why not call numpy's matmul: OpenBLAS's dgemm, 1.5 us alone, evicted enough of the
+    renderer's buffers to cost the kernels after it ~12 us a frame (32 triangles 132 -> 148).
+    """
+    n = positions.shape[1]
+    for v in range(n):
+        d0 = positions[0, v] - pivot[0]
+        d1 = positions[1, v] - pivot[1]
+        d2 = positions[2, v] - pivot[2]
+        for i in range(3):
+            out[i, v] = _fma(rotation[i, 2], d2, _fma(rotation[i, 1], d1, rotation[i, 0] * d0))
 
 
 @njit(cache=True, nogil=True)
@@ -79,12 +111,16 @@ def _clip_int(v, low, high):
 @njit(cache=True, nogil=True)
 def rasterise(X, Y, depth, tri, tri_id, tri_offset_face, face_offset, ids, zbuf, row_lo,
               row_hi):
-    """Z-buffer the triangles into flat (65536,) ids (int32) and zbuf (float64), in place.
+    """Z-buffer the triangles into flat ids (int32) and zbuf (float64), in place.
 
     Reference: raster.rasterise and raster._samples. tri_offset_face[t] indexes face_offset
     (the layer tie-break of the triangle's face). Nearest sample wins; on an exact tie of depth
     the larger id, as the reference's two np.maximum.at passes decide.
 
+    ids and zbuf hold the 65536 pixels and at least PAD more (which the kernels never read):
+    each row's span is walked in whole chunks of four samples, the lanes beyond the span
+    writing back what they read, so there is no scalar remainder loop and no branch on a
+    span's length modulo 4 (short spans are most spans of a finely triangulated scene).
     zbuf is only meaningful where ids >= 0 (it is never cleared); `depth_at` reads it as -inf
     elsewhere, as the reference's buffer holds it. The inner loop has no branches, so it is
     vectorised; it computes every sample exactly as the reference does.
@@ -99,25 +135,23 @@ def rasterise(X, Y, depth, tri, tri_id, tri_offset_face, face_offset, ids, zbuf,
             ids[i] = -1
         row_lo[r] = SIZE
         row_hi[r] = -1
-    xs = np.empty(3)
-    ys = np.empty(3)
     for t in range(tri.shape[0]):
         off = face_offset[tri_offset_face[t]]
-        for j in range(3):
-            xs[j] = X[tri[t, j]]
-            ys[j] = Y[tri[t, j]]
-        z0 = depth[tri[t, 0]] + off
-        z1 = depth[tri[t, 1]] + off
-        z2 = depth[tri[t, 2]] + off
-        ex1 = xs[1] - xs[0]
-        ey1 = ys[1] - ys[0]
-        ex2 = xs[2] - xs[0]
-        ey2 = ys[2] - ys[0]
+        v0, v1, v2 = tri[t, 0], tri[t, 1], tri[t, 2]
+        x0, x1, x2 = X[v0], X[v1], X[v2]
+        y0, y1, y2 = Y[v0], Y[v1], Y[v2]
+        z0 = depth[v0] + off
+        z1 = depth[v1] + off
+        z2 = depth[v2] + off
+        ex1 = x1 - x0
+        ey1 = y1 - y0
+        ex2 = x2 - x0
+        ey2 = y2 - y0
         area2 = ex1 * ey2 - ex2 * ey1
         if not abs(area2) > DEGENERATE_AREA2:
             continue
-        k0 = xs[0]
-        k1 = ys[0]
+        k0 = x0
+        k1 = y0
         k2 = ey2 / area2
         k3 = -ex2 / area2
         k4 = -ey1 / area2
@@ -126,31 +160,49 @@ def rasterise(X, Y, depth, tri, tri_id, tri_offset_face, face_offset, ids, zbuf,
         k7 = z1 - z0
         k8 = z2 - z0
         sid = np.int32(tri_id[t])
-        ymin = min(ys[0], min(ys[1], ys[2]))
-        ymax = max(ys[0], max(ys[1], ys[2]))
+        ymin = min(y0, min(y1, y2))
+        ymax = max(y0, max(y1, y2))
         row0 = _clip_int(np.ceil(ymin), 1.0, SIZE + 1.0)
         row1 = _clip_int(np.floor(ymax), 0.0, float(SIZE))
-        xmin = min(xs[0], min(xs[1], xs[2]))
-        xmax = max(xs[0], max(xs[1], xs[2]))
-        absmax = max(abs(xs[0]), max(abs(xs[1]), abs(xs[2])))
+        xmin = min(x0, min(x1, x2))
+        xmax = max(x0, max(x1, x2))
+        absmax = max(abs(x0), max(abs(x1), abs(x2)))
         slack = SPAN_EPS * (1 + absmax)
+        # the edges a -> b as the reference rolls them: 0 -> 1, 1 -> 2, 2 -> 0
+        dy0 = y1 - y0
+        dy1 = y2 - y1
+        dy2 = y0 - y2
+        dx0 = x1 - x0
+        dx1 = x2 - x1
+        dx2 = x0 - x2
         for r in range(row0, row1 + 1):
             row = float(r)
             lo = np.inf
             hi = -np.inf
-            for e in range(3):
-                xa, ya = xs[e], ys[e]
-                e2 = e + 1 if e < 2 else 0
-                xb, yb = xs[e2], ys[e2]
-                dy = yb - ya
-                if dy != 0:
-                    tt = (row - ya) / dy
-                    if tt >= 0 and tt <= 1:
-                        at = xa + tt * (xb - xa)
-                        if at < lo:
-                            lo = at
-                        if at > hi:
-                            hi = at
+            if dy0 != 0:
+                tt = (row - y0) / dy0
+                if tt >= 0 and tt <= 1:
+                    at = x0 + tt * dx0
+                    if at < lo:
+                        lo = at
+                    if at > hi:
+                        hi = at
+            if dy1 != 0:
+                tt = (row - y1) / dy1
+                if tt >= 0 and tt <= 1:
+                    at = x1 + tt * dx1
+                    if at < lo:
+                        lo = at
+                    if at > hi:
+                        hi = at
+            if dy2 != 0:
+                tt = (row - y2) / dy2
+                if tt >= 0 and tt <= 1:
+                    at = x2 + tt * dx2
+                    if at < lo:
+                        lo = at
+                    if at > hi:
+                        hi = at
             left = lo - slack
             right = hi + slack
             if not (np.isfinite(left) and np.isfinite(right)):
@@ -158,26 +210,31 @@ def rasterise(X, Y, depth, tri, tri_id, tri_offset_face, face_offset, ids, zbuf,
                 right = xmax
             col0 = _clip_int(np.ceil(left), 1.0, SIZE + 1.0)
             col1 = _clip_int(np.floor(right), 0.0, float(SIZE))
-            if col0 <= col1:
-                if col0 - 1 < row_lo[r - 1]:
-                    row_lo[r - 1] = col0 - 1
-                if col1 - 1 > row_hi[r - 1]:
-                    row_hi[r - 1] = col1 - 1
+            if col0 > col1:
+                continue
+            if col0 - 1 < row_lo[r - 1]:
+                row_lo[r - 1] = col0 - 1
+            if col1 - 1 > row_hi[r - 1]:
+                row_hi[r - 1] = col1 - 1
             dyr = row - k1
             k3d = k3 * dyr  # the same product for every sample of the row
             k5d = k5 * dyr
-            base = (r - 1) * SIZE - 1
-            for c in range(col0, col1 + 1):
+            base = np.uint64((r - 1) * SIZE - 1)
+            # whole chunks of four: lanes past col1 (at most three, into the padding or the
+            # next row) keep their pixel as it is
+            stop = col0 + ((col1 - col0 + 4) & ~np.int64(3))
+            for c in range(col0, stop):
                 dx = c - k0
                 b1 = k2 * dx + k3d
                 b2 = k4 * dx + k5d
                 d = k6 + b1 * k7 + b2 * k8
-                pix = np.uint64(base + c)
+                pix = base + np.uint64(c)
                 ic = ids[pix]
-                zc = zbuf[pix] if ic >= 0 else -np.inf
-                take = ((b1 >= -INSIDE_EPS) & (b2 >= -INSIDE_EPS) & (b1 + b2 <= 1 + INSIDE_EPS)
-                        & ((d > zc) | ((d == zc) & (sid > ic))))
-                zbuf[pix] = d if take else zc
+                zr = zbuf[pix]  # read whatever it holds: a select, not a masked load
+                zc = zr if ic >= 0 else -np.inf
+                take = ((c <= col1) & (b1 >= -INSIDE_EPS) & (b2 >= -INSIDE_EPS)
+                        & (b1 + b2 <= 1 + INSIDE_EPS) & ((d > zc) | ((d == zc) & (sid > ic))))
+                zbuf[pix] = d if take else zr
                 ids[pix] = sid if take else ic
 
 
@@ -262,24 +319,25 @@ def _flat_edge(start, want, mid_x, mid_y, keys, key_edge, coplanar, edge_v, edge
     return result
 
 
-# Per-pair classes of `pair_class`: what every boundary between two faces is, this frame.
-OUTLINE, HIDDEN, CREASE_LINE, TEST_EACH, UNKNOWN = 0, 1, 3, 4, 255
-# Screen coordinates beyond this leave the pair test to each boundary (see pair_class).
+# Per-pair classes of `classify_pairs`: what every boundary between two faces is, this frame.
+OUTLINE, HIDDEN, CREASE_LINE, TEST_EACH = 0, 1, 3, 4
+# Screen coordinates beyond this leave the pair test to each boundary (see classify_pairs).
 PAIR_COORD_LIMIT = 1e6
 PAIR_TOL = 1e-6  # screen units a face's vertex may lie beyond the edge's band or line
-# Up to this many faces pairs are classed (above, too few boundaries per pair to repay it:
-# 512 faces, about 14 a pair in the benchmark, was 4% slower with classes, 128 faces 4% faster).
-CLASS_FACES = 256
 
 
 @njit(cache=True, nogil=True)
-def pair_class(start, keys, key_edge, coplanar, edge_a, edge_b, edge_v, edge_creased,
-               face_vstart, face_verts, X, Y):
-    """What every boundary between the two faces of the pair whose keys start at `start` is
-    this frame: OUTLINE when none of the pair's edges is coplanar (the reference then never
-    hides a boundary of it), HIDDEN / CREASE_LINE when every boundary of the pair is provably
-    on its one flat edge, TEST_EACH otherwise (each boundary tested as the reference does,
-    `_flat_edge`).
+def classify_pairs(classes, face_count, keys, key_edge, coplanar, edge_a, edge_b, edge_v,
+                   edge_creased, face_vstart, face_verts, X, Y):
+    """Each face pair with an interior edge, its class this frame in classes ((f + 1)^2,)
+    uint8, indexed (a + 1) (f + 1) + (b + 1) with -1 the background. The other entries stay
+    OUTLINE: a boundary between faces that share no edge, or with the background, is always
+    one.
+
+    What every boundary between the two faces of a pair is: OUTLINE when none of the pair's
+    edges is coplanar (the reference then never hides a boundary of it), HIDDEN / CREASE_LINE
+    when every boundary of the pair is provably on its one flat edge, TEST_EACH otherwise
+    (each boundary tested as the reference does, `_flat_edge`).
 
     Why a whole pair can be decided at once: let the pair share exactly one edge UV, coplanar,
     face a lie (all its vertices, within PAIR_TOL) on one side of line UV and b on the other,
@@ -290,77 +348,81 @@ def pair_class(start, keys, key_edge, coplanar, edge_a, edge_b, edge_v, edge_cre
     boundary are 1 apart, so the segment pq crosses line UV inside the band, within 0.5 of its
     midpoint: the midpoint is within 0.5 + 0.02 of segment UV, and the reference's test
     (distance <= ON_EDGE = 1) holds for every such boundary.
+
+    Written out in one loop, no helper taking arrays: numba counted the references of a
+    helper's dozen array arguments at every call (~120 ns a pair, 21 us a frame at 128
+    triangles, against ~1 us without deciding).
     """
     n = keys.shape[0]
-    want = keys[start]
-    j = start
-    flat = 0
-    while j < n and keys[j] == want:
-        if coplanar[key_edge[j]]:
-            flat += 1
-        j += 1
-    if flat == 0:
-        return OUTLINE
-    e = key_edge[start]
-    if j - start == 1 and _one_band(e, edge_a, edge_b, edge_v, face_vstart, face_verts, X, Y):
-        return CREASE_LINE if edge_creased[e] else HIDDEN
-    return TEST_EACH
-
-
-@njit(cache=True, nogil=True, inline="always")
-def _face_extent(g, ux, uy, vx, vy, face_vstart, face_verts, X, Y):
-    """(ok, min side, max side, min along, max along) over face g's vertices W: side is
-    (V - U) x (W - U), along (V - U) . (W - U), both |V - U| times the distance they stand
-    for; ok False if a coordinate is beyond PAIR_COORD_LIMIT."""
-    s0 = np.inf
-    s1 = -np.inf
-    a0 = np.inf
-    a1 = -np.inf
-    ok = True
-    for k in range(face_vstart[g], face_vstart[g + 1]):
-        w = face_verts[k]
-        wx = X[w]
-        wy = Y[w]
-        ok = ok and abs(wx) < PAIR_COORD_LIMIT and abs(wy) < PAIR_COORD_LIMIT
-        side = vx * (wy - uy) - vy * (wx - ux)
-        along = vx * (wx - ux) + vy * (wy - uy)
-        s0 = min(s0, side)
-        s1 = max(s1, side)
-        a0 = min(a0, along)
-        a1 = max(a1, along)
-    return ok, s0, s1, a0, a1
+    f1 = np.uint64(face_count + 1)
+    for i in range(n):
+        if i > 0 and keys[i - 1] == keys[i]:
+            continue  # a pair's first key stands for all of its keys
+        value = TEST_EACH
+        want = keys[i]
+        j = i
+        flat = 0
+        while j < n and keys[j] == want:
+            if coplanar[key_edge[j]]:
+                flat += 1
+            j += 1
+        if flat == 0:
+            value = OUTLINE
+        elif j - i == 1:
+            # the one edge UV's band (see above)
+            e = key_edge[i]
+            u = edge_v[e, 0]
+            v = edge_v[e, 1]
+            ux = X[u]
+            uy = Y[u]
+            vx = X[v] - ux
+            vy = Y[v] - uy
+            length2 = vx * vx + vy * vy
+            if (abs(ux) < PAIR_COORD_LIMIT and abs(uy) < PAIR_COORD_LIMIT
+                    and abs(X[v]) < PAIR_COORD_LIMIT and abs(Y[v]) < PAIR_COORD_LIMIT
+                    and length2 > 1e-6):
+                tol = PAIR_TOL * math.sqrt(length2)  # PAIR_TOL screen units, times |V - U|
+                # each face's vertices W: side = (V - U) x (W - U), along = (V - U) . (W - U),
+                # both |V - U| times the distance they stand for
+                ok = True
+                sa0 = sb0 = np.inf
+                sa1 = sb1 = -np.inf
+                for side_of in range(2):
+                    g = edge_a[e] if side_of == 0 else edge_b[e]
+                    s0 = np.inf
+                    s1 = -np.inf
+                    a0 = np.inf
+                    a1 = -np.inf
+                    for k in range(face_vstart[g], face_vstart[g + 1]):
+                        w = face_verts[k]
+                        wx = X[w]
+                        wy = Y[w]
+                        ok = ok and abs(wx) < PAIR_COORD_LIMIT and abs(wy) < PAIR_COORD_LIMIT
+                        side = vx * (wy - uy) - vy * (wx - ux)
+                        along = vx * (wx - ux) + vy * (wy - uy)
+                        s0 = min(s0, side)
+                        s1 = max(s1, side)
+                        a0 = min(a0, along)
+                        a1 = max(a1, along)
+                    ok = ok and a0 >= -tol and a1 <= length2 + tol
+                    if side_of == 0:
+                        sa0, sa1 = s0, s1
+                    else:
+                        sb0, sb1 = s0, s1
+                if ok and ((sa0 >= -tol and sb1 <= tol) or (sa1 <= tol and sb0 >= -tol)):
+                    value = CREASE_LINE if edge_creased[e] else HIDDEN
+        a = np.uint64(keys[i] // face_count + 1)
+        b = np.uint64(keys[i] % face_count + 1)
+        classes[a * f1 + b] = value
+        classes[b * f1 + a] = value
 
 
 @njit(cache=True, nogil=True)
-def _one_band(e, edge_a, edge_b, edge_v, face_vstart, face_verts, X, Y):
-    """The geometric condition of `pair_class` for edge e and its two faces."""
-    a = edge_a[e]
-    b = edge_b[e]
-    u = edge_v[e, 0]
-    v = edge_v[e, 1]
-    ux = X[u]
-    uy = Y[u]
-    if not (abs(ux) < PAIR_COORD_LIMIT and abs(uy) < PAIR_COORD_LIMIT
-            and abs(X[v]) < PAIR_COORD_LIMIT and abs(Y[v]) < PAIR_COORD_LIMIT):
-        return False
-    vx = X[v] - ux
-    vy = Y[v] - uy
-    length2 = vx * vx + vy * vy
-    if not length2 > 1e-6:
-        return False
-    tol = PAIR_TOL * math.sqrt(length2)  # PAIR_TOL screen units, times |V - U|
-    ok_a, sa0, sa1, aa0, aa1 = _face_extent(a, ux, uy, vx, vy, face_vstart, face_verts, X, Y)
-    ok_b, sb0, sb1, ab0, ab1 = _face_extent(b, ux, uy, vx, vy, face_vstart, face_verts, X, Y)
-    if not (ok_a and ok_b and aa0 >= -tol and ab0 >= -tol
-            and aa1 <= length2 + tol and ab1 <= length2 + tol):
-        return False
-    return (sa0 >= -tol and sb1 <= tol) or (sa1 <= tol and sb0 >= -tol)
-
-
-@njit(cache=True, nogil=True)
-def outlines(ids, zbuf, face_count, slot_key, slot_start, bits, dense, keys, key_edge, coplanar,
-             edge_a, edge_b, edge_v, edge_creased, face_vstart, face_verts, X, Y, line, row_lo, row_hi):
-    """Mark outline (bit 1) and crease-line (bit 2) pixels in line (65536,) uint8, zeroed here.
+def outlines(ids, zbuf, face_count, slot_key, slot_start, bits, keys, key_edge, coplanar, edge_v,
+             edge_creased, X, Y, line, row_lo, row_hi):
+    """Mark outline (bit 1) and crease-line (bit 2) pixels in line (65536,) uint8, for scenes
+    whose face pairs are in the hash (bits > 0: more than fast.DENSE_FACES faces; fewer go to
+    `outline_compose`).
 
     Reference: outline.outline_masks. Between two 4-neighbours showing different faces the
     nearer pixel carries the mark (on an exact tie the larger id); a boundary on a flat interior
@@ -369,14 +431,10 @@ def outlines(ids, zbuf, face_count, slot_key, slot_start, bits, dense, keys, key
     flag at a time (trailing zeros of eight flags as a word). Only the words of each row that
     rasterise's row_lo..row_hi reach are looked at (ids is -1 beyond them, so no face changes
     there); line must be zero in the groups of eight pixels those spans touch (`clear_lines`).
-    Most face pairs are decided once per frame (`pair_class`); only TEST_EACH pairs test each
-    boundary's distance to their edges.
-    bits == 0: the pairs are looked up in dense (f * f,) int32 instead of the hash, the first
-    index in keys of face pair (a, b) at a f + b and b f + a, -1 where the pair has no edge.
+    Each boundary of a pair with an interior edge is tested against the pair's flat edges.
+    (Kept apart from outline_compose: there, numba counted references around the hash's calls
+    at every boundary, 2048 triangles 384 -> 865 us.)
     """
-    # each pair's class, worked out when a boundary of the pair is first met this frame
-    classed = bits == 0 and face_count <= CLASS_FACES
-    cls = np.full(keys.shape[0] if classed else 0, UNKNOWN, dtype=np.uint8)
     flags = np.zeros(SIZE, dtype=np.uint8)
     words = flags.view(np.uint64)
     last_want = np.int64(-1)
@@ -426,25 +484,12 @@ def outlines(ids, zbuf, face_count, slot_key, slot_start, bits, dense, keys, key
                     found = OUTLINE
                     if ip >= 0 and iq >= 0:
                         want = min(ip, iq) * np.int64(face_count) + max(ip, iq)
-                        if bits == 0:  # a dense table: one load, no branch on the pair
-                            start = np.int64(dense[np.uint64(ip * np.int64(face_count) + iq)])
-                            if start >= 0:
-                                if classed:
-                                    found = np.int64(cls[np.uint64(start)])
-                                    if found == UNKNOWN:
-                                        found = pair_class(start, keys, key_edge, coplanar,
-                                                           edge_a, edge_b, edge_v, edge_creased,
-                                                           face_vstart, face_verts, X, Y)
-                                        cls[np.uint64(start)] = found
-                                else:
-                                    found = TEST_EACH
-                        else:
-                            if want != last_want:  # boundaries come in runs of one pair
-                                last_want = want
-                                last_start = _pair_start(slot_key, slot_start, bits, want)
-                            start = last_start
-                            if start >= 0:
-                                found = TEST_EACH
+                        if want != last_want:  # boundaries come in runs of one pair
+                            last_want = want
+                            last_start = _pair_start(slot_key, slot_start, bits, want)
+                        start = last_start
+                        if start >= 0:
+                            found = TEST_EACH
                         if found == TEST_EACH:
                             mid_x = c + 1.5 if half == 0 else c + 1.0
                             mid_y = r + 1.0 if half == 0 else r + 1.5
@@ -454,6 +499,176 @@ def outlines(ids, zbuf, face_count, slot_key, slot_start, bits, dense, keys, key
                         line[mark] |= 1
                     elif found == CREASE_LINE:
                         line[mark] |= 2
+
+
+# The 8-byte word of a group's horizontal flags with the last byte (the flag between the
+# group's last pixel and the next group's first) masked off: zero iff all eight ids are equal.
+_INNER_FLAGS = np.uint64(0x00FFFFFFFFFFFFFF)
+
+
+@njit(cache=True, nogil=True)
+def outline_compose(ids, zbuf, face_count, dense, classes, keys, key_edge, coplanar, edge_a,
+                    edge_b, edge_v, edge_creased, face_vstart, face_verts, X, Y, table, low, high,
+                    row_lo, row_hi):
+    """The outlines (as `outlines` marks them) and `compose`, row by row in one pass: the marks
+    of row r are final once its own boundaries and those with rows r - 1 and r + 1 are
+    visited, so row r is composed right then, while its ids are in cache, and the marks need
+    only two rows of bytes (no 65536-byte line buffer to clear and walk again). The same marks
+    as `outlines` (each is an or of bits, so the order of the visits does not matter) and the
+    same planes as `compose`; a group's "all eight ids equal" is read off the row's flags.
+
+    For scenes of up to fast.DENSE_FACES faces (dense (f * f,) int32: the first index in keys
+    of face pair (a, b) at a f + b and b f + a, -1 where the pair has no edge). classes
+    ((f + 1)^2,) uint8 (see classify_pairs; OUTLINE outside the edge pairs, which it sets
+    each frame): one load decides most boundaries, background ones included, without a
+    branch on which. An edge pair's class is worked out once a frame (`classify_pairs`); only
+    a TEST_EACH pair's boundaries are tested one by one (`_flat_edge`).
+    """
+    f = face_count
+    classify_pairs(classes, f, keys, key_edge, coplanar, edge_a, edge_b, edge_v, edge_creased,
+                   face_vstart, face_verts, X, Y)
+    n = table.shape[0]
+    uniform_low = np.empty(n, dtype=np.uint64)
+    uniform_high = np.empty(n, dtype=np.uint8)
+    spread_table(table, uniform_low, uniform_high)
+    background = np.int64(2 * f)
+    outline = background + 1
+    bg_low = uniform_low[background]
+    bg_high = uniform_high[background]
+    # the boundary flags of a row: within it (bytes 0..255), with the next row (256..511)
+    flags = np.zeros(2 * SIZE, dtype=np.uint8)
+    words = flags.view(np.uint64)
+    lines = np.zeros(2 * SIZE, dtype=np.uint8)  # the marks of rows r (cur) and r + 1 (nxt)
+    lw = lines.view(np.uint64)
+    wlist = np.empty(SIZE // 8, dtype=np.uint64)  # the words of flags with a flag set
+    pos = np.empty(SIZE, dtype=np.uint64)  # the columns of the flags set
+    glist = np.empty(SIZE // 8, dtype=np.uint64)  # the groups of a row not of one face
+    f1 = np.uint64(f + 1)
+    groups = SIZE // 8
+    for r in range(SIZE):
+        cur = np.uint64((r & 1) * SIZE)
+        nxt = np.uint64(SIZE) - cur
+        base = np.uint64(r * SIZE)
+        # the boundaries within row r (half 0), then those between rows r and r + 1 (half 1)
+        for half in range(2):
+            if half == 0:
+                if row_lo[r] > row_hi[r]:
+                    continue
+                lo = row_lo[r] - 1 if row_lo[r] > 0 else 0
+                hi = row_hi[r]
+                step = np.uint64(1)
+                lq = cur + np.uint64(1)  # pixel c + 1's mark byte is lq + c
+            else:
+                if r == SIZE - 1:
+                    continue
+                lo = min(row_lo[r], row_lo[r + 1])
+                hi = max(row_hi[r], row_hi[r + 1])
+                if lo > hi:
+                    continue
+                step = np.uint64(SIZE)
+                lq = nxt
+            w0 = lo // 8
+            w1 = hi // 8
+            # unsigned indices: no wraparound test, so the comparisons are vectorised
+            c0 = np.uint64(8 * w0)
+            if half == 0:
+                c1 = np.uint64(min(8 * w1 + 8, SIZE - 1))
+                for c in range(c0, c1):
+                    flags[c] = ids[base + c] != ids[base + c + np.uint64(1)]
+                flags[SIZE - 1] = 0
+            else:
+                c1 = np.uint64(8 * w1 + 8)
+                up = base + np.uint64(SIZE)
+                for c in range(c0, c1):
+                    flags[np.uint64(SIZE) + c] = ids[base + c] != ids[up + c]
+            # the flags' positions listed without a branch on any flag (a test per word
+            # of flags was a mispredicted branch at about every boundary), then visited
+            wbase = np.uint64(half * (SIZE // 8))
+            m = np.uint64(0)
+            for wj in range(np.uint64(w0), np.uint64(w1 + 1)):
+                wlist[m] = wj
+                m += np.uint64(words[wbase + wj] != 0)
+            n = np.uint64(0)
+            for i in range(m):
+                wj = wlist[i]
+                w = words[wbase + wj]
+                for k in range(8):
+                    pos[n] = np.uint64(8) * wj + np.uint64(k)
+                    n += (w >> np.uint64(8 * k)) & np.uint64(1)
+            for i in range(n):
+                cu = pos[i]
+                c = np.int64(cu)
+                p = base + cu
+                q = p + step
+                ip = np.int64(ids[p])
+                iq = np.int64(ids[q])
+                # both depths read whatever they hold, then the background's -inf
+                # selected: no branches
+                zp = zbuf[p]
+                zq = zbuf[q]
+                zp = zp if ip >= 0 else -np.inf
+                zq = zq if iq >= 0 else -np.inf
+                mark = cur + cu if (zp > zq) | ((zp == zq) & (ip > iq)) else lq + cu
+                # one byte per ordered pair, the background included: OUTLINE unless
+                # the pair has an edge, whose class is worked out when first met
+                slot = np.uint64(ip + 1) * f1 + np.uint64(iq + 1)
+                found = np.int64(classes[slot])
+                if found == TEST_EACH:  # rare
+                    start = np.int64(dense[np.uint64(ip * np.int64(f) + iq)])
+                    want = min(ip, iq) * np.int64(f) + max(ip, iq)
+                    found = _flat_edge(start, want, c + 1.5 if half == 0 else c + 1.0,
+                                       r + 1.0 if half == 0 else r + 1.5, keys, key_edge,
+                                       coplanar, edge_v, edge_creased, X, Y)
+                # OUTLINE (0) -> bit 1, HIDDEN (1) -> nothing, CREASE_LINE (3) -> bit 2
+                lines[mark] |= np.uint8(found == OUTLINE) | np.uint8(found & 2)
+        # row r's marks are final: compose it
+        if row_lo[r] <= row_hi[r]:
+            g0 = row_lo[r] // 8
+            g1 = row_hi[r] // 8
+        else:
+            g0 = groups
+            g1 = groups - 1
+        for g in range(np.uint64(r * groups), np.uint64(r * groups + g0)):
+            low[g] = bg_low
+            high[g] = bg_high
+        for g in range(np.uint64(r * groups + g1 + 1), np.uint64((r + 1) * groups)):
+            low[g] = bg_low
+            high[g] = bg_high
+        lrow = cur // np.uint64(8)
+        bg = np.uint64(background)
+        rowg = np.uint64(r * groups)
+        # every group as if of one face, the others listed (no branch on which: that was a
+        # mispredicted branch at about every group with a boundary), then drawn pixel by pixel
+        m = np.uint64(0)
+        for j in range(np.uint64(g0), np.uint64(g1 + 1)):
+            gu = rowg + j
+            k = ids[np.uint64(8) * gu]
+            index = np.uint64(k) if k >= 0 else bg
+            low[gu] = uniform_low[index]
+            high[gu] = uniform_high[index]
+            glist[m] = j
+            # no mark, and no boundary inside the group (all eight ids equal): one face
+            m += np.uint64((lw[lrow + j] | (words[j] & _INNER_FLAGS)) != 0)
+        for i in range(m):
+            j = glist[i]
+            gu = rowg + j
+            x = np.uint64(0)
+            h = np.uint64(0)
+            pb = np.uint64(8) * gu
+            lb = cur + np.uint64(8) * j
+            for e in range(8):
+                mk = np.int64(lines[lb + np.uint64(e)])
+                k = np.int64(ids[pb + np.uint64(e)])
+                index = k + (f if mk & 2 else 0)
+                index = background if k < 0 else index
+                index = outline if mk & 1 else index
+                code = np.uint64(table[np.uint64(index)])
+                x |= (code & _BYTE) << np.uint64(56 - 8 * e)
+                h |= (code >> np.uint64(8)) << np.uint64(7 - e)
+            low[gu] = _transpose8(x)
+            high[gu] = np.uint8(h & _BYTE)
+        for j in range(np.uint64(g0), np.uint64(g1 + 1)):
+            lw[lrow + j] = 0  # row r's bytes become row r + 2's
 
 
 @njit(cache=True, nogil=True)
@@ -722,26 +937,36 @@ def face_quantities(face_cross, length, half_scale2, scale2, face_area, face_lay
 
 
 @njit(cache=True, nogil=True)
-def draw(X, Y, depth, tri, tri_face, face_offset, face_count, slot_key, slot_start, bits, dense, keys,
+def draw(X, Y, depth, tri, tri_face, face_offset, face_count, slot_key, slot_start, bits, dense,
+         classes, keys,
          key_edge, coplanar, edge_a, edge_b, edge_v, edge_creased, face_vstart, face_verts, table, with_outlines, ids, zbuf, line, low,
          high, row_lo, row_hi):
     """One frame into the planes: rasterise, outline, look up colours, pack.
 
-    ids (65536,) int32, zbuf (65536,) float64 and line (65536,) uint8 are work buffers kept
-    from frame to frame with row_lo, row_hi (256,) int64 (see rasterise: ids must be -1
-    outside the spans they give); low (8192,) uint64 and high (8192,) uint8 receive the planes.
+    ids (65536 + PAD,) int32, zbuf (65536 + PAD,) float64 and line (65536,) uint8 are work
+    buffers kept from frame to frame with row_lo, row_hi (256,) int64 (see rasterise: ids must
+    be -1 outside the spans they give); low (8192,) uint64 and high (8192,) uint8 receive the
+    planes. With outlines, scenes of up to fast.DENSE_FACES faces go through `outline_compose`
+    (classes: their face-pair classes, kept per thread, see classify_pairs), larger ones through
+    `outlines` (the face pairs' hash) and `compose`.
     """
     rasterise(X, Y, depth, tri, tri_face, tri_face, face_offset, ids, zbuf, row_lo, row_hi)
-    clear_lines(line, row_lo, row_hi)
-    if with_outlines:
-        outlines(ids, zbuf, face_count, slot_key, slot_start, bits, dense, keys, key_edge, coplanar,
-                 edge_a, edge_b, edge_v, edge_creased, face_vstart, face_verts, X, Y, line, row_lo, row_hi)
-    compose(ids, line, table, face_count, low, high, row_lo, row_hi)
+    if with_outlines and bits == 0:
+        outline_compose(ids, zbuf, face_count, dense, classes, keys, key_edge, coplanar, edge_a,
+                        edge_b, edge_v, edge_creased, face_vstart, face_verts, X, Y, table, low,
+                        high, row_lo, row_hi)
+    else:
+        clear_lines(line, row_lo, row_hi)
+        if with_outlines:
+            outlines(ids, zbuf, face_count, slot_key, slot_start, bits, keys, key_edge, coplanar,
+                     edge_v, edge_creased, X, Y, line, row_lo, row_hi)
+        compose(ids, line, table, face_count, low, high, row_lo, row_hi)
 
 
 @njit(cache=True, nogil=True)
 def frame(p, scale, cx, cy, half_scale2, scale2, tri, tri_face, face_count, face_area,
-          face_layer, layer_eps, nudge, coplanar_limit, edge_a, edge_b, slot_key, slot_start, bits, dense, keys, key_edge, edge_v,
+          face_layer, layer_eps, nudge, coplanar_limit, edge_a, edge_b, slot_key, slot_start, bits,
+          dense, classes, keys, key_edge, edge_v,
           edge_creased, face_vstart, face_verts, colours, with_outlines, ids, zbuf, line, low, high, row_lo, row_hi):
     """One whole frame from view-space positions p (3, n): everything `fast.draw_packed` did
     around `draw` (face_cross, the norms, face_quantities, the coplanarity dot products,
@@ -790,10 +1015,27 @@ def frame(p, scale, cx, cy, half_scale2, scale2, tri, tri_face, face_count, face
     table = np.empty(2 * f + 2, dtype=np.uint16)
     colour_table(front, brightness, colours[0], colours[1], colours[2], colours[3], colours[4],
                  table)
-    draw(X, Y, depth, tri, tri_face, offset, f, slot_key, slot_start, bits, dense, keys, key_edge,
+    draw(X, Y, depth, tri, tri_face, offset, f, slot_key, slot_start, bits, dense, classes, keys,
+         key_edge,
          coplanar, edge_a, edge_b, edge_v, edge_creased, face_vstart, face_verts, table, with_outlines, ids, zbuf, line, low, high,
          row_lo, row_hi)
     return 0
+
+
+@njit(cache=True, nogil=True)
+def frame_from(positions, rotation, pivot, scale, cx, cy, half_scale2, scale2, tri, tri_face,
+               face_count, face_area, face_layer, layer_eps, nudge, coplanar_limit, edge_a,
+               edge_b, slot_key, slot_start, bits, dense, classes, keys, key_edge, edge_v,
+               edge_creased, face_vstart, face_verts, colours, with_outlines, ids, zbuf, line,
+               low, high, row_lo, row_hi):
+    """`frame` from model positions (3, n): view_space here, then the frame."""
+    p = np.empty((3, positions.shape[1]))
+    view_space(positions, rotation, pivot, p)
+    return frame(p, scale, cx, cy, half_scale2, scale2, tri, tri_face, face_count, face_area,
+                 face_layer, layer_eps, nudge, coplanar_limit, edge_a, edge_b, slot_key,
+                 slot_start, bits, dense, classes, keys, key_edge, edge_v, edge_creased,
+                 face_vstart, face_verts, colours, with_outlines, ids, zbuf, line, low, high,
+                 row_lo, row_hi)
 
 
 @njit(cache=True, nogil=True)

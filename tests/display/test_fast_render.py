@@ -96,6 +96,22 @@ def test_random_crumpled_sheets_match_the_reference(seed, numpy_only):
                           numpy_only(render_ids_reference, scene, positions, view))
 
 
+@pytest.mark.parametrize("n, seed", [(12, 0), (12, 1), (17, 2), (17, 3)])
+def test_sheets_either_side_of_the_dense_limit_match_the_reference(n, seed, numpy_only):
+    """The kernels look face pairs up two ways by face count: one class per pair and frame (up
+    to fast.DENSE_FACES = 512: n = 12 gives 288 faces), or the hash, each boundary of a pair
+    with an edge tested (above: n = 17 gives 578); each must give the reference's frame,
+    outlines and crease lines included."""
+    assert 2 * 12 ** 2 <= fast.DENSE_FACES < 2 * 17 ** 2
+    rng = np.random.default_rng(500 + seed)
+    scene, positions = random_sheet(rng, n)
+    for theta in (-30.0, 0.0, 150.0):
+        view = View(theta_deg=theta, pivot=(0.5, 0.5, 0.0), scale=180.0, centre=(128.0, 128.0))
+        palette = Palette(crease=None if seed % 2 else (0, 7, 0))
+        same_frame(render(scene, positions, view, palette),
+                   numpy_only(render_reference, scene, positions, view, palette))
+
+
 def test_pixel_centres_on_edges_and_grid_aligned_sheets(numpy_only):
     """Scale 1 and whole-number positions put vertices and edges exactly on pixel centres."""
     rng = np.random.default_rng(99)
@@ -141,7 +157,7 @@ def test_frame_store_packing_matches_numpy(numpy_only):
 @pytest.mark.parametrize("seed", range(12))
 def test_face_pairs_decided_per_frame_agree_with_each_boundarys_test(seed):
     """outline.py hides a boundary on a flat interior edge (its midpoint within ON_EDGE of the
-    edge). The kernels decide most face pairs once per frame (`_jit.pair_class`); wherever
+    edge). The kernels decide most face pairs once per frame (`_jit.classify_pairs`); wherever
     they do, every boundary of the pair in the id buffer gets the reference's own answer.
     Sheets flat with their vertices jittered in the plane (obtuse triangles), or folded flat
     over themselves (coplanar faces overlapping), are where a per-pair rule could go wrong."""
@@ -169,15 +185,20 @@ def test_face_pairs_decided_per_frame_agree_with_each_boundarys_test(seed):
     coplanar = np.abs(np.einsum("ij,ij->i", n[arrays.edge_a], n[arrays.edge_b])) > 1 - 1e-9
     f = scene.face_count
     want = np.minimum(ip, iq) * f + np.maximum(ip, iq)
+    classes = np.full((f + 1) ** 2, _jit.OUTLINE, dtype=np.uint8)
+    _jit.classify_pairs(classes, f, arrays.keys, arrays.key_edge, coplanar, arrays.edge_a,
+                        arrays.edge_b, arrays.edge_v, arrays.edge_creased, arrays.face_vstart,
+                        arrays.face_verts, faces.X, faces.Y)
     decided = 0
     for key in np.unique(want):
         start = int(np.searchsorted(arrays.keys, key))
+        a, b = divmod(int(key), f)
+        got = classes[(a + 1) * (f + 1) + b + 1]
         if start == arrays.keys.size or arrays.keys[start] != key:
             assert not hidden[want == key].any()  # no shared edge: always an outline
+            assert got == _jit.OUTLINE
             continue
-        got = _jit.pair_class(start, arrays.keys, arrays.key_edge, coplanar, arrays.edge_a,
-                              arrays.edge_b, arrays.edge_v, arrays.edge_creased,
-                              arrays.face_vstart, arrays.face_verts, faces.X, faces.Y)
+        assert classes[(b + 1) * (f + 1) + a + 1] == got  # either order of the pair
         at = want == key
         if got == _jit.TEST_EACH:
             continue
@@ -187,3 +208,22 @@ def test_face_pairs_decided_per_frame_agree_with_each_boundarys_test(seed):
         assert (creased[at] == (got == _jit.CREASE_LINE)).all(), (key, got)
     if seed % 2 == 0:  # the flat sheets have pairs decided flat: the rule was put to the test
         assert decided > 0
+
+
+def test_view_space_in_the_kernel_is_numpys_matmul_bit_for_bit():
+    """projection.view_space is R_x(theta) (p - pivot) by numpy's matmul (BLAS, here a fused
+    multiply-add chain per element); the kernel computes it itself only when fast's probe
+    found the two equal, and then it must be equal on the views and models drawn."""
+    from origami_repl.display import _jit
+    from origami_repl.display.projection import view_space
+
+    if not fast._matmul:
+        pytest.skip("this numpy's matmul is not the kernel's arithmetic: numpy does it")
+    rng = np.random.default_rng(77)
+    for n in (1, 3, 10, 121, 578):
+        positions = rng.normal(0, 80, size=(3, n))
+        view = View(theta_deg=float(rng.uniform(-180, 180)),
+                    pivot=tuple(rng.normal(0, 50, 3)), scale=1.0, centre=(128.0, 128.0))
+        got = np.empty((3, n))
+        _jit.view_space(positions, fast._view_of(view)[0], np.asarray(view.pivot), got)
+        assert np.array_equal(got, view_space(positions, view))
