@@ -258,12 +258,24 @@ def _flat_edge(start, want, mid_x, mid_y, keys, key_edge, coplanar, edge_v, edge
         elif t > 1.0:
             t = 1.0
         if _within_one(mid_x - (ax + t * vx), mid_y - (ay + t * vy)):
-            result |= 3 if edge_creased[e] else 1
+            if edge_creased[e]:
+                result |= CREASE_RISING if _rising(vx, vy) else CREASE_LINE
+            else:
+                result |= HIDDEN
     return result
+
+
+@njit(cache=True, nogil=True, inline="always")
+def _rising(vx, vy):
+    """Whether an edge of screen direction (vx, vy) rises taken left to right (a vertical one
+    counts): its crease line then goes on the left pixel of a left-right pair. Reference:
+    outline._flat_edges."""
+    return vx * vy > 0 or vx == 0
 
 
 # Per-pair classes of `pair_class`: what every boundary between two faces is, this frame.
 OUTLINE, HIDDEN, CREASE_LINE, TEST_EACH, UNKNOWN = 0, 1, 3, 4, 255
+CREASE_RISING = 7  # a crease line on an edge rising left to right (bit 4 on CREASE_LINE)
 # Screen coordinates beyond this leave the pair test to each boundary (see pair_class).
 PAIR_COORD_LIMIT = 1e6
 PAIR_TOL = 1e-6  # screen units a face's vertex may lie beyond the edge's band or line
@@ -303,7 +315,11 @@ def pair_class(start, keys, key_edge, coplanar, edge_a, edge_b, edge_v, edge_cre
         return OUTLINE
     e = key_edge[start]
     if j - start == 1 and _one_band(e, edge_a, edge_b, edge_v, face_vstart, face_verts, X, Y):
-        return CREASE_LINE if edge_creased[e] else HIDDEN
+        if not edge_creased[e]:
+            return HIDDEN
+        vx = X[edge_v[e, 1]] - X[edge_v[e, 0]]
+        vy = Y[edge_v[e, 1]] - Y[edge_v[e, 0]]
+        return CREASE_RISING if _rising(vx, vy) else CREASE_LINE
     return TEST_EACH
 
 
@@ -452,8 +468,9 @@ def outlines(ids, zbuf, face_count, slot_key, slot_start, bits, dense, keys, key
                                                coplanar, edge_v, edge_creased, X, Y)
                     if found == OUTLINE:
                         line[mark] |= 1
-                    elif found == CREASE_LINE:
-                        line[mark] |= 2
+                    elif found & 2:
+                        # in one plane the line keeps to the left of its edge (outline_masks)
+                        line[p if half == 0 and found == CREASE_RISING else q] |= 2
 
 
 @njit(cache=True, nogil=True)

@@ -7,7 +7,9 @@ sits on the paper, not on the background beside it.
 
 One exception: where the two faces share an interior edge, lie in one plane in this frame, and
 the pixel boundary lies on that edge's projection, the edge is no visible edge of the paper.
-It is not drawn, or drawn as a thin crease line if the paper remembers the fold there.
+It is not drawn, or drawn as a thin crease line if the paper remembers the fold there, on the
+pixel left of the edge taken left to right on the screen: in one plane "the nearer pixel" is
+only rounding, which would let the line wander from side to side.
 """
 
 from __future__ import annotations
@@ -38,6 +40,11 @@ def _changes(ids: np.ndarray) -> tuple[np.ndarray, np.ndarray, np.ndarray, np.nd
     return p, q, mid_x, mid_y
 
 
+def horizontal_pairs(ids: np.ndarray) -> int:
+    """How many of `_changes`' pairs (the first ones) are left-right neighbours."""
+    return int(np.count_nonzero(ids[:, :-1] != ids[:, 1:]))
+
+
 def _segment_distance(px, py, ax, ay, bx, by) -> np.ndarray:
     """Distance from points P to segments AB, all arrays of one length."""
     vx, vy = bx - ax, by - ay
@@ -49,12 +56,13 @@ def _segment_distance(px, py, ax, ay, bx, by) -> np.ndarray:
 
 
 def _flat_edges(scene: Scene, faces: ProjectedFaces, fa, fb, mid_x, mid_y):
-    """For face pairs (fa, fb) at boundary midpoints: (on a flat interior edge, that edge creased)."""
+    """For face pairs (fa, fb) at boundary midpoints: (on a flat interior edge, that edge
+    creased, that edge rising left to right on the screen)."""
     edge_faces = np.asarray(scene.edge_faces, dtype=np.int64).reshape(-1, 2)
     hidden = np.zeros(fa.size, dtype=bool)
     creased = np.zeros(fa.size, dtype=bool)
     if edge_faces.shape[0] == 0 or fa.size == 0:
-        return hidden, creased
+        return hidden, creased, np.zeros(fa.size, dtype=bool)
     n = faces.normals
     coplanar = np.abs(np.einsum("ij,ij->i", n[edge_faces[:, 0]], n[edge_faces[:, 1]])) > COPLANAR
     edge_index = np.flatnonzero(coplanar)
@@ -76,7 +84,15 @@ def _flat_edges(scene: Scene, faces: ProjectedFaces, fa, fb, mid_x, mid_y):
     edge_creased = np.asarray(scene.edge_creased, dtype=bool)[edge]
     hidden = np.bincount(owner[near], minlength=fa.size) > 0
     creased = np.bincount(owner[near & edge_creased], minlength=fa.size) > 0
-    return hidden, creased
+    # Whether the edge rises taken left to right on the screen (a vertical one counts as
+    # rising): that puts its crease line on one side, see `outline_masks`. Collinear edges of
+    # one pair agree.
+    dx = X[ends[:, 1]] - X[ends[:, 0]]
+    dy = Y[ends[:, 1]] - Y[ends[:, 0]]
+    pick = near & edge_creased
+    rising = np.zeros(fa.size, dtype=bool)
+    rising[owner[pick]] = (dx[pick] * dy[pick] > 0) | (dx[pick] == 0)
+    return hidden, creased, rising
 
 
 def outline_masks(scene: Scene, faces: ProjectedFaces, ids: np.ndarray,
@@ -92,11 +108,18 @@ def outline_masks(scene: Scene, faces: ProjectedFaces, ids: np.ndarray,
     both = (ip >= 0) & (iq >= 0)
     hidden = np.zeros(p.size, dtype=bool)
     creased = np.zeros(p.size, dtype=bool)
-    hidden[both], creased[both] = _flat_edges(scene, faces, ip[both], iq[both], mid_x[both],
-                                              mid_y[both])
+    rising = np.zeros(p.size, dtype=bool)
+    hidden[both], creased[both], rising[both] = _flat_edges(scene, faces, ip[both], iq[both],
+                                                            mid_x[both], mid_y[both])
     outline = np.zeros(SIZE * SIZE, dtype=bool)
     outline[mark[~hidden]] = True
+    # A crease between two faces in one plane: which pixel is nearer is rounding noise there,
+    # which let the line wander from side to side. It goes on the left of the edge taken left
+    # to right on the screen (above a shallow one), decided exactly by the signs of the edge's
+    # direction: of a left-right pair, p (the left pixel) iff the edge rises; of a lower-upper
+    # pair, always q (the upper one).
+    on_p = (np.arange(p.size) < horizontal_pairs(ids)) & rising
     crease = np.zeros(SIZE * SIZE, dtype=bool)
-    crease[mark[hidden & creased]] = True
+    crease[np.where(on_p, p, q)[hidden & creased]] = True
     crease &= ~outline  # a pixel that is on a real edge too shows the edge
     return outline.reshape(SIZE, SIZE), crease.reshape(SIZE, SIZE)

@@ -162,7 +162,7 @@ def test_face_pairs_decided_per_frame_agree_with_each_boundarys_test(seed):
     ip, iq = ids.ravel()[p], ids.ravel()[q]
     both = (ip >= 0) & (iq >= 0)
     ip, iq, mid_x, mid_y = ip[both], iq[both], mid_x[both], mid_y[both]
-    hidden, creased = _flat_edges(scene, faces, ip, iq, mid_x, mid_y)
+    hidden, creased, rising = _flat_edges(scene, faces, ip, iq, mid_x, mid_y)
 
     arrays = fast.scene_arrays(scene)
     n = faces.normals
@@ -182,8 +182,10 @@ def test_face_pairs_decided_per_frame_agree_with_each_boundarys_test(seed):
         if got == _jit.TEST_EACH:
             continue
         decided += got != _jit.OUTLINE
-        expect_hidden = got in (_jit.HIDDEN, _jit.CREASE_LINE)
+        expect_hidden = got in (_jit.HIDDEN, _jit.CREASE_LINE, _jit.CREASE_RISING)
         assert (hidden[at] == expect_hidden).all(), (key, got)
-        assert (creased[at] == (got == _jit.CREASE_LINE)).all(), (key, got)
+        assert (creased[at] == (got in (_jit.CREASE_LINE, _jit.CREASE_RISING))).all(), (key, got)
+        if got in (_jit.CREASE_LINE, _jit.CREASE_RISING):  # and the side its line is drawn on
+            assert (rising[at] == (got == _jit.CREASE_RISING)).all(), (key, got)
     if seed % 2 == 0:  # the flat sheets have pairs decided flat: the rule was put to the test
         assert decided > 0

@@ -5,6 +5,7 @@ import numpy as np
 from origami_repl.display.palette import Palette, shade
 from origami_repl.display.render import render, render_ids
 from scenes import (
+    make_scene,
     diagonal_fold_positions,
     index_of,
     square_one_face,
@@ -107,3 +108,29 @@ def test_outline_of_a_lower_layer_is_hidden_by_the_upper_one():
     # Below y = 0.25 nothing covers it and it is drawn.
     row, col = index_of(1.0, 0.1)
     assert is_colour(levels[row, col - 1:col + 2], OUTLINE).any()
+
+
+def _crease_pixels(scene, positions, view):
+    return is_colour(render(scene, positions, view, Palette(crease=(0, 7, 0))).levels(), (0, 7, 0))
+
+
+def test_a_crease_line_keeps_to_one_side_of_its_crease_whatever_the_face_numbers():
+    """Between two faces in one plane, "the nearer pixel" is rounding noise; the line is put on
+    the left of the crease taken left to right on the screen, so numbering the faces the other
+    way round (as a later fold's split does) does not move it, and it never wanders across."""
+    scene, positions = square_two_faces(creased=True)
+    swapped = make_scene([[0, 2, 3], [0, 1, 2]], [0, 1], [0.5, 0.5], edge_faces=[[1, 0]],
+                         edge_vertices=[[0, 2]], edge_creased=[True])
+    for theta in (25, -35, 50):
+        view = view_of(theta)
+        line = _crease_pixels(scene, positions, view)
+        assert line.sum() > 50
+        assert np.array_equal(line, _crease_pixels(swapped, positions, view))
+        # Every line pixel's centre lies on the left of (above) the crease A -> C on the screen.
+        from origami_repl.display.projection import project
+
+        X, Y, _ = project(positions, view)
+        (ax, ay), (cx, cy) = (X[0], Y[0]), (X[2], Y[2])
+        rows, cols = np.nonzero(line)
+        side = (cx - ax) * (rows + 1 - ay) - (cy - ay) * (cols + 1 - ax)
+        assert (side >= -1e-9).all()
