@@ -315,12 +315,24 @@ def _flat_edge(start, want, mid_x, mid_y, keys, key_edge, coplanar, edge_v, edge
         elif t > 1.0:
             t = 1.0
         if _within_one(mid_x - (ax + t * vx), mid_y - (ay + t * vy)):
-            result |= 3 if edge_creased[e] else 1
+            if edge_creased[e]:
+                result |= CREASE_RISING if _rising(vx, vy) else CREASE_LINE
+            else:
+                result |= HIDDEN
     return result
+
+
+@njit(cache=True, nogil=True, inline="always")
+def _rising(vx, vy):
+    """Whether an edge of screen direction (vx, vy) rises taken left to right (a vertical one
+    counts): its crease line then goes on the left pixel of a left-right pair. Reference:
+    outline._flat_edges."""
+    return vx * vy > 0 or vx == 0
 
 
 # Per-pair classes of `classify_pairs`: what every boundary between two faces is, this frame.
 OUTLINE, HIDDEN, CREASE_LINE, TEST_EACH = 0, 1, 3, 4
+CREASE_RISING = 7  # a crease line on an edge rising left to right (bit 4 on CREASE_LINE)
 # Screen coordinates beyond this leave the pair test to each boundary (see classify_pairs).
 PAIR_COORD_LIMIT = 1e6
 PAIR_TOL = 1e-6  # screen units a face's vertex may lie beyond the edge's band or line
@@ -410,7 +422,10 @@ def classify_pairs(classes, face_count, keys, key_edge, coplanar, edge_a, edge_b
                     else:
                         sb0, sb1 = s0, s1
                 if ok and ((sa0 >= -tol and sb1 <= tol) or (sa1 <= tol and sb0 >= -tol)):
-                    value = CREASE_LINE if edge_creased[e] else HIDDEN
+                    if not edge_creased[e]:
+                        value = HIDDEN
+                    else:
+                        value = CREASE_RISING if _rising(vx, vy) else CREASE_LINE
         a = np.uint64(keys[i] // face_count + 1)
         b = np.uint64(keys[i] % face_count + 1)
         classes[a * f1 + b] = value
@@ -497,8 +512,9 @@ def outlines(ids, zbuf, face_count, slot_key, slot_start, bits, keys, key_edge, 
                                                coplanar, edge_v, edge_creased, X, Y)
                     if found == OUTLINE:
                         line[mark] |= 1
-                    elif found == CREASE_LINE:
-                        line[mark] |= 2
+                    elif found & 2:
+                        # in one plane the line keeps to the left of its edge (outline_masks)
+                        line[p if half == 0 and found == CREASE_RISING else q] |= 2
 
 
 # The 8-byte word of a group's horizontal flags with the last byte (the flag between the
@@ -619,7 +635,11 @@ def outline_compose(ids, zbuf, face_count, dense, classes, keys, key_edge, copla
                     found = _flat_edge(start, want, c + 1.5 if half == 0 else c + 1.0,
                                        r + 1.0 if half == 0 else r + 1.5, keys, key_edge,
                                        coplanar, edge_v, edge_creased, X, Y)
-                # OUTLINE (0) -> bit 1, HIDDEN (1) -> nothing, CREASE_LINE (3) -> bit 2
+                # a crease line in one plane keeps to the left of its edge (outline_masks):
+                # pixel p of a left-right pair on a rising edge, else q
+                crease_mark = cur + cu if (half == 0) & (found == CREASE_RISING) else lq + cu
+                mark = crease_mark if found & 2 else mark
+                # OUTLINE (0) -> bit 1, HIDDEN (1) -> nothing, CREASE_LINE (3, 7) -> bit 2
                 lines[mark] |= np.uint8(found == OUTLINE) | np.uint8(found & 2)
         # row r's marks are final: compose it
         if row_lo[r] <= row_hi[r]:
