@@ -41,6 +41,9 @@ class _Leg:
         # other grid point, 33 fractions), the faces left still (t = 1/2 and 1), the seeds.
         self.grid_t = np.linspace(0.0, 1.0, GRID + 1)
         placed, gaps, rot, shift = self.kin.sample(self.grid_t)
+        # Kept: a frame asked on a grid point is this seed (a fraction's seed does not depend on
+        # the others sampled with it), so frames() need not walk the tree again for it.
+        self.placed = placed
         self.end, disagreement = placed[-1].copy(), float(gaps[-1])
         if disagreement > sheet.eps * 1e3:
             raise FoldError(f"{what}: the paper cannot take the fold angles asked for (it would tear or stretch)")
@@ -104,9 +107,19 @@ class _Leg:
         return path
 
     def seeded(self, t: np.ndarray) -> np.ndarray:
-        out = self.kin.positions_many(t)[0]
-        if not self.rigid:
-            out[:, :, self.fixed] = self.start[:, self.fixed]  # a shared corner may be placed by a moving face first
+        t = np.asarray(t, dtype=float).reshape(-1)
+        n = len(self.grid_t) - 1
+        g = np.clip(np.floor(t * n + 1e-12).astype(int), 0, n)
+        on = self.grid_t[g] == t  # exactly a grid point: its seed is at hand
+        out = np.empty((len(t),) + self.placed.shape[1:])
+        out[on] = self.placed[g[on]]
+        if not on.all():
+            off = np.flatnonzero(~on)
+            out[off] = self.kin.positions_many(t[off])[0]
+            if not self.rigid:
+                # A shared corner may be placed by a moving face first (the grid's seeds have
+                # this already).
+                out[np.ix_(off, np.arange(3), self.fixed)] = self.start[:, self.fixed]
         return out
 
     def frames(self, t: np.ndarray) -> np.ndarray:

@@ -648,6 +648,22 @@ def _trilaterate_many(c: np.ndarray, r: np.ndarray) -> np.ndarray:
     return np.stack([base + z[:, None] * ez, base - z[:, None] * ez], axis=1)
 
 
+def _track(start: np.ndarray, roots: np.ndarray) -> list[np.ndarray]:
+    """The side corner's place before each step of the walk: `start`, then each step's root
+    (roots (S, 2, 3), both places per step) nearer the place before. The distances are compared
+    squared, on Python floats (a loop of 180 steps; numpy's per-call cost was most of it)."""
+    rows = roots.tolist()
+    nx, ny, nz = start.tolist()
+    track = [start]
+    for s, ((ax, ay, az), (bx, by, bz)) in enumerate(rows):
+        da = (ax - nx) * (ax - nx) + (ay - ny) * (ay - ny) + (az - nz) * (az - nz)
+        db = (bx - nx) * (bx - nx) + (by - ny) * (by - ny) + (bz - nz) * (bz - nz)
+        k = 0 if da <= db else 1
+        track.append(roots[s, k])
+        nx, ny, nz = rows[s][k]
+    return track
+
+
 def _petal_poses(sheet: Sheet, g, xp, xq, xb, petal, vb: int, *sides) -> list[np.ndarray]:
     """Positions of the petal fold part way (at each of PETAL_KEYS degrees of the petal's turn).
     vb is the corner's vertex; each side is (wing faces, leg faces, crease end's place, its vertex).
@@ -679,11 +695,7 @@ def _petal_poses(sheet: Sheet, g, xp, xq, xb, petal, vb: int, *sides) -> list[np
             if v in petal_v:
                 centres[:, m] = turns @ (pos0[:, v] - xp) + xp
         roots = _trilaterate_many(centres, dist)
-        track = [pos0[:, ve]]  # the side corner's place before each step: the last step's choice
-        for both in roots:
-            near = track[-1]
-            track.append(both[0] if np.linalg.norm(both[0] - near) <= np.linalg.norm(both[1] - near) else both[1])
-        info.append((wing, leg, vp, ve, va, dist, track))
+        info.append((wing, leg, vp, ve, va, dist, _track(pos0[:, ve], roots)))
     out = []
     for n, theta in enumerate(steps):
         if not any(abs(theta - t) < 1e-9 for t in PETAL_KEYS):
