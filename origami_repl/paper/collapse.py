@@ -20,6 +20,7 @@ from typing import Mapping
 import numpy as np
 
 from ..errors import FoldError
+from . import kinematics_jit
 from .compound import vertex_names
 from .geometry import unit
 from .isometry import face_pairs, report
@@ -65,6 +66,7 @@ class FoldKinematics:
     stacked matmul per cycle length. numpy's stacked matmul calls the same BLAS routine per
     item as a lone 3 x 3 product does, so each sample's numbers are exactly those of composing
     its face motions one by one (tests/paper/test_kinematics.py compares with that loop).
+    With numba, sample() runs the same walk compiled (kinematics_jit), with the same numbers.
     """
 
     def __init__(self, sheet: Sheet, root: int, change: dict[tuple[int, int], float]):
@@ -102,6 +104,9 @@ class FoldKinematics:
                 axis, angle = self.turn[(g, e)]
                 turns.append((k, axis, angle, sheet.positions[:, e[0]]))
         turn_of = {k: i for i, (k, *_) in enumerate(turns)}
+        # The compiled walk's plan: each slot's parent and turning edge (-1: none), in tree order.
+        self._parent = np.array([0] + [slot[f] for _, f, _ in tree[1:]], dtype=np.int64)
+        self._turn_index = np.array([turn_of.get(k, -1) for k in range(len(tree))], dtype=np.int64)
         self._axis = np.array([a for _, a, _, _ in turns], dtype=float).reshape(-1, 3)
         self._angle = np.array([a for _, _, a, _ in turns], dtype=float)
         self._pivot = np.array([p for _, _, _, p in turns], dtype=float).reshape(-1, 3)
@@ -132,6 +137,8 @@ class FoldKinematics:
         self._first = first
         self._later = np.flatnonzero(first[vert] != np.arange(len(vert)))
         self._later_first = first[vert[self._later]]
+        self._inc_face = np.repeat(np.arange(len(faces), dtype=np.int64), [len(c) for c in faces])
+        self._inc_corner = np.ascontiguousarray(sheet.positions[:, vert].T)
 
     def _rotations(self, t: np.ndarray) -> np.ndarray:
         """(T, E, 3, 3): each turning edge's rotation at each fraction, as rotation_matrices
@@ -180,6 +187,14 @@ class FoldKinematics:
 
     def sample(self, t) -> tuple[np.ndarray, np.ndarray, np.ndarray, np.ndarray]:
         """positions_many(t) and the faces' motions(t) they come from."""
+        t = np.asarray(t, dtype=float).reshape(-1)
+        kernel = kinematics_jit.compiled()
+        if kernel is not None:
+            return kinematics_jit.walk(kernel, self, t)
+        return self.sample_numpy(t)
+
+    def sample_numpy(self, t) -> tuple[np.ndarray, np.ndarray, np.ndarray, np.ndarray]:
+        """sample(t) by numpy alone (the compiled walk gives these numbers bit for bit)."""
         t = np.asarray(t, dtype=float).reshape(-1)
         rot, shift = self.motions(t)
         placed = np.empty((len(t), self._incidences, 3))

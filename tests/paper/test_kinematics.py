@@ -79,6 +79,24 @@ def test_batched_positions_agree_with_turning_the_faces_one_by_one(monkeypatch, 
             assert one_gap == gaps[i]
 
 
+
+@pytest.mark.parametrize("session", ["preliminary_base.ori", "bird_base.ori", "inside_reverse.ori", "crane.ori",
+                                     "flapping_bird.ori", "preliminary_base_squash.ori"])
+def test_the_compiled_walk_gives_the_numpy_walks_numbers_bit_for_bit(monkeypatch, session):
+    # The legs' Newton starts near branch points, where a seed one rounding off can end a
+    # frame 1e-3 away: kinematics_jit must reproduce numpy's (BLAS's) every bit.
+    from origami_repl.paper import kinematics_jit
+
+    if kinematics_jit.compiled() is None:
+        pytest.skip("numba not available (or ORIGAMI_NO_JIT set)")
+    made = kinematics_built_by(monkeypatch, session)
+    assert made
+    t = np.concatenate([np.linspace(0.0, 1.0, 65), FRACTIONS])
+    for kin in made:
+        for got, want in zip(kin.sample(t), kin.sample_numpy(t)):
+            np.testing.assert_array_equal(got, want)
+
+
 def test_collapse_of_the_diagonal_turns_d_about_ac_as_fig5_does():
     """The diagonal fold B onto D made as a collapse of the pre-creased diagonal AC (the paper's
     Fig. 5): at half the turn corner D stands straight above the middle of AC, s/sqrt(2) high,
