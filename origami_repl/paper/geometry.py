@@ -10,6 +10,8 @@ from dataclasses import dataclass
 
 import numpy as np
 
+from . import overlap_jit
+
 
 @dataclass(frozen=True)
 class Tolerance:
@@ -138,6 +140,24 @@ def overlapping_polygons(polys: list[np.ndarray], eps: float, wanted: np.ndarray
     for i, p in enumerate(polys):
         verts[i, : len(p)] = p
         verts[i, len(p) :] = p[-1]
+    kernel = overlap_jit.compiled()
+    if kernel is not None:  # the same tests pair by pair, compiled (bit for bit these numbers)
+        margin = 1e-12 * max(1.0, float(np.abs(verts).max()))
+        cap = n * (n - 1) // 2
+        ii, jj = np.empty(cap, dtype=np.int64), np.empty(cap, dtype=np.int64)
+        unsure = np.empty(cap, dtype=np.bool_)
+        use = wanted is not None
+        m = kernel(verts, float(eps), margin, wanted if use else np.zeros((1, 1), dtype=np.bool_), use, ii, jj, unsure)
+        out = []
+        for i, j, u in zip(ii[:m].tolist(), jj[:m].tolist(), unsure[:m].tolist()):
+            if not u or convex_overlap(polys[i], polys[j], eps):
+                out.append((i, j))
+        return out
+    return _overlapping_numpy(polys, verts, eps, wanted)
+
+
+def _overlapping_numpy(polys, verts, eps, wanted) -> list[tuple[int, int]]:
+    """overlapping_polygons on (pairs, k, k) arrays, verts (n, k, 2) the padded polygons."""
     lo, hi = verts.min(axis=1), verts.max(axis=1)
     boxes = np.all((lo[:, None] < hi[None] - 0.5 * eps) & (lo[None] < hi[:, None] - 0.5 * eps), axis=2)
     if wanted is not None:

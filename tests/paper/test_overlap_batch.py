@@ -73,3 +73,15 @@ def test_random_polygons_touching_sharing_edges_and_barely_overlapping(seed):
     want = one_by_one(polys, eps)
     assert overlapping_polygons(polys, eps) == want
     assert overlapping_polygons(polys[:1], eps) == []
+    # The compiled pair loop (overlap_jit) and the numpy arrays decide every pair alike, with
+    # and without a mask of the pairs wanted (folds.py's buried-flap test passes one).
+    from origami_repl.paper import geometry
+
+    verts = np.empty((len(polys), 7, 2))
+    for i, p in enumerate(polys):
+        verts[i, : len(p)], verts[i, len(p):] = p, p[-1]
+    assert geometry._overlapping_numpy(polys, verts, eps, None) == want
+    wanted = rng.random((len(polys), len(polys))) < 0.3
+    masked = [(i, j) for i, j in want if wanted[i, j] or wanted[j, i]]
+    assert overlapping_polygons(polys, eps, wanted) == masked
+    assert geometry._overlapping_numpy(polys, verts, eps, wanted) == masked
