@@ -15,6 +15,7 @@ linearly), which leaves the flat start in the right direction and keeps the path
 from __future__ import annotations
 
 from collections import deque
+from functools import cached_property
 from typing import Mapping
 
 import numpy as np
@@ -58,6 +59,60 @@ def _tree(sheet: Sheet, root: int):
     return order
 
 
+
+class _Topology:
+    """What a face tree's walk needs of the faces alone (not their places): the BFS tree from
+    the root, each slot's parent, the tree levels, the face-vertex incidences."""
+
+    def __init__(self, sheet: Sheet, root: int):
+        self.tree = tree = _tree(sheet, root)
+        slot = {g: k for k, (g, _, _) in enumerate(tree)}  # face -> its place in the tree order
+        self.slot = np.array([slot.get(f, 0) for f in range(sheet.face_count)], dtype=int)
+        self.parent = np.array([0] + [slot[f] for _, f, _ in tree[1:]], dtype=np.int64)
+        depth = [0] * len(tree)
+        for k, (g, f, e) in enumerate(tree[1:], start=1):
+            depth[k] = depth[slot[f]] + 1
+        self.levels = []
+        for d in range(1, max(depth) + 1):
+            members = np.array([k for k in range(len(tree)) if depth[k] == d], dtype=int)
+            parents = np.array([slot[tree[k][1]] for k in members], dtype=int)
+            self.levels.append((members, parents))
+        # Incidences in face order, then cycle order: a vertex takes its place from the first
+        # face holding it, and the others are measured against that place.
+        faces = sheet.faces
+        starts = np.cumsum([0] + [len(c) for c in faces])
+        self.vert = vert = np.array([v for c in faces for v in c], dtype=int)
+        self.groups = []
+        for k in sorted({len(c) for c in faces}):
+            fs = [f for f, c in enumerate(faces) if len(c) == k]
+            cols = np.array([faces[f] for f in fs], dtype=int)  # (Fk, k)
+            where = (starts[fs][:, None] + np.arange(k)[None]).ravel()
+            self.groups.append((np.array(fs, dtype=int), cols, where))
+        first = np.full(sheet.vertex_count, -1, dtype=int)
+        held, at = np.unique(vert, return_index=True)  # each vertex's first incidence
+        first[held] = at
+        self.first = first
+        self.later = np.flatnonzero(first[vert] != np.arange(len(vert)))
+        self.later_first = first[vert[self.later]]
+        self.inc_face = np.repeat(np.arange(len(faces), dtype=np.int64), [len(c) for c in faces])
+
+
+_topologies: dict = {}  # (id(faces), vertex count, root) -> (faces, _Topology): the last few
+
+
+def _topology(sheet: Sheet, root: int) -> _Topology:
+    """The face tree's topology, shared by the sheets of one fold (a named fold's key legs all
+    start from sheets with the same faces tuple)."""
+    key = (id(sheet.faces), sheet.vertex_count, root)
+    got = _topologies.get(key)
+    if got is not None and got[0] is sheet.faces:
+        return got[1]
+    topo = _Topology(sheet, root)
+    if len(_topologies) >= 16:
+        _topologies.pop(next(iter(_topologies)))
+    _topologies[key] = (sheet.faces, topo)
+    return topo
+
 class FoldKinematics:
     """Faces placed by turning each tree edge by a fraction of its fold-angle change.
 
@@ -71,7 +126,8 @@ class FoldKinematics:
 
     def __init__(self, sheet: Sheet, root: int, change: dict[tuple[int, int], float]):
         self.sheet = sheet
-        self.tree = _tree(sheet, root)
+        topo = _topology(sheet, root)
+        self.tree = topo.tree
         if len(self.tree) != sheet.face_count:
             raise FoldError("the paper is in pieces; cannot collapse it")
         pos = sheet.positions
@@ -89,56 +145,51 @@ class FoldKinematics:
             cyc = sheet.faces[f]
             forward = cyc[(cyc.index(e[0]) + 1) % len(cyc)] == e[1]
             self.turn[(g, e)] = (axis, np.radians(delta) * (-1.0 if forward else 1.0))
-        self._plan()
+        self._plan(topo)
 
-    def _plan(self) -> None:
-        """Arrays for the batched walk: tree levels, the turning edges, face-vertex incidences."""
+    def _plan(self, topo: "_Topology") -> None:
+        """Arrays for the walk: the turning edges and the face corners' start places (the
+        tree's shape and the face-vertex incidences come with the topology)."""
         sheet, tree = self.sheet, self.tree
-        slot = {g: k for k, (g, _, _) in enumerate(tree)}  # face -> its place in the tree order
-        self._slot = np.array([slot[f] for f in range(sheet.face_count)], dtype=int)
-        depth = [0] * len(tree)
+        self._topo = topo
         turns = []  # (tree slot, axis, angle, pivot) of each turning edge
         for k, (g, f, e) in enumerate(tree[1:], start=1):
-            depth[k] = depth[slot[f]] + 1
             if (g, e) in self.turn:
                 axis, angle = self.turn[(g, e)]
                 turns.append((k, axis, angle, sheet.positions[:, e[0]]))
-        turn_of = {k: i for i, (k, *_) in enumerate(turns)}
-        # The compiled walk's plan: each slot's parent and turning edge (-1: none), in tree order.
-        self._parent = np.array([0] + [slot[f] for _, f, _ in tree[1:]], dtype=np.int64)
-        self._turn_index = np.array([turn_of.get(k, -1) for k in range(len(tree))], dtype=np.int64)
+        self._turn_of = {k: i for i, (k, *_) in enumerate(turns)}
+        self._slot, self._parent = topo.slot, topo.parent
+        # The compiled walk's plan: each slot's turning edge (-1: none), in tree order.
+        self._turn_index = np.array([self._turn_of.get(k, -1) for k in range(len(tree))], dtype=np.int64)
         self._axis = np.array([a for _, a, _, _ in turns], dtype=float).reshape(-1, 3)
         self._angle = np.array([a for _, _, a, _ in turns], dtype=float)
         self._pivot = np.array([p for _, _, _, p in turns], dtype=float).reshape(-1, 3)
-        self._levels = []
-        for d in range(1, max(depth) + 1):
-            members = np.array([k for k in range(len(tree)) if depth[k] == d], dtype=int)
-            parents = np.array([slot[tree[k][1]] for k in members], dtype=int)
-            turning = np.array([k in turn_of for k in members], dtype=bool)
-            which = np.array([turn_of[k] for k in members if k in turn_of], dtype=int)
-            self._levels.append((members, parents, turning, which))
-        # Incidences in face order, then cycle order: a vertex takes its place from the first
-        # face holding it, and the others are measured against that place.
-        faces = sheet.faces
-        starts = np.cumsum([0] + [len(c) for c in faces])
-        vert = np.array([v for c in faces for v in c], dtype=int)
-        self._groups = []
-        for k in sorted({len(c) for c in faces}):
-            fs = [f for f, c in enumerate(faces) if len(c) == k]
-            cols = np.array([faces[f] for f in fs], dtype=int)  # (Fk, k)
+        self._incidences = len(topo.vert)
+        self._first, self._later, self._later_first = topo.first, topo.later, topo.later_first
+        self._inc_face = topo.inc_face
+        self._inc_corner = np.ascontiguousarray(sheet.positions[:, topo.vert].T)
+
+    @cached_property
+    def _levels(self) -> list:
+        """The numpy walk's tree levels: (members, parents, turning, which) per depth."""
+        topo, turn_of = self._topo, self._turn_of
+        out = []
+        for members, parents in topo.levels:
+            turning = np.array([k in turn_of for k in members.tolist()], dtype=bool)
+            which = np.array([turn_of[k] for k in members.tolist() if k in turn_of], dtype=int)
+            out.append((members, parents, turning, which))
+        return out
+
+    @cached_property
+    def _groups(self) -> list:
+        """The numpy walk's faces by cycle length: (faces, their (3, k) corner blocks, where
+        their incidences go)."""
+        out = []
+        for fs, cols, where in self._topo.groups:
             # Each face's corners as a (3, k) C-ordered block, as the lone product gets them.
-            corners = np.ascontiguousarray(sheet.positions[:, cols].transpose(1, 0, 2))
-            where = (starts[fs][:, None] + np.arange(k)[None]).ravel()
-            self._groups.append((np.array(fs, dtype=int), corners, where))
-        first = np.full(sheet.vertex_count, -1, dtype=int)
-        held, at = np.unique(vert, return_index=True)  # each vertex's first incidence
-        first[held] = at
-        self._incidences = len(vert)
-        self._first = first
-        self._later = np.flatnonzero(first[vert] != np.arange(len(vert)))
-        self._later_first = first[vert[self._later]]
-        self._inc_face = np.repeat(np.arange(len(faces), dtype=np.int64), [len(c) for c in faces])
-        self._inc_corner = np.ascontiguousarray(sheet.positions[:, vert].T)
+            corners = np.ascontiguousarray(self.sheet.positions[:, cols].transpose(1, 0, 2))
+            out.append((fs, corners, where))
+        return out
 
     def _rotations(self, t: np.ndarray) -> np.ndarray:
         """(T, E, 3, 3): each turning edge's rotation at each fraction, as rotation_matrices

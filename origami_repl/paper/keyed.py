@@ -59,16 +59,19 @@ class _Leg:
         # left free, Newton could turn a flat-folded layer a hair through the one under it).
         fixed = set(sheet.faces[root])
         at = [GRID // 2, GRID]  # t = 0.5 and 1
-        # np.allclose's test, face by face and at both fractions at once.
-        still = (np.isclose(rot[at], np.eye(3), atol=1e-12).all(axis=(2, 3))
-                 & np.isclose(shift[at], 0.0, atol=sheet.eps).all(axis=2))
-        for f in np.flatnonzero(still.any(axis=0)):
+        # np.allclose's test (|a - b| <= atol + 1e-5 |b|), face by face, both fractions at once.
+        eye = np.eye(3)
+        still = ((np.abs(rot[at] - eye) <= 1e-12 + 1e-5 * eye).all(axis=(2, 3))
+                 & (np.abs(shift[at]) <= sheet.eps).all(axis=2))
+        for f in np.flatnonzero(still.any(axis=0)).tolist():
             fixed.update(sheet.faces[f])
-        solved = np.array([v for v in range(sheet.vertex_count) if v not in fixed])
+        is_solved = np.ones(sheet.vertex_count, dtype=bool)
+        is_solved[list(fixed)] = False
+        solved = np.flatnonzero(is_solved)
         self.fixed = np.array(sorted(fixed), dtype=int)
         self.start = sheet.positions
         pairs = face_pairs(sheet)
-        keep = np.isin(pairs[:, 0], solved) | np.isin(pairs[:, 1], solved)
+        keep = is_solved[pairs[:, 0]] | is_solved[pairs[:, 1]]
         a, b = pairs[keep, 0], pairs[keep, 1]
         c = Constraints(a, b, np.linalg.norm(sheet.paper[a] - sheet.paper[b], axis=1), solved)
         self.c = c

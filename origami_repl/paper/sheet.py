@@ -75,12 +75,9 @@ class Sheet:
 
     @cached_property
     def edge_faces(self) -> dict[tuple[int, int], tuple[int, ...]]:
-        """Each edge (sorted vertex pair) -> the faces that have it (one on the boundary)."""
-        out: dict[tuple[int, int], list[int]] = {}
-        for f, cyc in enumerate(self.faces):
-            for a, b in zip(cyc, cyc[1:] + cyc[:1]):
-                out.setdefault(edge_key(a, b), []).append(f)
-        return {k: tuple(v) for k, v in out.items()}
+        """Each edge (sorted vertex pair) -> the faces that have it (one on the boundary).
+        Shared by the sheets with this faces tuple (read it, never change it)."""
+        return _of_faces(self.faces).edge_faces
 
     @cached_property
     def interior_edges(self) -> tuple[np.ndarray, np.ndarray]:
@@ -101,7 +98,7 @@ class Sheet:
     def cycles(self) -> tuple[np.ndarray, np.ndarray, np.ndarray]:
         """Every face edge as flat arrays (vertex, next vertex, face), so per-face sums are one
         bincount instead of a Python loop over faces."""
-        return face_cycles(self.faces)
+        return _of_faces(self.faces).cycles
 
     @cached_property
     def face_areas(self) -> np.ndarray:
@@ -132,7 +129,7 @@ class Sheet:
 
     @cached_property
     def _angle_plan(self) -> "_FoldAngles":
-        return _FoldAngles(self.faces, self.edge_faces)
+        return _of_faces(self.faces).angle_plan
 
     @cached_property
     def _own_fold_angles(self) -> Mapping[tuple[int, int], float]:
@@ -171,6 +168,47 @@ class Sheet:
         if abs(a) > 1e-6:
             return VALLEY if a > 0 else MOUNTAIN
         return FLAT if e in self.creases else UNCREASED
+
+
+class _FacesTopology:
+    """What depends on the faces alone, built once for all the sheets that share a faces tuple
+    (a fold's frames, a named fold's key states and the sheets rebuilt from them: the faces
+    tuple is handed on, and a sheet never changes)."""
+
+    def __init__(self, faces):
+        self._faces = faces
+
+    @cached_property
+    def edge_faces(self) -> dict[tuple[int, int], tuple[int, ...]]:
+        out: dict[tuple[int, int], list[int]] = {}
+        for f, cyc in enumerate(self._faces):
+            for a, b in zip(cyc, cyc[1:] + cyc[:1]):
+                out.setdefault(edge_key(a, b), []).append(f)
+        return {k: tuple(v) for k, v in out.items()}
+
+    @cached_property
+    def cycles(self) -> tuple[np.ndarray, np.ndarray, np.ndarray]:
+        return face_cycles(self._faces)
+
+    @cached_property
+    def angle_plan(self) -> "_FoldAngles":
+        return _FoldAngles(self._faces, self.edge_faces)
+
+
+_topologies: dict[int, tuple[tuple, _FacesTopology]] = {}  # id(faces) -> (faces, its topology)
+
+
+def _of_faces(faces) -> _FacesTopology:
+    """The shared topology of a faces tuple (the last 32 tuples asked about are kept; each entry
+    holds its tuple, so an id is never reused while it is there)."""
+    got = _topologies.get(id(faces))
+    if got is not None and got[0] is faces:
+        return got[1]
+    topo = _FacesTopology(faces)
+    if len(_topologies) >= 32:
+        _topologies.pop(next(iter(_topologies)))
+    _topologies[id(faces)] = (faces, topo)
+    return topo
 
 
 def face_cycles(faces) -> tuple[np.ndarray, np.ndarray, np.ndarray]:

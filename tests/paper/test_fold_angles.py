@@ -51,3 +51,27 @@ def test_a_half_fold_reads_90_degrees_and_the_flat_fold_its_sense_from_the_layer
     angles[e] = 0.0
     assert flat.settled_fold_angles()[e] == 180.0 and abs(flat.fold_angles()[e]) > 179.0
     assert flat.edge_kind(e) == "V"
+
+
+@pytest.mark.parametrize("session", ["bird_base.ori", "crane.ori", "rabbit_ear.ori"])
+def test_sheets_sharing_a_faces_tuple_share_its_edges_and_no_other_sheets_do(session):
+    # A sheet's edge_faces, cycles and fold-angle plan come from a cache keyed by its faces tuple
+    # (sheet._of_faces): every state of a session must read exactly what its own faces give.
+    from origami_repl.paper import sheet as sheet_mod
+
+    doc = Interpreter(base_dir=ROOT / "sessions").load_file(ROOT / "sessions" / session)
+    for step in doc.steps:
+        for sheet in (step.start, step.end):
+            want: dict = {}
+            for f, cyc in enumerate(sheet.faces):
+                for a, b in zip(cyc, cyc[1:] + cyc[:1]):
+                    want.setdefault((min(a, b), max(a, b)), []).append(f)
+            assert sheet.edge_faces == {e: tuple(fs) for e, fs in want.items()}, step.text
+            for got, ref in zip(sheet.cycles, sheet_mod.face_cycles(sheet.faces)):
+                np.testing.assert_array_equal(got, ref)
+    # Equal faces in a different tuple get their own entry; the same tuple, the same one.
+    faces = ((0, 1, 2), (0, 2, 3))
+    copy = tuple(tuple(c) for c in [list(c) for c in faces])
+    assert copy == faces and copy is not faces
+    assert sheet_mod._of_faces(faces) is sheet_mod._of_faces(faces)
+    assert sheet_mod._of_faces(copy) is not sheet_mod._of_faces(faces)
