@@ -11,13 +11,11 @@ vertex.
 
 Bit for bit: the Newton legs seeded from these positions start near branch points, where a seed
 a rounding away can end a frame 1e-3 away (and change a picture), so every number is the numpy
-walk's. numpy hands each small product to OpenBLAS, which fuses multiply-adds in a fixed order:
-a (3, 3) @ (3, k) matrix product (gemm) as fma(a2, b2, fma(a1, b1, a0 * b0)), a (3, 3) @ (3, 1)
-one (numpy calls gemv) as fma(a2, b2, fma(a0, b0, a1 * b1)); the kernel does the same with
-LLVM's fma, and numpy's elementwise steps as plain operations (numba does not contract them
-without fastmath). sin and cos come from numpy (its SIMD versions may differ from libm's in the
-last bit). Those orders are this machine's BLAS's: compiled() probes numpy's products first and
-keeps the numpy walk where they differ. tests/paper/test_kinematics.py checks the kernel against
+walk's. numpy hands each small product to OpenBLAS, which fuses multiply-adds in a fixed order;
+the kernel's products are blas_jit's, which reproduce it (and are None, keeping the numpy walk,
+where a BLAS sums otherwise), and numpy's elementwise steps are plain operations (numba does
+not contract them without fastmath). sin and cos come from numpy (its SIMD versions may differ
+from libm's in the last bit). tests/paper/test_kinematics.py checks the kernel against
 the numpy walk for equality on every face tree the shipped sessions build.
 
 numba is imported on the first call, not with the package; without numba, or with
@@ -50,44 +48,13 @@ def compiled():
 
 
 def _build(njit):
-    from numba import types
-    from numba.extending import intrinsic
+    from . import blas_jit
 
-    @intrinsic
-    def fma(typingctx, a, b, c):  # one rounding of a * b + c, as the BLAS kernels do
-        sig = types.float64(types.float64, types.float64, types.float64)
-
-        def codegen(context, builder, signature, args):
-            return builder.fma(*args)
-
-        return sig, codegen
-
-    jit = njit(cache=True, nogil=True, error_model="numpy")
-
-    @jit
-    def gemm(a, i, b0, b1, b2):  # row i of a times the column (b0, b1, b2), as dgemm sums it
-        return fma(a[i, 2], b2, fma(a[i, 1], b1, a[i, 0] * b0))
-
-    @jit
-    def gemv(a, i, x0, x1, x2):  # row i of a times the vector (x0, x1, x2), as dgemv sums it
-        return fma(a[i, 2], x2, fma(a[i, 0], x0, a[i, 1] * x1))
-
-    @jit
-    def products(a, b, x, ab, ax):  # the probe below: a @ b and a @ x item by item
-        for n in range(a.shape[0]):
-            for i in range(3):
-                ax[n, i] = gemv(a[n], i, x[n, 0], x[n, 1], x[n, 2])
-                for j in range(3):
-                    ab[n, i, j] = gemm(a[n], i, b[n, 0, j], b[n, 1, j], b[n, 2, j])
-
-    # The orders above are this machine's OpenBLAS's; another BLAS may sum otherwise, and then
-    # the numpy walk stays (its numbers are the ones the sessions' frames were made with).
-    rng = np.random.default_rng(7)
-    a, b, x = rng.standard_normal((64, 3, 3)), rng.standard_normal((64, 3, 3)), rng.standard_normal((64, 3))
-    ab, ax = np.empty((64, 3, 3)), np.empty((64, 3))
-    products(a, b, x, ab, ax)
-    if not (np.array_equal(ab, a @ b) and np.array_equal(ax, (a @ x[..., None])[..., 0])):
+    got = blas_jit.helpers(njit)
+    if got is None:  # this BLAS sums otherwise: the numpy walk stays
         return None
+    _, gemm, gemv, _ = got
+    jit = njit(cache=True, nogil=True, error_model="numpy")
 
     @jit
     def kernel(sin, cos, parent, turn, axis, pivot, face_slot, inc_face, inc_corner, first, later, later_first,

@@ -15,6 +15,7 @@ from typing import Mapping
 
 import numpy as np
 
+from . import angles_jit
 from .geometry import TOL, newell_normal
 
 # Edge kinds as the FOLD format spells them: Boundary, Mountain, Valley, Flat (a remembered
@@ -286,6 +287,9 @@ class _FoldAngles:
             b.append(tail)
         self.f, self.g = np.array(f, dtype=int), np.array(g, dtype=int)
         self.a, self.b = np.array(a, dtype=int), np.array(b, dtype=int)
+        # Every face's cycle end to end, for the compiled kernel.
+        self.verts = np.array([v for c in faces for v in c], dtype=int)
+        self.starts = np.cumsum([0] + [len(c) for c in faces]).astype(int)
 
     def normals(self, pos: np.ndarray) -> np.ndarray:
         """(f, 3) each face's _unit_normal."""
@@ -301,6 +305,17 @@ class _FoldAngles:
         return out
 
     def angles(self, pos: np.ndarray) -> dict[tuple[int, int], float]:
+        if not self.edges:
+            return {}
+        kernel = angles_jit.compiled()
+        if kernel is not None:  # the same numbers, compiled (angles_jit)
+            sin, cos = np.empty(len(self.edges)), np.empty(len(self.edges))
+            kernel(np.ascontiguousarray(pos, dtype=float), self.verts, self.starts, self.f, self.g, self.a, self.b, sin, cos)
+            return dict(zip(self.edges, np.degrees(np.arctan2(sin, cos)).tolist()))
+        return self.angles_numpy(pos)
+
+    def angles_numpy(self, pos: np.ndarray) -> dict[tuple[int, int], float]:
+        """angles(pos) by numpy alone."""
         if not self.edges:
             return {}
         normals = self.normals(pos)

@@ -95,6 +95,7 @@ def test_the_compiled_walk_gives_the_numpy_walks_numbers_bit_for_bit(monkeypatch
     for kin in made:
         for got, want in zip(kin.sample(t), kin.sample_numpy(t)):
             np.testing.assert_array_equal(got, want)
+            np.testing.assert_array_equal(np.signbit(got), np.signbit(want))  # zeros' signs too
 
 
 def test_collapse_of_the_diagonal_turns_d_about_ac_as_fig5_does():
