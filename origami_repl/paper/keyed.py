@@ -70,11 +70,7 @@ class _Leg:
         solved = np.flatnonzero(is_solved)
         self.fixed = np.array(sorted(fixed), dtype=int)
         self.start = sheet.positions
-        pairs = face_pairs(sheet)
-        keep = is_solved[pairs[:, 0]] | is_solved[pairs[:, 1]]
-        a, b = pairs[keep, 0], pairs[keep, 1]
-        c = Constraints(a, b, np.linalg.norm(sheet.paper[a] - sheet.paper[b], axis=1), solved)
-        self.c = c
+        self.c = c = _constraints(sheet, tuple(self.fixed.tolist()), is_solved, solved)
         placed[:, :, self.fixed] = self.start[:, self.fixed]  # the seeds, as seeded() makes them
         self.path = self._solve(sheet, names, what, placed)
 
@@ -148,6 +144,27 @@ class _Leg:
                     raise SolveError(f"no unstretched frame at {t[i]:.0%} of the fold (residual {r:.2g})")
             out[polish] = solved
         return out
+
+
+_made: dict = {}  # (id(faces), id(paper), fixed vertices) -> (faces, paper, Constraints): the last few
+
+
+def _constraints(sheet: Sheet, fixed: tuple, is_solved: np.ndarray, solved: np.ndarray) -> Constraints:
+    """The distance equations of the pairs sharing a face with a solved vertex in them. The legs
+    of one named fold mostly hold the same faces still, and share one Constraints then (and with
+    it the solver's plan for it, which is built per Constraints object)."""
+    key = (id(sheet.faces), id(sheet.paper), fixed)
+    got = _made.get(key)
+    if got is not None and got[0] is sheet.faces and got[1] is sheet.paper:
+        return got[2]
+    pairs = face_pairs(sheet)
+    keep = is_solved[pairs[:, 0]] | is_solved[pairs[:, 1]]
+    a, b = pairs[keep, 0], pairs[keep, 1]
+    c = Constraints(a, b, np.linalg.norm(sheet.paper[a] - sheet.paper[b], axis=1), solved)
+    if len(_made) >= 16:
+        _made.pop(next(iter(_made)))
+    _made[key] = (sheet.faces, sheet.paper, c)
+    return c
 
 
 class Path:

@@ -26,6 +26,7 @@ from typing import Mapping
 import numpy as np
 
 from ..errors import FoldError
+from . import track_jit
 from .folds import FoldSpec, _components, _lighter_side, _touching, resolve_crease
 from .compound import vertex_of
 from .geometry import orthonormal_frame, unit
@@ -35,7 +36,7 @@ from .motion import Step
 from .points import PaperPoint, lookup, position
 from .reverse_bend import bent_reverse
 from .reverse_path import check_layers_told, check_reverse_sense, flap_corner, reverse_keys
-from .sheet import Sheet, edge_key
+from .sheet import Sheet, _dots, edge_key
 from .split import split_faces
 
 FLAT = 180.0
@@ -650,17 +651,22 @@ def _trilaterate_many(c: np.ndarray, r: np.ndarray) -> np.ndarray:
 
 def _track(start: np.ndarray, roots: np.ndarray) -> list[np.ndarray]:
     """The side corner's place before each step of the walk: `start`, then each step's root
-    (roots (S, 2, 3), both places per step) nearer the place before. The distances are compared
-    squared, on Python floats (a loop of 180 steps; numpy's per-call cost was most of it)."""
-    rows = roots.tolist()
-    nx, ny, nz = start.tolist()
+    (roots (S, 2, 3), both places per step) nearer the place before (compiled where numba is,
+    track_jit: the same comparisons)."""
+    kernel = track_jit.compiled()
+    if kernel is None:
+        return _track_numpy(start, roots)
+    picks = np.empty(len(roots), dtype=np.int64)
+    kernel(np.ascontiguousarray(start, dtype=float), np.ascontiguousarray(roots, dtype=float), picks)
+    return [start] + list(roots[np.arange(len(roots)), picks])
+
+
+def _track_numpy(start: np.ndarray, roots: np.ndarray) -> list[np.ndarray]:
+    """_track by numpy: each step's nearer root by np.linalg.norm."""
     track = [start]
-    for s, ((ax, ay, az), (bx, by, bz)) in enumerate(rows):
-        da = (ax - nx) * (ax - nx) + (ay - ny) * (ay - ny) + (az - nz) * (az - nz)
-        db = (bx - nx) * (bx - nx) + (by - ny) * (by - ny) + (bz - nz) * (bz - nz)
-        k = 0 if da <= db else 1
-        track.append(roots[s, k])
-        nx, ny, nz = rows[s][k]
+    for both in roots:
+        near = track[-1]
+        track.append(both[0] if np.linalg.norm(both[0] - near) <= np.linalg.norm(both[1] - near) else both[1])
     return track
 
 
@@ -696,20 +702,54 @@ def _petal_poses(sheet: Sheet, g, xp, xq, xb, petal, vb: int, *sides) -> list[np
                 centres[:, m] = turns @ (pos0[:, v] - xp) + xp
         roots = _trilaterate_many(centres, dist)
         info.append((wing, leg, vp, ve, va, dist, _track(pos0[:, ve], roots)))
-    out = []
-    for n, theta in enumerate(steps):
-        if not any(abs(theta - t) < 1e-9 for t in PETAL_KEYS):
-            continue
-        r = rotation_matrices(axis, np.array([np.radians(sign * theta)]))[0]
-        pos = pos0.copy()
-        pos[:, petal_v] = r @ (pos0[:, petal_v] - xp[:, None]) + xp[:, None]
-        for wing, leg, vp, ve, va, dist, track in info:
-            e = _trilaterate(pos[:, [vp, vb, va]], dist, track[n])
-            for group, ref in ((wing, (vp, vb, ve)), (leg, (vp, va, ve))):
-                target = pos[:, list(ref)].copy()
-                target[:, 2 if ref[2] == ve else 0] = e
-                rr, tt = _kabsch(pos0[:, list(ref)], target)
-                gv = verts(group)
-                pos[:, gv] = rr @ pos0[:, gv] + tt
-        out.append(pos)
-    return out
+    # The key poses, all at once: each is built as one step of the walk builds its pose (the
+    # stacked products, solves and SVDs are numpy's per-item calls, so each key's numbers are
+    # those of building it alone; tests/paper/test_petal_poses.py holds them to the walk).
+    at = [n for n, theta in enumerate(steps) if any(abs(theta - t) < 1e-9 for t in PETAL_KEYS)]
+    r = rotation_matrices(axis, np.radians(sign * steps[at]))  # (K, 3, 3)
+    pos = np.repeat(pos0[None], len(at), axis=0)
+    pos[:, :, petal_v] = r @ (pos0[:, petal_v] - xp[:, None]) + xp[:, None]
+    for wing, leg, vp, ve, va, dist, track in info:
+        e = _trilaterate_keys(pos[:, :, [vp, vb, va]], dist, np.array([track[n] for n in at]))
+        for group, ref in ((wing, (vp, vb, ve)), (leg, (vp, va, ve))):
+            target = pos[:, :, list(ref)].copy()
+            target[:, :, 2 if ref[2] == ve else 0] = e
+            rr, tt = _kabsch_keys(pos0[:, list(ref)], target)
+            gv = verts(group)
+            pos[:, :, gv] = rr @ pos0[:, gv] + tt
+    return list(pos)
+
+
+def _trilaterate_keys(c: np.ndarray, r: np.ndarray, near: np.ndarray) -> np.ndarray:
+    """_trilaterate for K placements of the centres at once: c (K, 3, 3) (c[k][:, i] the i-th
+    centre), near (K, 3) -> (K, 3), each as _trilaterate computes it (its dot products and norms
+    as stacked (1, 3) @ (3, 1) products, which numpy hands to the BLAS dot np.dot uses)."""
+    c0, c1, c2 = c[:, :, 0], c[:, :, 1], c[:, :, 2]
+    ex = c1 - c0
+    ex = ex / np.sqrt(_dots(ex, ex))[:, None]
+    i = _dots(ex, c2 - c0)
+    ey = c2 - c0 - i[:, None] * ex
+    ey = ey / np.sqrt(_dots(ey, ey))[:, None]
+    ez = np.cross(ex, ey)
+    d = np.sqrt(_dots(c1 - c0, c1 - c0))
+    j = _dots(ey, c2 - c0)
+    x = (r[0] ** 2 - r[1] ** 2 + d**2) / (2 * d)
+    y = (r[0] ** 2 - r[2] ** 2 + i**2 + j**2 - 2 * i * x) / (2 * j)
+    z = np.sqrt(np.maximum(r[0] ** 2 - x**2 - y**2, 0.0))
+    base = c0 + x[:, None] * ex + y[:, None] * ey
+    up, down = base + (1.0 * z)[:, None] * ez, base + (-1.0 * z)[:, None] * ez
+    du, dd = up - near, down - near
+    return np.where((np.sqrt(_dots(du, du)) <= np.sqrt(_dots(dd, dd)))[:, None], up, down)
+
+
+def _kabsch_keys(src: np.ndarray, dst: np.ndarray):
+    """_kabsch of src (3, k) onto each of dst (K, 3, k): (K, 3, 3), (K, 3, 1), item by item
+    the same numbers (stacked SVDs, determinants and products are numpy's per-item calls)."""
+    sc, dc = src.mean(axis=1, keepdims=True), dst.mean(axis=2, keepdims=True)
+    u, _, vt = np.linalg.svd((src - sc) @ np.swapaxes(dst - dc, 1, 2))
+    ut, v = np.swapaxes(u, 1, 2), np.swapaxes(vt, 1, 2)
+    d = np.sign(np.linalg.det(v @ ut))
+    flip = np.zeros((len(dst), 3, 3))
+    flip[:, 0, 0], flip[:, 1, 1], flip[:, 2, 2] = 1.0, 1.0, d
+    r = v @ flip @ ut
+    return r, dc - r @ sc

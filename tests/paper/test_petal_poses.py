@@ -78,3 +78,51 @@ def test_key_poses_are_the_one_degree_walks(name, monkeypatch):
             u, w = xb - xp - ((xb - xp) @ axis) * axis, b - xp - ((b - xp) @ axis) * axis
             angle = np.degrees(np.arccos(np.clip(u @ w / (np.linalg.norm(u) * np.linalg.norm(w)), -1, 1)))
             assert angle == pytest.approx(key, abs=1e-7)
+
+
+@pytest.mark.parametrize("name", ["bird_base.ori", "crane.ori"])
+def test_the_walks_branch_choices_are_the_numpy_loops(name, monkeypatch):
+    # traditional._track (compiled where numba is, track_jit) picks each step's root as the
+    # plain np.linalg.norm loop does, on the sessions' walks and where both roots are as near.
+    calls = []
+    track = traditional._track
+
+    def recording(start, roots):
+        out = track(start, roots)
+        calls.append((start, roots, out))
+        return out
+
+    monkeypatch.setattr(traditional, "_track", recording)
+    Interpreter(base_dir=ROOT / "sessions").load_file(ROOT / "sessions" / name)
+    assert calls
+    rng = np.random.default_rng(5)
+    start = rng.standard_normal(3)
+    both = rng.standard_normal((40, 2, 3))
+    both[::3, 1] = both[::3, 0]  # ties: the first root, as the loop takes it
+    calls.append((start, both, track(start, both)))
+    for start, roots, got in calls:
+        want = traditional._track_numpy(start, roots)
+        assert len(got) == len(want) == len(roots) + 1
+        for g, w in zip(got, want):
+            np.testing.assert_array_equal(g, w)
+
+
+def test_the_keys_stacked_fits_are_the_lone_fits_bit_for_bit():
+    # _petal_poses builds its five key poses together (_trilaterate_keys, _kabsch_keys); each
+    # must be what _trilaterate and _kabsch give for that key alone, to the last bit (the keys
+    # steer Newton near branch points).
+    rng = np.random.default_rng(11)
+    for _ in range(20):
+        c = rng.uniform(-100, 100, (5, 3, 3))
+        r = rng.uniform(20, 80, 3)
+        near = rng.uniform(-100, 100, (5, 3))
+        got = traditional._trilaterate_keys(c, r, near)
+        for k in range(5):
+            np.testing.assert_array_equal(got[k], traditional._trilaterate(c[k], r, near[k]))
+        src = rng.uniform(-100, 100, (3, 3))
+        dst = rng.uniform(-100, 100, (5, 3, 3))
+        rr, tt = traditional._kabsch_keys(src, dst)
+        for k in range(5):
+            r1, t1 = traditional._kabsch(src, dst[k])
+            np.testing.assert_array_equal(rr[k], r1)
+            np.testing.assert_array_equal(tt[k], t1)
