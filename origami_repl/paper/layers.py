@@ -12,7 +12,7 @@ from __future__ import annotations
 
 import numpy as np
 
-from . import clip_jit
+from . import clip_jit, heights_jit
 from .geometry import overlapping_polygons
 from .sheet import Sheet, face_normals
 
@@ -230,29 +230,38 @@ def order_from_approach(sheet: Sheet, end_positions: np.ndarray, approach_positi
         for i, j in pairs:
             if ms[j] not in ccw:
                 ccw[ms[j]] = _ccw(flat[ms[j]])
+        kernel = heights_jit.compiled()
+        local = []  # (i, j) of each shared pair, for the compiled heights
         for (i, j), centre in zip(pairs, _shared_centres(polys, pairs, [ccw.get(f, False) for f in ms])):
             if centre is None:
                 continue
             f, g = ms[i], ms[j]
             shared.append((f, g, centre))
+            if kernel is not None:
+                local.append((i, j))
+                continue
             for h in (f, g):
                 if h not in frames:
                     frames[h] = _affine_frame(sheet, h, flat[h])
-        # As Python floats: the same values, compared pair by pair below without numpy's overhead.
-        heights = _heights([(h, c2) for f, g, c2 in shared for h in (f, g)], frames, approach_positions, gn).tolist()
         margin = 1e-10 * max(sheet.size, 1.0)
-        for n, (f, g, c2) in enumerate(shared):
-            hf, hg = heights[2 * n], heights[2 * n + 1]
-            if abs(abs(hf - hg) - eps) <= margin:  # too close to call on batched rounding
-                hf = _height(sheet, f, c2, flat[f], approach_positions, gn, frames[f])
-                hg = _height(sheet, g, c2, flat[g], approach_positions, gn, frames[g])
-            if abs(hf - hg) > eps:
-                a, b = (f, g) if hf > hg else (g, f)
-            elif old[f] != old[g]:
-                a, b = (f, g) if old[f] > old[g] else (g, f)
-            else:
-                continue
-            above[a].add(b)  # a lies above b along gn
+        if kernel is not None:
+            if shared:
+                _decide(kernel, sheet, ms, polys, flat, local, shared, frames, old, above, approach_positions, gn, eps, margin)
+        else:
+            # As Python floats: the same values, compared pair by pair without numpy's overhead.
+            heights = _heights([(h, c2) for f, g, c2 in shared for h in (f, g)], frames, approach_positions, gn).tolist()
+            for n, (f, g, c2) in enumerate(shared):
+                hf, hg = heights[2 * n], heights[2 * n + 1]
+                if abs(abs(hf - hg) - eps) <= margin:  # too close to call on batched rounding
+                    hf = _height(sheet, f, c2, flat[f], approach_positions, gn, frames[f])
+                    hg = _height(sheet, g, c2, flat[g], approach_positions, gn, frames[g])
+                if abs(hf - hg) > eps:
+                    a, b = (f, g) if hf > hg else (g, f)
+                elif old[f] != old[g]:
+                    a, b = (f, g) if old[f] > old[g] else (g, f)
+                else:
+                    continue
+                above[a].add(b)  # a lies above b along gn
         levels = _levels(above)
         orient = normals[members] @ gn
         for f, o in zip(members, orient):
@@ -308,6 +317,49 @@ def _heights(asks: list[tuple[int, np.ndarray]], frames: dict, approach: np.ndar
     # the (3, 3) pieces had, and einsum's rounding follows the layout (a copy differs in a bit).
     corners = approach[:, corner_ids].transpose(1, 0, 2)
     return np.einsum("nij,nj->ni", corners, w) @ gn
+
+
+def _decide(kernel, sheet, ms, polys, flat, local, shared, frames, old, above, approach, gn, eps, margin) -> None:
+    """order_from_approach's pair by pair decisions on arrays, the heights compiled: the same
+    comparisons, the same pairs added to `above` in the same order."""
+    hf, hg = _pair_heights(kernel, sheet, ms, polys, local, shared, approach, gn)
+    for n in np.flatnonzero(np.abs(np.abs(hf - hg) - eps) <= margin).tolist():
+        f, g, c2 = shared[n]  # too close to call on batched rounding: each height alone
+        for h in (f, g):
+            if h not in frames:
+                frames[h] = _affine_frame(sheet, h, flat[h])
+        hf[n] = _height(sheet, f, c2, flat[f], approach, gn, frames[f])
+        hg[n] = _height(sheet, g, c2, flat[g], approach, gn, frames[g])
+    fs = np.array([f for f, _, _ in shared])
+    gs = np.array([g for _, g, _ in shared])
+    of, og = np.array([old[f] for f in fs.tolist()]), np.array([old[g] for g in gs.tolist()])
+    told = np.abs(hf - hg) > eps  # the approach tells; else the order carried in, if any
+    a = np.where(told, np.where(hf > hg, fs, gs), np.where(of > og, fs, gs))
+    b = np.where(a == fs, gs, fs)
+    keep = told | (of != og)
+    for x, y in zip(a[keep].tolist(), b[keep].tolist()):
+        above[x].add(y)  # x lies above y along gn
+
+
+def _pair_heights(kernel, sheet: Sheet, ms: list[int], polys: list[np.ndarray], local: list, shared: list,
+                  approach: np.ndarray, gn: np.ndarray) -> list[float]:
+    """_heights of every shared pair's two faces at its centre, (hf, hg) arrays, by the compiled
+    kernel (heights_jit: the same heights to rounding)."""
+    n, k = len(polys), max(len(p) for p in polys)
+    verts = np.zeros((n, k, 2))
+    ids = np.zeros((n, k), dtype=np.int64)
+    counts = np.empty(n, dtype=np.int64)
+    for i, p in enumerate(polys):
+        verts[i, : len(p)] = p
+        cyc = sheet.faces[ms[i]]
+        ids[i, : len(cyc)] = cyc
+        counts[i] = len(p)
+    ij = np.array(local, dtype=np.int64).reshape(-1, 2)
+    centres = np.array([c for _, _, c in shared], dtype=float).reshape(-1, 2)
+    hf, hg = np.empty(len(ij)), np.empty(len(ij))
+    kernel(verts, counts, ids, np.ascontiguousarray(ij[:, 0]), np.ascontiguousarray(ij[:, 1]), centres,
+           np.ascontiguousarray(approach, dtype=float), np.ascontiguousarray(gn, dtype=float), hf, hg)
+    return hf, hg
 
 
 def _levels(above: dict[int, set[int]]) -> dict[int, float]:

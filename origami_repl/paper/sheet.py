@@ -184,7 +184,12 @@ class _FacesTopology:
         out: dict[tuple[int, int], list[int]] = {}
         for f, cyc in enumerate(self._faces):
             for a, b in zip(cyc, cyc[1:] + cyc[:1]):
-                out.setdefault(edge_key(a, b), []).append(f)
+                key = (a, b) if a < b else (b, a)  # edge_key, inlined (a call per edge was most of it)
+                got = out.get(key)
+                if got is None:
+                    out[key] = [f]
+                else:
+                    got.append(f)
         return {k: tuple(v) for k, v in out.items()}
 
     @cached_property

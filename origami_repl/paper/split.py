@@ -40,19 +40,20 @@ def split_faces(sheet: Sheet, point: np.ndarray, normal: np.ndarray, only: set[i
     """Split the faces the plane crosses (all of them, or those in `only`)."""
     vside = classify(sheet, point, normal)
     dist = normal @ (sheet.positions - point[:, None])
-    paper = [row for row in sheet.paper]
-    pos = [col for col in sheet.positions.T]
+    # Only the new vertices are collected; the old ones are copied over in one piece at the end.
+    paper, pos = [], []
+    n0 = sheet.vertex_count
     new_vertex: dict[tuple[int, int], int] = {}
-    faces, origin, side, layer = [], [], [], []
+    faces, origin, side = [], [], []
     creases = dict(sheet.creases)
 
     def cut(i: int, j: int) -> int:
-        key = edge_key(i, j)
+        key = (i, j) if i < j else (j, i)
         if key not in new_vertex:
             t = dist[i] / (dist[i] - dist[j])
             paper.append(sheet.paper[i] + t * (sheet.paper[j] - sheet.paper[i]))
             pos.append(sheet.positions[:, i] + t * (sheet.positions[:, j] - sheet.positions[:, i]))
-            k = len(paper) - 1
+            k = n0 + len(paper) - 1
             new_vertex[key] = k
             # A remembered crease keeps its sense on both halves.
             if key in creases:
@@ -70,7 +71,6 @@ def split_faces(sheet: Sheet, point: np.ndarray, normal: np.ndarray, only: set[i
             faces.append(tuple(cyc))
             origin.append(f)
             side.append(s)
-            layer.append(sheet.layer[f])
             continue
         plus, minus = [], []
         n = len(cyc)
@@ -89,18 +89,23 @@ def split_faces(sheet: Sheet, point: np.ndarray, normal: np.ndarray, only: set[i
             faces.append(tuple(poly))
             origin.append(f)
             side.append(s)
-            layer.append(sheet.layer[f])
 
     faces = _insert_split_vertices(faces, new_vertex)
+    origin = np.array(origin, dtype=int)
+    if paper:
+        paper_all = np.concatenate([sheet.paper, np.array(paper)])
+        pos_all = np.concatenate([sheet.positions, np.array(pos).T], axis=1)
+    else:
+        paper_all, pos_all = sheet.paper, sheet.positions  # frozen arrays: shared, never written
     out = Sheet(
         size=sheet.size,
-        paper=np.array(paper),
-        positions=np.array(pos).T,
+        paper=paper_all,
+        positions=pos_all,
         faces=tuple(faces),
-        layer=np.array(layer),
+        layer=sheet.layer[origin],
         creases=creases,
     )
-    return SplitResult(out, np.array(origin, dtype=int), np.array(side, dtype=int))
+    return SplitResult(out, origin, np.array(side, dtype=int))
 
 
 def _insert_split_vertices(faces, new_vertex):
@@ -118,7 +123,7 @@ def _insert_split_vertices(faces, new_vertex):
         for idx in range(len(cyc)):
             i, j = cyc[idx], cyc[(idx + 1) % len(cyc)]
             res.append(i)
-            k = new_vertex.get(edge_key(i, j))
+            k = new_vertex.get((i, j) if i < j else (j, i))
             if k is not None and k not in cyc:
                 res.append(k)
         out.append(tuple(res))

@@ -8,7 +8,7 @@ import numpy as np
 import pytest
 
 from origami_repl.language.interpreter import Interpreter
-from origami_repl.paper import collapse, compound, keyed, layers
+from origami_repl.paper import collapse, compound, heights_jit, keyed, layers
 
 ROOT = Path(__file__).resolve().parents[2]
 SESSIONS = sorted((ROOT / "sessions").glob("*.ori"))
@@ -53,6 +53,25 @@ def test_layers_from_heights_at_once_are_those_from_each_height(session, monkeyp
             # asked twice, as order_from_approach asks it once per pair it is in).
             twice = asks + asks[::-1]
             assert np.array_equal(at_once(twice, frames, approach, gn), stacked_ask_by_ask(twice, frames, approach, gn))
+    # The compiled heights (heights_jit, where numba is) agree with each height alone.
+    kernel = heights_jit.compiled()
+    if kernel is not None:
+        for sheet, end, approach, _ in calls:
+            normals = layers.face_normals(sheet.faces, end, sheet.cycles)
+            for members, gn in layers.plane_groups(sheet, end, normals):
+                flat = layers.in_plane(sheet, end, members, gn)
+                ms = [int(f) for f in members]
+                polys = [flat[f] for f in ms]
+                frames = {f: layers._affine_frame(sheet, f, flat[f]) for f in ms}
+                local = [(i, j) for i in range(len(ms)) for j in range(len(ms)) if i != j]
+                shared = [(ms[i], ms[j], flat[ms[j]].mean(axis=0)) for i, j in local]
+                if not shared:
+                    continue
+                hf, hg = layers._pair_heights(kernel, sheet, ms, polys, local, shared, approach, gn)
+                want = one_by_one([(h, c) for f, g, c in shared for h in (f, g)], frames, approach, gn)
+                assert np.abs(np.stack([hf, hg], axis=1).ravel() - want).max() <= 1e-12 * sheet.size
+    # The layers from each height alone, by numpy, are the ones every call gave.
+    monkeypatch.setattr(heights_jit, "compiled", lambda: None)
     monkeypatch.setattr(layers, "_heights", one_by_one)
     for sheet, end, approach, got in calls:
         assert np.array_equal(real(sheet, end, approach), got)
