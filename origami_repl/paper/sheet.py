@@ -233,8 +233,10 @@ def face_normals(faces, positions: np.ndarray, cycles=None) -> np.ndarray:
     """(f, 3) unit front normals of `faces` at `positions` (3, n): Newell's formula, summed
     over every face at once (exact for planar polygons)."""
     cur, nxt, owner = face_cycles(faces) if cycles is None else cycles
-    cross = np.cross(positions[:, cur].T, positions[:, nxt].T)
-    n = np.stack([np.bincount(owner, cross[:, k], minlength=len(faces)) for k in range(3)], axis=1)
+    a, b = positions[:, cur], positions[:, nxt]
+    # np.cross(a.T, b.T) written out: its products and differences, without its axis shuffling.
+    cross = (a[1] * b[2] - a[2] * b[1], a[2] * b[0] - a[0] * b[2], a[0] * b[1] - a[1] * b[0])
+    n = np.stack([np.bincount(owner, c, minlength=len(faces)) for c in cross], axis=1)
     return n / np.linalg.norm(n, axis=1, keepdims=True)
 
 

@@ -40,8 +40,9 @@ def split_faces(sheet: Sheet, point: np.ndarray, normal: np.ndarray, only: set[i
     """Split the faces the plane crosses (all of them, or those in `only`)."""
     vside = classify(sheet, point, normal)
     dist = normal @ (sheet.positions - point[:, None])
-    # Only the new vertices are collected; the old ones are copied over in one piece at the end.
-    paper, pos = [], []
+    # The cut edges are collected as (i, j) and their new vertices placed all at once at the end
+    # (the same elementwise arithmetic as placing them one by one).
+    cut_i, cut_j = [], []
     n0 = sheet.vertex_count
     new_vertex: dict[tuple[int, int], int] = {}
     faces, origin, side = [], [], []
@@ -50,10 +51,9 @@ def split_faces(sheet: Sheet, point: np.ndarray, normal: np.ndarray, only: set[i
     def cut(i: int, j: int) -> int:
         key = (i, j) if i < j else (j, i)
         if key not in new_vertex:
-            t = dist[i] / (dist[i] - dist[j])
-            paper.append(sheet.paper[i] + t * (sheet.paper[j] - sheet.paper[i]))
-            pos.append(sheet.positions[:, i] + t * (sheet.positions[:, j] - sheet.positions[:, i]))
-            k = n0 + len(paper) - 1
+            k = n0 + len(cut_i)
+            cut_i.append(i)
+            cut_j.append(j)
             new_vertex[key] = k
             # A remembered crease keeps its sense on both halves.
             if key in creases:
@@ -64,8 +64,8 @@ def split_faces(sheet: Sheet, point: np.ndarray, normal: np.ndarray, only: set[i
 
     vs = vside.tolist()  # Python ints: the per-face tests below without numpy's overhead
     for f, cyc in enumerate(sheet.faces):
-        above = any(vs[v] > 0 for v in cyc)
-        below = any(vs[v] < 0 for v in cyc)
+        sides = [vs[v] for v in cyc]
+        above, below = max(sides) > 0, min(sides) < 0
         if not (above and below) or (only is not None and f not in only):
             s = 1 if above else (-1 if below else 0)
             faces.append(tuple(cyc))
@@ -92,9 +92,12 @@ def split_faces(sheet: Sheet, point: np.ndarray, normal: np.ndarray, only: set[i
 
     faces = _insert_split_vertices(faces, new_vertex)
     origin = np.array(origin, dtype=int)
-    if paper:
-        paper_all = np.concatenate([sheet.paper, np.array(paper)])
-        pos_all = np.concatenate([sheet.positions, np.array(pos).T], axis=1)
+    if cut_i:
+        i, j = np.array(cut_i), np.array(cut_j)
+        t = dist[i] / (dist[i] - dist[j])
+        p0, x0 = sheet.paper[i], sheet.positions[:, i]
+        paper_all = np.concatenate([sheet.paper, p0 + t[:, None] * (sheet.paper[j] - p0)])
+        pos_all = np.concatenate([sheet.positions, x0 + t[None] * (sheet.positions[:, j] - x0)], axis=1)
     else:
         paper_all, pos_all = sheet.paper, sheet.positions  # frozen arrays: shared, never written
     out = Sheet(
@@ -115,7 +118,7 @@ def _insert_split_vertices(faces, new_vertex):
     ends = {v for key in new_vertex for v in key}
     out = []
     for cyc in faces:
-        if not any(v in ends for v in cyc):  # no edge of it was cut
+        if ends.isdisjoint(cyc):  # no edge of it was cut
             out.append(tuple(cyc))
             continue
         cyc = list(cyc)
