@@ -231,37 +231,40 @@ def order_from_approach(sheet: Sheet, end_positions: np.ndarray, approach_positi
             if ms[j] not in ccw:
                 ccw[ms[j]] = _ccw(flat[ms[j]])
         kernel = heights_jit.compiled()
-        local = []  # (i, j) of each shared pair, for the compiled heights
+        margin = 1e-10 * max(sheet.size, 1.0)
+        if kernel is not None and clip_jit.compiled() is not None:
+            # The regions, heights and decisions on arrays, compiled: the same pairs added to
+            # `above` in the same order as the loop below (tests/paper/test_order_heights.py).
+            if pairs:
+                _order_compiled(kernel, sheet, ms, polys, flat, pairs, [ccw.get(f, False) for f in ms], old, above,
+                                approach_positions, gn, eps, margin)
+            levels = _levels(above)
+            orient = normals[members] @ gn
+            for f, o in zip(members, orient):
+                layer[f] = levels[int(f)] * o
+            continue
         for (i, j), centre in zip(pairs, _shared_centres(polys, pairs, [ccw.get(f, False) for f in ms])):
             if centre is None:
                 continue
             f, g = ms[i], ms[j]
             shared.append((f, g, centre))
-            if kernel is not None:
-                local.append((i, j))
-                continue
             for h in (f, g):
                 if h not in frames:
                     frames[h] = _affine_frame(sheet, h, flat[h])
-        margin = 1e-10 * max(sheet.size, 1.0)
-        if kernel is not None:
-            if shared:
-                _decide(kernel, sheet, ms, polys, flat, local, shared, frames, old, above, approach_positions, gn, eps, margin)
-        else:
-            # As Python floats: the same values, compared pair by pair without numpy's overhead.
-            heights = _heights([(h, c2) for f, g, c2 in shared for h in (f, g)], frames, approach_positions, gn).tolist()
-            for n, (f, g, c2) in enumerate(shared):
-                hf, hg = heights[2 * n], heights[2 * n + 1]
-                if abs(abs(hf - hg) - eps) <= margin:  # too close to call on batched rounding
-                    hf = _height(sheet, f, c2, flat[f], approach_positions, gn, frames[f])
-                    hg = _height(sheet, g, c2, flat[g], approach_positions, gn, frames[g])
-                if abs(hf - hg) > eps:
-                    a, b = (f, g) if hf > hg else (g, f)
-                elif old[f] != old[g]:
-                    a, b = (f, g) if old[f] > old[g] else (g, f)
-                else:
-                    continue
-                above[a].add(b)  # a lies above b along gn
+        # As Python floats: the same values, compared pair by pair below without numpy's overhead.
+        heights = _heights([(h, c2) for f, g, c2 in shared for h in (f, g)], frames, approach_positions, gn).tolist()
+        for n, (f, g, c2) in enumerate(shared):
+            hf, hg = heights[2 * n], heights[2 * n + 1]
+            if abs(abs(hf - hg) - eps) <= margin:  # too close to call on batched rounding
+                hf = _height(sheet, f, c2, flat[f], approach_positions, gn, frames[f])
+                hg = _height(sheet, g, c2, flat[g], approach_positions, gn, frames[g])
+            if abs(hf - hg) > eps:
+                a, b = (f, g) if hf > hg else (g, f)
+            elif old[f] != old[g]:
+                a, b = (f, g) if old[f] > old[g] else (g, f)
+            else:
+                continue
+            above[a].add(b)  # a lies above b along gn
         levels = _levels(above)
         orient = normals[members] @ gn
         for f, o in zip(members, orient):
@@ -319,10 +322,38 @@ def _heights(asks: list[tuple[int, np.ndarray]], frames: dict, approach: np.ndar
     return np.einsum("nij,nj->ni", corners, w) @ gn
 
 
-def _decide(kernel, sheet, ms, polys, flat, local, shared, frames, old, above, approach, gn, eps, margin) -> None:
-    """order_from_approach's pair by pair decisions on arrays, the heights compiled: the same
-    comparisons, the same pairs added to `above` in the same order."""
-    hf, hg = _pair_heights(kernel, sheet, ms, polys, local, shared, approach, gn)
+def _order_compiled(kernel, sheet, ms, polys, flat, pairs, ccw, old, above, approach, gn, eps, margin) -> None:
+    """order_from_approach's work on one plane's overlapping pairs, on arrays: the shared
+    regions' centres (clip_jit, a pair that does not fit its buffers clipped in Python), the
+    heights (heights_jit) and the decisions; the pairs whose region has under 3 corners dropped."""
+    k = max(len(p) for p in polys)
+    verts = np.zeros((len(polys), k, 2))
+    for i, p in enumerate(polys):
+        verts[i, : len(p)] = p
+    counts = np.array([len(p) for p in polys], dtype=np.int64)
+    ij = np.array(pairs, dtype=np.int64).reshape(-1, 2)
+    ii, jj = np.ascontiguousarray(ij[:, 0]), np.ascontiguousarray(ij[:, 1])
+    sizes = np.empty(len(ij), dtype=np.int64)
+    centres = np.empty((len(ij), 2))
+    clip_jit.compiled()(verts, counts, np.array(ccw, dtype=np.bool_), ii, jj, sizes, centres)
+    for m in np.flatnonzero(sizes < 0).tolist():  # did not fit the kernel's buffers
+        region = _clip_points(polys[ii[m]].tolist(), polys[jj[m]], ccw[jj[m]])
+        sizes[m] = len(region)
+        if len(region) >= 3:
+            centres[m] = _centre(region)
+    keep = sizes >= 3
+    ii, jj, centres = ii[keep], jj[keep], np.ascontiguousarray(centres[keep])
+    if not len(ii):
+        return
+    hf, hg = _pair_heights(kernel, sheet, ms, verts, counts, ii, jj, centres, approach, gn)
+    msa = np.array(ms)
+    shared = [(f, g, c) for f, g, c in zip(msa[ii].tolist(), msa[jj].tolist(), centres)]
+    _decide(hf, hg, sheet, flat, shared, {}, old, above, approach, gn, eps, margin)
+
+
+def _decide(hf, hg, sheet, flat, shared, frames, old, above, approach, gn, eps, margin) -> None:
+    """order_from_approach's pair by pair decisions on arrays, from the pairs' heights (hf, hg):
+    the same comparisons, the same pairs added to `above` in the same order."""
     for n in np.flatnonzero(np.abs(np.abs(hf - hg) - eps) <= margin).tolist():
         f, g, c2 = shared[n]  # too close to call on batched rounding: each height alone
         for h in (f, g):
@@ -341,24 +372,19 @@ def _decide(kernel, sheet, ms, polys, flat, local, shared, frames, old, above, a
         above[x].add(y)  # x lies above y along gn
 
 
-def _pair_heights(kernel, sheet: Sheet, ms: list[int], polys: list[np.ndarray], local: list, shared: list,
-                  approach: np.ndarray, gn: np.ndarray) -> list[float]:
-    """_heights of every shared pair's two faces at its centre, (hf, hg) arrays, by the compiled
-    kernel (heights_jit: the same heights to rounding)."""
-    n, k = len(polys), max(len(p) for p in polys)
-    verts = np.zeros((n, k, 2))
-    ids = np.zeros((n, k), dtype=np.int64)
-    counts = np.empty(n, dtype=np.int64)
-    for i, p in enumerate(polys):
-        verts[i, : len(p)] = p
-        cyc = sheet.faces[ms[i]]
+def _pair_heights(kernel, sheet: Sheet, ms: list[int], verts: np.ndarray, counts: np.ndarray, ii: np.ndarray,
+                  jj: np.ndarray, centres: np.ndarray, approach: np.ndarray, gn: np.ndarray):
+    """(hf, hg): _height of faces ms[ii[m]] and ms[jj[m]] at centres[m], for every m, by the
+    compiled kernel (heights_jit: the same heights to rounding); verts (n, k, 2) and counts (n,)
+    are the plane's polygons ms, padded."""
+    ids = np.zeros(verts.shape[:2], dtype=np.int64)
+    for i, f in enumerate(ms):
+        cyc = sheet.faces[f]
         ids[i, : len(cyc)] = cyc
-        counts[i] = len(p)
-    ij = np.array(local, dtype=np.int64).reshape(-1, 2)
-    centres = np.array([c for _, _, c in shared], dtype=float).reshape(-1, 2)
-    hf, hg = np.empty(len(ij)), np.empty(len(ij))
-    kernel(verts, counts, ids, np.ascontiguousarray(ij[:, 0]), np.ascontiguousarray(ij[:, 1]), centres,
-           np.ascontiguousarray(approach, dtype=float), np.ascontiguousarray(gn, dtype=float), hf, hg)
+    hf, hg = np.empty(len(ii)), np.empty(len(ii))
+    kernel(verts, counts, ids, np.ascontiguousarray(ii, dtype=np.int64), np.ascontiguousarray(jj, dtype=np.int64),
+           np.ascontiguousarray(centres, dtype=float), np.ascontiguousarray(approach, dtype=float),
+           np.ascontiguousarray(gn, dtype=float), hf, hg)
     return hf, hg
 
 

@@ -181,16 +181,14 @@ class _FacesTopology:
 
     @cached_property
     def edge_faces(self) -> dict[tuple[int, int], tuple[int, ...]]:
-        out: dict[tuple[int, int], list[int]] = {}
+        out: dict[tuple[int, int], tuple[int, ...]] = {}
+        get = out.get
         for f, cyc in enumerate(self._faces):
             for a, b in zip(cyc, cyc[1:] + cyc[:1]):
                 key = (a, b) if a < b else (b, a)  # edge_key, inlined (a call per edge was most of it)
-                got = out.get(key)
-                if got is None:
-                    out[key] = [f]
-                else:
-                    got.append(f)
-        return {k: tuple(v) for k, v in out.items()}
+                got = get(key)
+                out[key] = (f,) if got is None else got + (f,)  # a key keeps its first place
+        return out
 
     @cached_property
     def cycles(self) -> tuple[np.ndarray, np.ndarray, np.ndarray]:

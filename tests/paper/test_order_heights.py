@@ -64,13 +64,20 @@ def test_layers_from_heights_at_once_are_those_from_each_height(session, monkeyp
                 polys = [flat[f] for f in ms]
                 frames = {f: layers._affine_frame(sheet, f, flat[f]) for f in ms}
                 local = [(i, j) for i in range(len(ms)) for j in range(len(ms)) if i != j]
-                shared = [(ms[i], ms[j], flat[ms[j]].mean(axis=0)) for i, j in local]
-                if not shared:
+                if not local:
                     continue
-                hf, hg = layers._pair_heights(kernel, sheet, ms, polys, local, shared, approach, gn)
+                shared = [(ms[i], ms[j], flat[ms[j]].mean(axis=0)) for i, j in local]
+                verts = np.zeros((len(polys), max(len(p) for p in polys), 2))
+                for i, p in enumerate(polys):
+                    verts[i, : len(p)] = p
+                counts = np.array([len(p) for p in polys], dtype=np.int64)
+                ii, jj = np.array(local).T
+                hf, hg = layers._pair_heights(kernel, sheet, ms, verts, counts, ii, jj,
+                                              np.array([c for _, _, c in shared]), approach, gn)
                 want = one_by_one([(h, c) for f, g, c in shared for h in (f, g)], frames, approach, gn)
                 assert np.abs(np.stack([hf, hg], axis=1).ravel() - want).max() <= 1e-12 * sheet.size
-    # The layers from each height alone, by numpy, are the ones every call gave.
+    # The layers from each height alone, by numpy (each pair decided in order_from_approach's
+    # loop, not on arrays), are the ones every call gave.
     monkeypatch.setattr(heights_jit, "compiled", lambda: None)
     monkeypatch.setattr(layers, "_heights", one_by_one)
     for sheet, end, approach, got in calls:
