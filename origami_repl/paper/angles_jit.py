@@ -19,6 +19,8 @@ from __future__ import annotations
 
 import os
 
+import numpy as np
+
 _kernel = None  # None: not decided; False: numpy only; else the compiled kernel
 
 
@@ -37,52 +39,53 @@ def compiled():
     return _kernel or None
 
 
-def _build(njit):
-    import numpy as np
+dot3 = None  # blas_jit's, bound by _build before the kernel is compiled
 
+
+def _build(njit):
+    global dot3
     from . import blas_jit
 
     got = blas_jit.helpers(njit)
     if got is None:
         return None
     dot3 = got[3]
+    return njit(cache=True, nogil=True, error_model="numpy")(sines_cosines)
 
-    @njit(cache=True, nogil=True, error_model="numpy")
-    def sines_cosines(pos, verts, starts, ef, eg, ea, eb, sin, cos):
-        """pos (3, n); face f's cycle is verts[starts[f]:starts[f + 1]]; edge m lies between faces
-        ef[m] and eg[m] and runs from ea[m] to eb[m] in face ef[m]: sin[m], cos[m]."""
-        nf = len(starts) - 1
-        normals = np.empty((nf, 3))
-        for f in range(nf):
-            s, e = starts[f], starts[f + 1]
-            t0 = t1 = t2 = 0.0
-            for j in range(s, e):
-                a = verts[j]
-                b = verts[j + 1] if j + 1 < e else verts[s]
-                a0, a1, a2 = pos[0, a], pos[1, a], pos[2, a]
-                b0, b1, b2 = pos[0, b], pos[1, b], pos[2, b]
-                c0 = a1 * b2 - a2 * b1
-                c1 = a2 * b0 - a0 * b2
-                c2 = a0 * b1 - a1 * b0
-                if j == s:  # the sum starts from the first product, as numpy's does
-                    t0, t1, t2 = c0, c1, c2
-                else:
-                    t0, t1, t2 = t0 + c0, t1 + c1, t2 + c2
-            n0, n1, n2 = 0.5 * t0, 0.5 * t1, 0.5 * t2
-            r = np.sqrt(dot3(n0, n1, n2, n0, n1, n2))
-            normals[f, 0], normals[f, 1], normals[f, 2] = n0 / r, n1 / r, n2 / r
-        for m in range(len(ef)):
-            a, b = ea[m], eb[m]
-            d0, d1, d2 = pos[0, b] - pos[0, a], pos[1, b] - pos[1, a], pos[2, b] - pos[2, a]
-            r = np.sqrt(dot3(d0, d1, d2, d0, d1, d2))
-            d0, d1, d2 = d0 / r, d1 / r, d2 / r
-            f, g = ef[m], eg[m]
-            x0, x1, x2 = normals[f, 0], normals[f, 1], normals[f, 2]
-            y0, y1, y2 = normals[g, 0], normals[g, 1], normals[g, 2]
-            c0 = x1 * y2 - x2 * y1
-            c1 = x2 * y0 - x0 * y2
-            c2 = x0 * y1 - x1 * y0
-            sin[m] = -dot3(c0, c1, c2, d0, d1, d2)
-            cos[m] = dot3(x0, x1, x2, y0, y1, y2)
 
-    return sines_cosines
+def sines_cosines(pos, verts, starts, ef, eg, ea, eb, sin, cos):
+    """pos (3, n); face f's cycle is verts[starts[f]:starts[f + 1]]; edge m lies between faces
+    ef[m] and eg[m] and runs from ea[m] to eb[m] in face ef[m]: sin[m], cos[m]."""
+    nf = len(starts) - 1
+    normals = np.empty((nf, 3))
+    for f in range(nf):
+        s, e = starts[f], starts[f + 1]
+        t0 = t1 = t2 = 0.0
+        for j in range(s, e):
+            a = verts[j]
+            b = verts[j + 1] if j + 1 < e else verts[s]
+            a0, a1, a2 = pos[0, a], pos[1, a], pos[2, a]
+            b0, b1, b2 = pos[0, b], pos[1, b], pos[2, b]
+            c0 = a1 * b2 - a2 * b1
+            c1 = a2 * b0 - a0 * b2
+            c2 = a0 * b1 - a1 * b0
+            if j == s:  # the sum starts from the first product, as numpy's does
+                t0, t1, t2 = c0, c1, c2
+            else:
+                t0, t1, t2 = t0 + c0, t1 + c1, t2 + c2
+        n0, n1, n2 = 0.5 * t0, 0.5 * t1, 0.5 * t2
+        r = np.sqrt(dot3(n0, n1, n2, n0, n1, n2))
+        normals[f, 0], normals[f, 1], normals[f, 2] = n0 / r, n1 / r, n2 / r
+    for m in range(len(ef)):
+        a, b = ea[m], eb[m]
+        d0, d1, d2 = pos[0, b] - pos[0, a], pos[1, b] - pos[1, a], pos[2, b] - pos[2, a]
+        r = np.sqrt(dot3(d0, d1, d2, d0, d1, d2))
+        d0, d1, d2 = d0 / r, d1 / r, d2 / r
+        f, g = ef[m], eg[m]
+        x0, x1, x2 = normals[f, 0], normals[f, 1], normals[f, 2]
+        y0, y1, y2 = normals[g, 0], normals[g, 1], normals[g, 2]
+        c0 = x1 * y2 - x2 * y1
+        c1 = x2 * y0 - x0 * y2
+        c2 = x0 * y1 - x1 * y0
+        sin[m] = -dot3(c0, c1, c2, d0, d1, d2)
+        cos[m] = dot3(x0, x1, x2, y0, y1, y2)

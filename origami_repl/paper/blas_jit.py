@@ -29,12 +29,40 @@ def helpers(njit):
     return _helpers or None
 
 
+# Bound by _build: the intrinsic and the compiled helpers (module globals, so that the kernels
+# calling them are plain module functions, which numba's cache keeps across processes; closures
+# built per process would be compiled again, and cached again, in every one).
+fma = gemm = gemv = dot3 = None
+
+
+def _gemm(a, i, b0, b1, b2):  # row i of a times the column (b0, b1, b2), as dgemm sums it
+    return fma(a[i, 2], b2, fma(a[i, 1], b1, fma(a[i, 0], b0, 0.0)))
+
+
+def _gemv(a, i, x0, x1, x2):  # row i of a times the vector (x0, x1, x2), as dgemv sums it
+    return fma(a[i, 2], x2, fma(a[i, 0], x0, fma(a[i, 1], x1, 0.0)))
+
+
+def _dot3(x0, x1, x2, y0, y1, y2):  # as ddot sums a 3-vector dot product
+    return fma(x2, y2, fma(x1, y1, fma(x0, y0, 0.0)))
+
+
+def _products(a, b, x, ab, ax, xx):  # the probe below, item by item
+    for n in range(a.shape[0]):
+        xx[n] = dot3(x[n, 0], x[n, 1], x[n, 2], a[n, 0, 0], a[n, 0, 1], a[n, 0, 2])
+        for i in range(3):
+            ax[n, i] = gemv(a[n], i, x[n, 0], x[n, 1], x[n, 2])
+            for j in range(3):
+                ab[n, i, j] = gemm(a[n], i, b[n, 0, j], b[n, 1, j], b[n, 2, j])
+
+
 def _build(njit):
+    global fma, gemm, gemv, dot3
     from numba import types
     from numba.extending import intrinsic
 
     @intrinsic
-    def fma(typingctx, a, b, c):  # one rounding of a * b + c, as the BLAS kernels do
+    def fused(typingctx, a, b, c):  # one rounding of a * b + c, as the BLAS kernels do
         sig = types.float64(types.float64, types.float64, types.float64)
 
         def codegen(context, builder, signature, args):
@@ -43,27 +71,9 @@ def _build(njit):
         return sig, codegen
 
     jit = njit(cache=True, nogil=True, error_model="numpy")
-
-    @jit
-    def gemm(a, i, b0, b1, b2):  # row i of a times the column (b0, b1, b2), as dgemm sums it
-        return fma(a[i, 2], b2, fma(a[i, 1], b1, fma(a[i, 0], b0, 0.0)))
-
-    @jit
-    def gemv(a, i, x0, x1, x2):  # row i of a times the vector (x0, x1, x2), as dgemv sums it
-        return fma(a[i, 2], x2, fma(a[i, 0], x0, fma(a[i, 1], x1, 0.0)))
-
-    @jit
-    def dot3(x0, x1, x2, y0, y1, y2):  # as ddot sums a 3-vector dot product
-        return fma(x2, y2, fma(x1, y1, fma(x0, y0, 0.0)))
-
-    @jit
-    def products(a, b, x, ab, ax, xx):  # the probe below, item by item
-        for n in range(a.shape[0]):
-            xx[n] = dot3(x[n, 0], x[n, 1], x[n, 2], a[n, 0, 0], a[n, 0, 1], a[n, 0, 2])
-            for i in range(3):
-                ax[n, i] = gemv(a[n], i, x[n, 0], x[n, 1], x[n, 2])
-                for j in range(3):
-                    ab[n, i, j] = gemm(a[n], i, b[n, 0, j], b[n, 1, j], b[n, 2, j])
+    fma = fused
+    gemm, gemv, dot3 = jit(_gemm), jit(_gemv), jit(_dot3)
+    products = jit(_products)
 
     # Random operands, a quarter of them signed zeros (so some products are exact zeros).
     rng = np.random.default_rng(7)

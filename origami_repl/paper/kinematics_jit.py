@@ -47,88 +47,90 @@ def compiled():
     return _kernel or None
 
 
+gemm = gemv = None  # blas_jit's, bound by _build before the kernel is compiled
+
+
 def _build(njit):
+    global gemm, gemv
     from . import blas_jit
 
     got = blas_jit.helpers(njit)
     if got is None:  # this BLAS sums otherwise: the numpy walk stays
         return None
     _, gemm, gemv, _ = got
-    jit = njit(cache=True, nogil=True, error_model="numpy")
+    return njit(cache=True, nogil=True, error_model="numpy")(_walk_kernel)
 
-    @jit
-    def kernel(sin, cos, parent, turn, axis, pivot, face_slot, inc_face, inc_corner, first, later, later_first,
-               out, worst, rot, shift):
-        n_slots = len(parent)
-        r_s = np.empty((n_slots, 3, 3))
-        s_s = np.empty((n_slots, 3))
-        r = np.empty((3, 3))
-        kx = np.empty((3, 3))
-        kk = np.empty((3, 3))
-        placed = np.empty((len(inc_face), 3))
-        for ti in range(sin.shape[0]):
+
+def _walk_kernel(sin, cos, parent, turn, axis, pivot, face_slot, inc_face, inc_corner, first, later, later_first,
+           out, worst, rot, shift):
+    n_slots = len(parent)
+    r_s = np.empty((n_slots, 3, 3))
+    s_s = np.empty((n_slots, 3))
+    r = np.empty((3, 3))
+    kx = np.empty((3, 3))
+    kk = np.empty((3, 3))
+    placed = np.empty((len(inc_face), 3))
+    for ti in range(sin.shape[0]):
+        for i in range(3):
+            for j in range(3):
+                r_s[0, i, j] = 1.0 if i == j else 0.0
+            s_s[0, i] = 0.0
+        for k in range(1, n_slots):
+            p = parent[k]
+            e = turn[k]
+            if e < 0:  # moves with its parent
+                for i in range(3):
+                    for j in range(3):
+                        r_s[k, i, j] = r_s[p, i, j]
+                    s_s[k, i] = s_s[p, i]
+                continue
+            # Rodrigues: I + s K + (1 - c) K K, K the axis' cross-product matrix.
+            ax, ay, az = axis[e, 0], axis[e, 1], axis[e, 2]
+            kx[0, 0], kx[0, 1], kx[0, 2] = 0.0, -az, ay
+            kx[1, 0], kx[1, 1], kx[1, 2] = az, 0.0, -ax
+            kx[2, 0], kx[2, 1], kx[2, 2] = -ay, ax, 0.0
             for i in range(3):
                 for j in range(3):
-                    r_s[0, i, j] = 1.0 if i == j else 0.0
-                s_s[0, i] = 0.0
-            for k in range(1, n_slots):
-                p = parent[k]
-                e = turn[k]
-                if e < 0:  # moves with its parent
-                    for i in range(3):
-                        for j in range(3):
-                            r_s[k, i, j] = r_s[p, i, j]
-                        s_s[k, i] = s_s[p, i]
-                    continue
-                # Rodrigues: I + s K + (1 - c) K K, K the axis' cross-product matrix.
-                ax, ay, az = axis[e, 0], axis[e, 1], axis[e, 2]
-                kx[0, 0], kx[0, 1], kx[0, 2] = 0.0, -az, ay
-                kx[1, 0], kx[1, 1], kx[1, 2] = az, 0.0, -ax
-                kx[2, 0], kx[2, 1], kx[2, 2] = -ay, ax, 0.0
-                for i in range(3):
-                    for j in range(3):
-                        kk[i, j] = gemm(kx, i, kx[0, j], kx[1, j], kx[2, j])
-                s, c = sin[ti, e], cos[ti, e]
-                for i in range(3):
-                    for j in range(3):
-                        r[i, j] = ((1.0 if i == j else 0.0) + s * kx[i, j]) + (1.0 - c) * kk[i, j]
-                # Turn about the edge's start line, then move with the parent face.
-                px, py, pz = pivot[e, 0], pivot[e, 1], pivot[e, 2]
-                d0 = px - gemv(r, 0, px, py, pz)
-                d1 = py - gemv(r, 1, px, py, pz)
-                d2 = pz - gemv(r, 2, px, py, pz)
-                for i in range(3):
-                    s_s[k, i] = gemv(r_s[p], i, d0, d1, d2) + s_s[p, i]
-                for i in range(3):
-                    for j in range(3):
-                        r_s[k, i, j] = gemm(r_s[p], i, r[0, j], r[1, j], r[2, j])
-            for f in range(len(face_slot)):
-                k = face_slot[f]
-                for i in range(3):
-                    for j in range(3):
-                        rot[ti, f, i, j] = r_s[k, i, j]
-                    shift[ti, f, i] = s_s[k, i]
-            for m in range(len(inc_face)):
-                k = face_slot[inc_face[m]]
-                x, y, z = inc_corner[m, 0], inc_corner[m, 1], inc_corner[m, 2]
-                for i in range(3):
-                    placed[m, i] = gemm(r_s[k], i, x, y, z) + s_s[k, i]
-            for v in range(len(first)):
-                q = first[v]
-                for i in range(3):
-                    out[ti, i, v] = np.nan if q < 0 else placed[q, i]
-            w = 0.0
-            for m in range(len(later)):
-                a, b = later[m], later_first[m]
-                dx = placed[a, 0] - placed[b, 0]
-                dy = placed[a, 1] - placed[b, 1]
-                dz = placed[a, 2] - placed[b, 2]
-                d = np.sqrt((dx * dx + dy * dy) + dz * dz)
-                if d > w or d != d:  # np.max: a NaN wins
-                    w = d
-            worst[ti] = w
-
-    return kernel
+                    kk[i, j] = gemm(kx, i, kx[0, j], kx[1, j], kx[2, j])
+            s, c = sin[ti, e], cos[ti, e]
+            for i in range(3):
+                for j in range(3):
+                    r[i, j] = ((1.0 if i == j else 0.0) + s * kx[i, j]) + (1.0 - c) * kk[i, j]
+            # Turn about the edge's start line, then move with the parent face.
+            px, py, pz = pivot[e, 0], pivot[e, 1], pivot[e, 2]
+            d0 = px - gemv(r, 0, px, py, pz)
+            d1 = py - gemv(r, 1, px, py, pz)
+            d2 = pz - gemv(r, 2, px, py, pz)
+            for i in range(3):
+                s_s[k, i] = gemv(r_s[p], i, d0, d1, d2) + s_s[p, i]
+            for i in range(3):
+                for j in range(3):
+                    r_s[k, i, j] = gemm(r_s[p], i, r[0, j], r[1, j], r[2, j])
+        for f in range(len(face_slot)):
+            k = face_slot[f]
+            for i in range(3):
+                for j in range(3):
+                    rot[ti, f, i, j] = r_s[k, i, j]
+                shift[ti, f, i] = s_s[k, i]
+        for m in range(len(inc_face)):
+            k = face_slot[inc_face[m]]
+            x, y, z = inc_corner[m, 0], inc_corner[m, 1], inc_corner[m, 2]
+            for i in range(3):
+                placed[m, i] = gemm(r_s[k], i, x, y, z) + s_s[k, i]
+        for v in range(len(first)):
+            q = first[v]
+            for i in range(3):
+                out[ti, i, v] = np.nan if q < 0 else placed[q, i]
+        w = 0.0
+        for m in range(len(later)):
+            a, b = later[m], later_first[m]
+            dx = placed[a, 0] - placed[b, 0]
+            dy = placed[a, 1] - placed[b, 1]
+            dz = placed[a, 2] - placed[b, 2]
+            d = np.sqrt((dx * dx + dy * dy) + dz * dz)
+            if d > w or d != d:  # np.max: a NaN wins
+                w = d
+        worst[ti] = w
 
 
 def walk(kernel, kin, t: np.ndarray):

@@ -15,6 +15,8 @@ from __future__ import annotations
 
 import os
 
+import numpy as np
+
 _kernel = None  # None: not decided; False: numpy only; else the compiled kernel
 
 
@@ -33,26 +35,27 @@ def compiled():
     return _kernel or None
 
 
-def _build(njit):
-    import numpy as np
+dot3 = None  # blas_jit's, bound by _build before the kernel is compiled
 
+
+def _build(njit):
+    global dot3
     from . import blas_jit
 
     got = blas_jit.helpers(njit)
     if got is None:
         return None
     dot3 = got[3]
+    return njit(cache=True, nogil=True, error_model="numpy")(choices)
 
-    @njit(cache=True, nogil=True, error_model="numpy")
-    def choices(start, roots, out):
-        """out[s] = 0 or 1: the root of step s (roots (S, 2, 3)) nearer the place before it
-        (start, then the root chosen at step s - 1); the first where both are as near."""
-        n0, n1, n2 = start[0], start[1], start[2]
-        for s in range(roots.shape[0]):
-            a0, a1, a2 = roots[s, 0, 0] - n0, roots[s, 0, 1] - n1, roots[s, 0, 2] - n2
-            b0, b1, b2 = roots[s, 1, 0] - n0, roots[s, 1, 1] - n1, roots[s, 1, 2] - n2
-            k = 0 if np.sqrt(dot3(a0, a1, a2, a0, a1, a2)) <= np.sqrt(dot3(b0, b1, b2, b0, b1, b2)) else 1
-            out[s] = k
-            n0, n1, n2 = roots[s, k, 0], roots[s, k, 1], roots[s, k, 2]
 
-    return choices
+def choices(start, roots, out):
+    """out[s] = 0 or 1: the root of step s (roots (S, 2, 3)) nearer the place before it
+    (start, then the root chosen at step s - 1); the first where both are as near."""
+    n0, n1, n2 = start[0], start[1], start[2]
+    for s in range(roots.shape[0]):
+        a0, a1, a2 = roots[s, 0, 0] - n0, roots[s, 0, 1] - n1, roots[s, 0, 2] - n2
+        b0, b1, b2 = roots[s, 1, 0] - n0, roots[s, 1, 1] - n1, roots[s, 1, 2] - n2
+        k = 0 if np.sqrt(dot3(a0, a1, a2, a0, a1, a2)) <= np.sqrt(dot3(b0, b1, b2, b0, b1, b2)) else 1
+        out[s] = k
+        n0, n1, n2 = roots[s, k, 0], roots[s, k, 1], roots[s, k, 2]
