@@ -172,9 +172,12 @@ class Path:
     exact because it moves rigid pieces (a leg Newton would follow only near a branch point).
     `targets` are its end's fold angles."""
 
-    def __init__(self, positions, targets: dict[tuple[int, int], float]):
+    def __init__(self, positions, targets: dict[tuple[int, int], float], many=None):
         self.positions = positions
         self.targets = targets
+        # many(t) (T, 3, n): positions at every fraction of t at once, each bit for bit
+        # positions(t_i) (optional; a leg otherwise asks positions fraction by fraction).
+        self.many = many
 
 
 class _PathLeg:
@@ -186,7 +189,10 @@ class _PathLeg:
         self.end = path.positions(1.0)
 
     def frames(self, t: np.ndarray) -> np.ndarray:
-        return np.stack([self.path.positions(float(ti)) for ti in np.asarray(t, dtype=float)])
+        t = np.asarray(t, dtype=float).reshape(-1)
+        if self.path.many is not None:
+            return self.path.many(t)
+        return np.stack([self.path.positions(float(ti)) for ti in t])
 
 
 def keyed_fold(

@@ -35,7 +35,7 @@ from ..errors import FoldError
 from .folds import _components
 from .geometry import cross3, orthonormal_frame, rotation_matrices, unit
 from .keyed import Path
-from .sheet import Sheet, edge_key
+from .sheet import Sheet, _dots, edge_key
 from .split import split_faces
 
 SOFT_ANGLE = np.pi / 2  # the soft line's angle from the crease, always inside (alpha, 180 - alpha)
@@ -148,5 +148,49 @@ def bent_reverse(start: Sheet, moving: np.ndarray, front: np.ndarray, crease, fi
                 out[:, idx] = r @ (base[:, idx] - v[:, None]) + v[:, None]
         return out
 
+    def at_many(ts: np.ndarray) -> np.ndarray:
+        """at(t) for every t of ts at once (T, 3, n): the same operations, the products and dot
+        products stacked (numpy's per-item BLAS calls, each item's memory layout as at's), so
+        each frame is at's bit for bit (tests/paper/test_reverse_bend.py compares them)."""
+        ts = np.asarray(ts, dtype=float).reshape(-1)
+        out = np.empty((len(ts),) + base.shape)
+        inner = np.flatnonzero((ts > 0.0) & (ts < 1.0))
+        for i in np.flatnonzero(~((ts > 0.0) & (ts < 1.0))).tolist():
+            out[i] = at(float(ts[i]))
+        if not len(inner):
+            return out
+        t = ts[inner]
+        phi = 2.0 * alpha * (1.0 - np.cos(np.pi * t)) / 2.0
+        a = rotation_matrices(g, turn * phi) @ s  # (T, 3)
+        k = _dots(a, np.broadcast_to(soft, a.shape))
+        den = 1.0 - k * k
+        p_, q_ = (cos_a - cos_d * k) / den, (cos_d - cos_a * k) / den
+        r_ = np.sqrt(np.maximum(1.0 - (p_ * p_ + q_ * q_ + 2.0 * p_ * q_ * k), 0.0) / den)
+        lift = _cross_rows(a, np.broadcast_to(soft, a.shape))
+        sr = np.where(_dots(lift, np.broadcast_to(g, a.shape)) >= 0, r_, -r_)
+        u = p_[:, None] * a + q_[:, None] * soft + sr[:, None] * lift
+        u_off = u - _dots(u, np.broadcast_to(soft, a.shape))[:, None] * soft
+        w0b = np.broadcast_to(w0_off, a.shape)
+        theta = np.arctan2(_dots(_cross_rows(w0b, u_off), np.broadcast_to(soft, a.shape)), _dots(w0b, u_off))
+        # orthonormal_frame(u, a) stacked: columns u, a made square to u, their cross product,
+        # each a transposed (3, 3) view as np.array([...]).T makes it.
+        e2 = a - _dots(a, u)[:, None] * u
+        e2 = e2 / np.sqrt(_dots(e2, e2))[:, None]
+        frame = np.swapaxes(np.stack([u, e2, _cross_rows(u, e2)], axis=1), 1, 2)
+        turns = {"wedge": rotation_matrices(soft, theta), "tip": frame @ home.T}
+        part = np.repeat(base[None], len(t), axis=0)
+        for idx, kind, back in groups:
+            if len(idx):
+                r = mirror @ turns[kind] @ mirror if back else turns[kind]
+                part[:, :, idx] = r @ (base[:, idx] - v[:, None]) + v[:, None]
+        out[inner] = part
+        return out
+
     targets = {e: a for e, a in final.items() if e in sheet.edge_faces}
-    return sheet, Path(at, targets), tip
+    return sheet, Path(at, targets, many=at_many), tip
+
+
+def _cross_rows(a: np.ndarray, b: np.ndarray) -> np.ndarray:
+    """cross3 of each row pair of (T, 3) arrays: the same products and differences."""
+    return np.stack([a[:, 1] * b[:, 2] - a[:, 2] * b[:, 1], a[:, 2] * b[:, 0] - a[:, 0] * b[:, 2],
+                     a[:, 0] * b[:, 1] - a[:, 1] * b[:, 0]], axis=1)

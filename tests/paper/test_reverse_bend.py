@@ -116,3 +116,31 @@ def test_bent_reverse_fold_needs_a_crease_that_turns_the_tip_back():
     with pytest.raises(OrigamiError, match="square to the flap's folded edge"):
         o.run("reverse inside K W")
     assert o.steps == steps
+
+
+def test_the_frames_asked_together_are_each_frame_asked_alone(monkeypatch):
+    # A bent reverse fold's Path hands a leg all its frames at once (at_many); each must be the
+    # lone frame at(t) to the last bit (zeros' signs too), the keys of the steps after it hang on
+    # the end state and the layer order on the frame just before it.
+    from origami_repl.paper import reverse_bend, traditional
+
+    made = []
+    real = reverse_bend.bent_reverse
+
+    def recording(*args, **kwargs):
+        out = real(*args, **kwargs)
+        made.append(out[1])
+        return out
+
+    monkeypatch.setattr(traditional, "bent_reverse", recording)
+    from origami_repl.language.interpreter import Interpreter
+
+    Interpreter(base_dir=SESSIONS).load_file(SESSIONS / "crane.ori")
+    assert made and all(path.many is not None for path in made)
+    t = np.concatenate([np.linspace(0.0, 1.0, 25), [0.98, 1.0 / 3.0, 0.5, 1e-9]])
+    for path in made:
+        together = path.many(t)
+        for i, ti in enumerate(t):
+            alone = path.positions(float(ti))
+            np.testing.assert_array_equal(together[i], alone)
+            np.testing.assert_array_equal(np.signbit(together[i]), np.signbit(alone))
