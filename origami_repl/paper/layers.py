@@ -13,7 +13,7 @@ from __future__ import annotations
 import numpy as np
 
 from . import clip_jit, heights_jit
-from .geometry import overlapping_polygons
+from .geometry import cross3, overlapping_polygons
 from .sheet import Sheet, face_normals
 
 
@@ -74,11 +74,17 @@ def in_plane(sheet: Sheet, positions: np.ndarray, members, gn: np.ndarray, only=
     origin = positions[:, first[0]]
     e1 = positions[:, first[1]] - origin
     e1 = e1 / np.linalg.norm(e1)
-    e2 = np.cross(gn, e1)
+    e2 = cross3(gn, e1)
     out = {}
-    for f in members if only is None else only:
-        xyz = positions[:, list(sheet.faces[f])] - origin[:, None]
-        out[int(f)] = np.stack([e1 @ xyz, e2 @ xyz], axis=1)
+    col = origin[:, None]
+    which = members if only is None else only
+    for f in which.tolist() if isinstance(which, np.ndarray) else which:
+        xyz = positions[:, list(sheet.faces[f])] - col
+        # (k, 2) C-ordered, as np.stack([...], axis=1) made it; each column one product as before.
+        poly = np.empty((xyz.shape[1], 2))
+        poly[:, 0] = e1 @ xyz
+        poly[:, 1] = e2 @ xyz
+        out[int(f)] = poly
     return out
 
 

@@ -46,6 +46,15 @@ def test_layers_from_heights_at_once_are_those_from_each_height(session, monkeyp
         normals = layers.face_normals(sheet.faces, end, sheet.cycles)
         for members, gn in layers.plane_groups(sheet, end, normals):
             flat = layers.in_plane(sheet, end, members, gn)
+            # in_plane's polygons are the first-written ones (np.cross, np.stack), to the bit.
+            o = end[:, sheet.faces[members[0]][0]]
+            e1 = end[:, sheet.faces[members[0]][1]] - o
+            e1 = e1 / np.linalg.norm(e1)
+            e2 = np.cross(gn, e1)
+            for f in members:
+                xyz = end[:, list(sheet.faces[f])] - o[:, None]
+                want = np.stack([e1 @ xyz, e2 @ xyz], axis=1)
+                assert np.array_equal(flat[int(f)], want) and flat[int(f)].flags["C_CONTIGUOUS"]
             frames = {int(f): layers._affine_frame(sheet, int(f), flat[int(f)]) for f in members}
             asks = [(int(f), flat[int(f)].mean(axis=0)) for f in members]
             assert np.abs(at_once(asks, frames, approach, gn) - one_by_one(asks, frames, approach, gn)).max() <= 1e-12 * sheet.size
