@@ -41,6 +41,9 @@ class _Leg:
         # other grid point, 33 fractions), the faces left still (t = 1/2 and 1), the seeds.
         self.grid_t = np.linspace(0.0, 1.0, GRID + 1)
         placed, gaps, rot, shift = self.kin.sample(self.grid_t)
+        # Kept: a frame asked on a grid point is this seed (a fraction's seed does not depend on
+        # the others sampled with it), so frames() need not walk the tree again for it.
+        self.placed = placed
         self.end, disagreement = placed[-1].copy(), float(gaps[-1])
         if disagreement > sheet.eps * 1e3:
             raise FoldError(f"{what}: the paper cannot take the fold angles asked for (it would tear or stretch)")
@@ -56,19 +59,18 @@ class _Leg:
         # left free, Newton could turn a flat-folded layer a hair through the one under it).
         fixed = set(sheet.faces[root])
         at = [GRID // 2, GRID]  # t = 0.5 and 1
-        # np.allclose's test, face by face and at both fractions at once.
-        still = (np.isclose(rot[at], np.eye(3), atol=1e-12).all(axis=(2, 3))
-                 & np.isclose(shift[at], 0.0, atol=sheet.eps).all(axis=2))
-        for f in np.flatnonzero(still.any(axis=0)):
+        # np.allclose's test (|a - b| <= atol + 1e-5 |b|), face by face, both fractions at once.
+        eye = np.eye(3)
+        still = ((np.abs(rot[at] - eye) <= 1e-12 + 1e-5 * eye).all(axis=(2, 3))
+                 & (np.abs(shift[at]) <= sheet.eps).all(axis=2))
+        for f in np.flatnonzero(still.any(axis=0)).tolist():
             fixed.update(sheet.faces[f])
-        solved = np.array([v for v in range(sheet.vertex_count) if v not in fixed])
+        is_solved = np.ones(sheet.vertex_count, dtype=bool)
+        is_solved[list(fixed)] = False
+        solved = np.flatnonzero(is_solved)
         self.fixed = np.array(sorted(fixed), dtype=int)
         self.start = sheet.positions
-        pairs = face_pairs(sheet)
-        keep = np.isin(pairs[:, 0], solved) | np.isin(pairs[:, 1], solved)
-        a, b = pairs[keep, 0], pairs[keep, 1]
-        c = Constraints(a, b, np.linalg.norm(sheet.paper[a] - sheet.paper[b], axis=1), solved)
-        self.c = c
+        self.c = c = _constraints(sheet, tuple(self.fixed.tolist()), is_solved, solved)
         placed[:, :, self.fixed] = self.start[:, self.fixed]  # the seeds, as seeded() makes them
         self.path = self._solve(sheet, names, what, placed)
 
@@ -104,9 +106,19 @@ class _Leg:
         return path
 
     def seeded(self, t: np.ndarray) -> np.ndarray:
-        out = self.kin.positions_many(t)[0]
-        if not self.rigid:
-            out[:, :, self.fixed] = self.start[:, self.fixed]  # a shared corner may be placed by a moving face first
+        t = np.asarray(t, dtype=float).reshape(-1)
+        n = len(self.grid_t) - 1
+        g = np.clip(np.floor(t * n + 1e-12).astype(int), 0, n)
+        on = self.grid_t[g] == t  # exactly a grid point: its seed is at hand
+        out = np.empty((len(t),) + self.placed.shape[1:])
+        out[on] = self.placed[g[on]]
+        if not on.all():
+            off = np.flatnonzero(~on)
+            out[off] = self.kin.positions_many(t[off])[0]
+            if not self.rigid:
+                # A shared corner may be placed by a moving face first (the grid's seeds have
+                # this already).
+                out[np.ix_(off, np.arange(3), self.fixed)] = self.start[:, self.fixed]
         return out
 
     def frames(self, t: np.ndarray) -> np.ndarray:
@@ -134,14 +146,38 @@ class _Leg:
         return out
 
 
+_made: dict = {}  # (id(faces), id(paper), fixed vertices) -> (faces, paper, Constraints): the last few
+
+
+def _constraints(sheet: Sheet, fixed: tuple, is_solved: np.ndarray, solved: np.ndarray) -> Constraints:
+    """The distance equations of the pairs sharing a face with a solved vertex in them. The legs
+    of one named fold mostly hold the same faces still, and share one Constraints then (and with
+    it the solver's plan for it, which is built per Constraints object)."""
+    key = (id(sheet.faces), id(sheet.paper), fixed)
+    got = _made.get(key)
+    if got is not None and got[0] is sheet.faces and got[1] is sheet.paper:
+        return got[2]
+    pairs = face_pairs(sheet)
+    keep = is_solved[pairs[:, 0]] | is_solved[pairs[:, 1]]
+    a, b = pairs[keep, 0], pairs[keep, 1]
+    c = Constraints(a, b, np.linalg.norm(sheet.paper[a] - sheet.paper[b], axis=1), solved)
+    if len(_made) >= 16:
+        _made.pop(next(iter(_made)))
+    _made[key] = (sheet.faces, sheet.paper, c)
+    return c
+
+
 class Path:
     """A leg given as its motion instead of fold angles: positions(t) (3, n) for t in [0, 1],
     exact because it moves rigid pieces (a leg Newton would follow only near a branch point).
     `targets` are its end's fold angles."""
 
-    def __init__(self, positions, targets: dict[tuple[int, int], float]):
+    def __init__(self, positions, targets: dict[tuple[int, int], float], many=None):
         self.positions = positions
         self.targets = targets
+        # many(t) (T, 3, n): positions at every fraction of t at once, each bit for bit
+        # positions(t_i) (optional; a leg otherwise asks positions fraction by fraction).
+        self.many = many
 
 
 class _PathLeg:
@@ -153,7 +189,10 @@ class _PathLeg:
         self.end = path.positions(1.0)
 
     def frames(self, t: np.ndarray) -> np.ndarray:
-        return np.stack([self.path.positions(float(ti)) for ti in np.asarray(t, dtype=float)])
+        t = np.asarray(t, dtype=float).reshape(-1)
+        if self.path.many is not None:
+            return self.path.many(t)
+        return np.stack([self.path.positions(float(ti)) for ti in t])
 
 
 def keyed_fold(

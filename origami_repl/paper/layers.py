@@ -12,8 +12,8 @@ from __future__ import annotations
 
 import numpy as np
 
-from . import clip_jit
-from .geometry import overlapping_polygons
+from . import clip_jit, heights_jit
+from .geometry import cross3, overlapping_polygons
 from .sheet import Sheet, face_normals
 
 
@@ -74,11 +74,17 @@ def in_plane(sheet: Sheet, positions: np.ndarray, members, gn: np.ndarray, only=
     origin = positions[:, first[0]]
     e1 = positions[:, first[1]] - origin
     e1 = e1 / np.linalg.norm(e1)
-    e2 = np.cross(gn, e1)
+    e2 = cross3(gn, e1)
     out = {}
-    for f in members if only is None else only:
-        xyz = positions[:, list(sheet.faces[f])] - origin[:, None]
-        out[int(f)] = np.stack([e1 @ xyz, e2 @ xyz], axis=1)
+    col = origin[:, None]
+    which = members if only is None else only
+    for f in which.tolist() if isinstance(which, np.ndarray) else which:
+        xyz = positions[:, list(sheet.faces[f])] - col
+        # (k, 2) C-ordered, as np.stack([...], axis=1) made it; each column one product as before.
+        poly = np.empty((xyz.shape[1], 2))
+        poly[:, 0] = e1 @ xyz
+        poly[:, 1] = e2 @ xyz
+        out[int(f)] = poly
     return out
 
 
@@ -230,6 +236,19 @@ def order_from_approach(sheet: Sheet, end_positions: np.ndarray, approach_positi
         for i, j in pairs:
             if ms[j] not in ccw:
                 ccw[ms[j]] = _ccw(flat[ms[j]])
+        kernel = heights_jit.compiled()
+        margin = 1e-10 * max(sheet.size, 1.0)
+        if kernel is not None and clip_jit.compiled() is not None:
+            # The regions, heights and decisions on arrays, compiled: the same pairs added to
+            # `above` in the same order as the loop below (tests/paper/test_order_heights.py).
+            if pairs:
+                _order_compiled(kernel, sheet, ms, polys, flat, pairs, [ccw.get(f, False) for f in ms], old, above,
+                                approach_positions, gn, eps, margin)
+            levels = _levels(above)
+            orient = normals[members] @ gn
+            for f, o in zip(members, orient):
+                layer[f] = levels[int(f)] * o
+            continue
         for (i, j), centre in zip(pairs, _shared_centres(polys, pairs, [ccw.get(f, False) for f in ms])):
             if centre is None:
                 continue
@@ -240,7 +259,6 @@ def order_from_approach(sheet: Sheet, end_positions: np.ndarray, approach_positi
                     frames[h] = _affine_frame(sheet, h, flat[h])
         # As Python floats: the same values, compared pair by pair below without numpy's overhead.
         heights = _heights([(h, c2) for f, g, c2 in shared for h in (f, g)], frames, approach_positions, gn).tolist()
-        margin = 1e-10 * max(sheet.size, 1.0)
         for n, (f, g, c2) in enumerate(shared):
             hf, hg = heights[2 * n], heights[2 * n + 1]
             if abs(abs(hf - hg) - eps) <= margin:  # too close to call on batched rounding
@@ -308,6 +326,72 @@ def _heights(asks: list[tuple[int, np.ndarray]], frames: dict, approach: np.ndar
     # the (3, 3) pieces had, and einsum's rounding follows the layout (a copy differs in a bit).
     corners = approach[:, corner_ids].transpose(1, 0, 2)
     return np.einsum("nij,nj->ni", corners, w) @ gn
+
+
+def _order_compiled(kernel, sheet, ms, polys, flat, pairs, ccw, old, above, approach, gn, eps, margin) -> None:
+    """order_from_approach's work on one plane's overlapping pairs, on arrays: the shared
+    regions' centres (clip_jit, a pair that does not fit its buffers clipped in Python), the
+    heights (heights_jit) and the decisions; the pairs whose region has under 3 corners dropped."""
+    k = max(len(p) for p in polys)
+    verts = np.zeros((len(polys), k, 2))
+    for i, p in enumerate(polys):
+        verts[i, : len(p)] = p
+    counts = np.array([len(p) for p in polys], dtype=np.int64)
+    ij = np.array(pairs, dtype=np.int64).reshape(-1, 2)
+    ii, jj = np.ascontiguousarray(ij[:, 0]), np.ascontiguousarray(ij[:, 1])
+    sizes = np.empty(len(ij), dtype=np.int64)
+    centres = np.empty((len(ij), 2))
+    clip_jit.compiled()(verts, counts, np.array(ccw, dtype=np.bool_), ii, jj, sizes, centres)
+    for m in np.flatnonzero(sizes < 0).tolist():  # did not fit the kernel's buffers
+        region = _clip_points(polys[ii[m]].tolist(), polys[jj[m]], ccw[jj[m]])
+        sizes[m] = len(region)
+        if len(region) >= 3:
+            centres[m] = _centre(region)
+    keep = sizes >= 3
+    ii, jj, centres = ii[keep], jj[keep], np.ascontiguousarray(centres[keep])
+    if not len(ii):
+        return
+    hf, hg = _pair_heights(kernel, sheet, ms, verts, counts, ii, jj, centres, approach, gn)
+    msa = np.array(ms)
+    shared = [(f, g, c) for f, g, c in zip(msa[ii].tolist(), msa[jj].tolist(), centres)]
+    _decide(hf, hg, sheet, flat, shared, {}, old, above, approach, gn, eps, margin)
+
+
+def _decide(hf, hg, sheet, flat, shared, frames, old, above, approach, gn, eps, margin) -> None:
+    """order_from_approach's pair by pair decisions on arrays, from the pairs' heights (hf, hg):
+    the same comparisons, the same pairs added to `above` in the same order."""
+    for n in np.flatnonzero(np.abs(np.abs(hf - hg) - eps) <= margin).tolist():
+        f, g, c2 = shared[n]  # too close to call on batched rounding: each height alone
+        for h in (f, g):
+            if h not in frames:
+                frames[h] = _affine_frame(sheet, h, flat[h])
+        hf[n] = _height(sheet, f, c2, flat[f], approach, gn, frames[f])
+        hg[n] = _height(sheet, g, c2, flat[g], approach, gn, frames[g])
+    fs = np.array([f for f, _, _ in shared])
+    gs = np.array([g for _, g, _ in shared])
+    of, og = np.array([old[f] for f in fs.tolist()]), np.array([old[g] for g in gs.tolist()])
+    told = np.abs(hf - hg) > eps  # the approach tells; else the order carried in, if any
+    a = np.where(told, np.where(hf > hg, fs, gs), np.where(of > og, fs, gs))
+    b = np.where(a == fs, gs, fs)
+    keep = told | (of != og)
+    for x, y in zip(a[keep].tolist(), b[keep].tolist()):
+        above[x].add(y)  # x lies above y along gn
+
+
+def _pair_heights(kernel, sheet: Sheet, ms: list[int], verts: np.ndarray, counts: np.ndarray, ii: np.ndarray,
+                  jj: np.ndarray, centres: np.ndarray, approach: np.ndarray, gn: np.ndarray):
+    """(hf, hg): _height of faces ms[ii[m]] and ms[jj[m]] at centres[m], for every m, by the
+    compiled kernel (heights_jit: the same heights to rounding); verts (n, k, 2) and counts (n,)
+    are the plane's polygons ms, padded."""
+    ids = np.zeros(verts.shape[:2], dtype=np.int64)
+    for i, f in enumerate(ms):
+        cyc = sheet.faces[f]
+        ids[i, : len(cyc)] = cyc
+    hf, hg = np.empty(len(ii)), np.empty(len(ii))
+    kernel(verts, counts, ids, np.ascontiguousarray(ii, dtype=np.int64), np.ascontiguousarray(jj, dtype=np.int64),
+           np.ascontiguousarray(centres, dtype=float), np.ascontiguousarray(approach, dtype=float),
+           np.ascontiguousarray(gn, dtype=float), hf, hg)
+    return hf, hg
 
 
 def _levels(above: dict[int, set[int]]) -> dict[int, float]:

@@ -15,6 +15,7 @@ from typing import Mapping
 
 import numpy as np
 
+from . import angles_jit
 from .geometry import TOL, newell_normal
 
 # Edge kinds as the FOLD format spells them: Boundary, Mountain, Valley, Flat (a remembered
@@ -75,12 +76,9 @@ class Sheet:
 
     @cached_property
     def edge_faces(self) -> dict[tuple[int, int], tuple[int, ...]]:
-        """Each edge (sorted vertex pair) -> the faces that have it (one on the boundary)."""
-        out: dict[tuple[int, int], list[int]] = {}
-        for f, cyc in enumerate(self.faces):
-            for a, b in zip(cyc, cyc[1:] + cyc[:1]):
-                out.setdefault(edge_key(a, b), []).append(f)
-        return {k: tuple(v) for k, v in out.items()}
+        """Each edge (sorted vertex pair) -> the faces that have it (one on the boundary).
+        Shared by the sheets with this faces tuple (read it, never change it)."""
+        return _of_faces(self.faces).edge_faces
 
     @cached_property
     def interior_edges(self) -> tuple[np.ndarray, np.ndarray]:
@@ -101,7 +99,7 @@ class Sheet:
     def cycles(self) -> tuple[np.ndarray, np.ndarray, np.ndarray]:
         """Every face edge as flat arrays (vertex, next vertex, face), so per-face sums are one
         bincount instead of a Python loop over faces."""
-        return face_cycles(self.faces)
+        return _of_faces(self.faces).cycles
 
     @cached_property
     def face_areas(self) -> np.ndarray:
@@ -132,7 +130,7 @@ class Sheet:
 
     @cached_property
     def _angle_plan(self) -> "_FoldAngles":
-        return _FoldAngles(self.faces, self.edge_faces)
+        return _of_faces(self.faces).angle_plan
 
     @cached_property
     def _own_fold_angles(self) -> Mapping[tuple[int, int], float]:
@@ -173,6 +171,50 @@ class Sheet:
         return FLAT if e in self.creases else UNCREASED
 
 
+class _FacesTopology:
+    """What depends on the faces alone, built once for all the sheets that share a faces tuple
+    (a fold's frames, a named fold's key states and the sheets rebuilt from them: the faces
+    tuple is handed on, and a sheet never changes)."""
+
+    def __init__(self, faces):
+        self._faces = faces
+
+    @cached_property
+    def edge_faces(self) -> dict[tuple[int, int], tuple[int, ...]]:
+        out: dict[tuple[int, int], tuple[int, ...]] = {}
+        get = out.get
+        for f, cyc in enumerate(self._faces):
+            for a, b in zip(cyc, cyc[1:] + cyc[:1]):
+                key = (a, b) if a < b else (b, a)  # edge_key, inlined (a call per edge was most of it)
+                got = get(key)
+                out[key] = (f,) if got is None else got + (f,)  # a key keeps its first place
+        return out
+
+    @cached_property
+    def cycles(self) -> tuple[np.ndarray, np.ndarray, np.ndarray]:
+        return face_cycles(self._faces)
+
+    @cached_property
+    def angle_plan(self) -> "_FoldAngles":
+        return _FoldAngles(self._faces, self.edge_faces)
+
+
+_topologies: dict[int, tuple[tuple, _FacesTopology]] = {}  # id(faces) -> (faces, its topology)
+
+
+def _of_faces(faces) -> _FacesTopology:
+    """The shared topology of a faces tuple (the last 32 tuples asked about are kept; each entry
+    holds its tuple, so an id is never reused while it is there)."""
+    got = _topologies.get(id(faces))
+    if got is not None and got[0] is faces:
+        return got[1]
+    topo = _FacesTopology(faces)
+    if len(_topologies) >= 32:
+        _topologies.pop(next(iter(_topologies)))
+    _topologies[id(faces)] = (faces, topo)
+    return topo
+
+
 def face_cycles(faces) -> tuple[np.ndarray, np.ndarray, np.ndarray]:
     """(vertex, next vertex around its face, face) for every face edge, as int arrays."""
     counts = np.fromiter((len(c) for c in faces), dtype=int, count=len(faces))
@@ -189,8 +231,10 @@ def face_normals(faces, positions: np.ndarray, cycles=None) -> np.ndarray:
     """(f, 3) unit front normals of `faces` at `positions` (3, n): Newell's formula, summed
     over every face at once (exact for planar polygons)."""
     cur, nxt, owner = face_cycles(faces) if cycles is None else cycles
-    cross = np.cross(positions[:, cur].T, positions[:, nxt].T)
-    n = np.stack([np.bincount(owner, cross[:, k], minlength=len(faces)) for k in range(3)], axis=1)
+    a, b = positions[:, cur], positions[:, nxt]
+    # np.cross(a.T, b.T) written out: its products and differences, without its axis shuffling.
+    cross = (a[1] * b[2] - a[2] * b[1], a[2] * b[0] - a[0] * b[2], a[0] * b[1] - a[1] * b[0])
+    n = np.stack([np.bincount(owner, c, minlength=len(faces)) for c in cross], axis=1)
     return n / np.linalg.norm(n, axis=1, keepdims=True)
 
 
@@ -248,6 +292,9 @@ class _FoldAngles:
             b.append(tail)
         self.f, self.g = np.array(f, dtype=int), np.array(g, dtype=int)
         self.a, self.b = np.array(a, dtype=int), np.array(b, dtype=int)
+        # Every face's cycle end to end, for the compiled kernel.
+        self.verts = np.array([v for c in faces for v in c], dtype=int)
+        self.starts = np.cumsum([0] + [len(c) for c in faces]).astype(int)
 
     def normals(self, pos: np.ndarray) -> np.ndarray:
         """(f, 3) each face's _unit_normal."""
@@ -263,6 +310,17 @@ class _FoldAngles:
         return out
 
     def angles(self, pos: np.ndarray) -> dict[tuple[int, int], float]:
+        if not self.edges:
+            return {}
+        kernel = angles_jit.compiled()
+        if kernel is not None:  # the same numbers, compiled (angles_jit)
+            sin, cos = np.empty(len(self.edges)), np.empty(len(self.edges))
+            kernel(np.ascontiguousarray(pos, dtype=float), self.verts, self.starts, self.f, self.g, self.a, self.b, sin, cos)
+            return dict(zip(self.edges, np.degrees(np.arctan2(sin, cos)).tolist()))
+        return self.angles_numpy(pos)
+
+    def angles_numpy(self, pos: np.ndarray) -> dict[tuple[int, int], float]:
+        """angles(pos) by numpy alone."""
         if not self.edges:
             return {}
         normals = self.normals(pos)

@@ -8,7 +8,7 @@ import numpy as np
 import pytest
 
 from origami_repl.language.interpreter import Interpreter
-from origami_repl.paper import collapse, compound, keyed, layers
+from origami_repl.paper import collapse, compound, heights_jit, keyed, layers
 
 ROOT = Path(__file__).resolve().parents[2]
 SESSIONS = sorted((ROOT / "sessions").glob("*.ori"))
@@ -46,6 +46,15 @@ def test_layers_from_heights_at_once_are_those_from_each_height(session, monkeyp
         normals = layers.face_normals(sheet.faces, end, sheet.cycles)
         for members, gn in layers.plane_groups(sheet, end, normals):
             flat = layers.in_plane(sheet, end, members, gn)
+            # in_plane's polygons are the first-written ones (np.cross, np.stack), to the bit.
+            o = end[:, sheet.faces[members[0]][0]]
+            e1 = end[:, sheet.faces[members[0]][1]] - o
+            e1 = e1 / np.linalg.norm(e1)
+            e2 = np.cross(gn, e1)
+            for f in members:
+                xyz = end[:, list(sheet.faces[f])] - o[:, None]
+                want = np.stack([e1 @ xyz, e2 @ xyz], axis=1)
+                assert np.array_equal(flat[int(f)], want) and flat[int(f)].flags["C_CONTIGUOUS"]
             frames = {int(f): layers._affine_frame(sheet, int(f), flat[int(f)]) for f in members}
             asks = [(int(f), flat[int(f)].mean(axis=0)) for f in members]
             assert np.abs(at_once(asks, frames, approach, gn) - one_by_one(asks, frames, approach, gn)).max() <= 1e-12 * sheet.size
@@ -53,6 +62,32 @@ def test_layers_from_heights_at_once_are_those_from_each_height(session, monkeyp
             # asked twice, as order_from_approach asks it once per pair it is in).
             twice = asks + asks[::-1]
             assert np.array_equal(at_once(twice, frames, approach, gn), stacked_ask_by_ask(twice, frames, approach, gn))
+    # The compiled heights (heights_jit, where numba is) agree with each height alone.
+    kernel = heights_jit.compiled()
+    if kernel is not None:
+        for sheet, end, approach, _ in calls:
+            normals = layers.face_normals(sheet.faces, end, sheet.cycles)
+            for members, gn in layers.plane_groups(sheet, end, normals):
+                flat = layers.in_plane(sheet, end, members, gn)
+                ms = [int(f) for f in members]
+                polys = [flat[f] for f in ms]
+                frames = {f: layers._affine_frame(sheet, f, flat[f]) for f in ms}
+                local = [(i, j) for i in range(len(ms)) for j in range(len(ms)) if i != j]
+                if not local:
+                    continue
+                shared = [(ms[i], ms[j], flat[ms[j]].mean(axis=0)) for i, j in local]
+                verts = np.zeros((len(polys), max(len(p) for p in polys), 2))
+                for i, p in enumerate(polys):
+                    verts[i, : len(p)] = p
+                counts = np.array([len(p) for p in polys], dtype=np.int64)
+                ii, jj = np.array(local).T
+                hf, hg = layers._pair_heights(kernel, sheet, ms, verts, counts, ii, jj,
+                                              np.array([c for _, _, c in shared]), approach, gn)
+                want = one_by_one([(h, c) for f, g, c in shared for h in (f, g)], frames, approach, gn)
+                assert np.abs(np.stack([hf, hg], axis=1).ravel() - want).max() <= 1e-12 * sheet.size
+    # The layers from each height alone, by numpy (each pair decided in order_from_approach's
+    # loop, not on arrays), are the ones every call gave.
+    monkeypatch.setattr(heights_jit, "compiled", lambda: None)
     monkeypatch.setattr(layers, "_heights", one_by_one)
     for sheet, end, approach, got in calls:
         assert np.array_equal(real(sheet, end, approach), got)
