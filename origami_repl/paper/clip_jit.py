@@ -13,26 +13,15 @@ Compiled code is cached beside this file (cache=True).
 
 from __future__ import annotations
 
-import os
 
 import numpy as np
 
-_kernel = None  # None: not decided; False: Python only; else the compiled kernel
+from .lazy_jit import lazy_kernel
 
-
-def compiled():
-    """The compiled clip_centres, or None (numba missing, or ORIGAMI_NO_JIT set)."""
-    global _kernel
-    if _kernel is None:
-        _kernel = False
-        if os.environ.get("ORIGAMI_NO_JIT", "") in ("", "0"):
-            try:
-                from numba import njit
-            except ImportError:
-                pass
-            else:
-                _kernel = njit(cache=True, nogil=True, error_model="numpy")(clip_centres)
-    return _kernel or None
+compiled = lazy_kernel(
+    lambda njit: njit(cache=True, nogil=True, error_model="numpy")(clip_centres),
+    "The compiled clip_centres, or None (numba missing, or ORIGAMI_NO_JIT set).",
+)
 
 
 def clip_centres(verts, counts, ccw, ii, jj, sizes, centres):

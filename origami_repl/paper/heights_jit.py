@@ -18,26 +18,15 @@ Compiled code is cached beside this file (cache=True).
 
 from __future__ import annotations
 
-import os
 
 import numpy as np
 
-_kernel = None  # None: not decided; False: numpy only; else the compiled kernel
+from .lazy_jit import lazy_kernel
 
-
-def compiled():
-    """The compiled pair_heights, or None (numba missing, or ORIGAMI_NO_JIT set)."""
-    global _kernel
-    if _kernel is None:
-        _kernel = False
-        if os.environ.get("ORIGAMI_NO_JIT", "") in ("", "0"):
-            try:
-                from numba import njit
-            except ImportError:
-                pass
-            else:
-                _kernel = njit(cache=True, nogil=True, error_model="numpy")(pair_heights)
-    return _kernel or None
+compiled = lazy_kernel(
+    lambda njit: njit(cache=True, nogil=True, error_model="numpy")(pair_heights),
+    "The compiled pair_heights, or None (numba missing, or ORIGAMI_NO_JIT set).",
+)
 
 
 def pair_heights(verts, counts, ids, fi, gi, centres, approach, gn, hf, hg):

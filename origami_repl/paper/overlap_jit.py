@@ -17,26 +17,15 @@ Compiled code is cached beside this file (cache=True).
 
 from __future__ import annotations
 
-import os
 
 import numpy as np
 
-_kernel = None  # None: not decided; False: numpy only; else the compiled kernel
+from .lazy_jit import lazy_kernel
 
-
-def compiled():
-    """The compiled candidate_pairs, or None (numba missing, or ORIGAMI_NO_JIT set)."""
-    global _kernel
-    if _kernel is None:
-        _kernel = False
-        if os.environ.get("ORIGAMI_NO_JIT", "") in ("", "0"):
-            try:
-                from numba import njit
-            except ImportError:
-                pass
-            else:
-                _kernel = njit(cache=True, nogil=True, error_model="numpy")(candidate_pairs)
-    return _kernel or None
+compiled = lazy_kernel(
+    lambda njit: njit(cache=True, nogil=True, error_model="numpy")(candidate_pairs),
+    "The compiled candidate_pairs, or None (numba missing, or ORIGAMI_NO_JIT set).",
+)
 
 
 def candidate_pairs(verts, eps, margin, wanted, use_wanted, out_i, out_j, out_unsure):

@@ -13,26 +13,15 @@ Compiled code is cached beside this file (cache=True).
 
 from __future__ import annotations
 
-import os
 
 import numpy as np
 
-_kernel = None  # None: not decided; False: numpy only; else the compiled kernel
+from .lazy_jit import lazy_kernel
 
-
-def compiled():
-    """The compiled choices(start, roots, out), or None."""
-    global _kernel
-    if _kernel is None:
-        _kernel = False
-        if os.environ.get("ORIGAMI_NO_JIT", "") in ("", "0"):
-            try:
-                from numba import njit
-            except ImportError:
-                pass
-            else:
-                _kernel = _build(njit) or False
-    return _kernel or None
+compiled = lazy_kernel(
+    lambda njit: _build(njit),
+    "The compiled choices(start, roots, out), or None.",
+)
 
 
 dot3 = None  # blas_jit's, bound by _build before the kernel is compiled
