@@ -41,6 +41,13 @@ def _refuse(error: SessionFileError, path: Path | None) -> None:
 _FIT = {"on": True, "off": False, "follow": "follow"}  # --fit as the `fit` command sets it
 
 
+def _note_first_compile() -> None:
+    from .first_run import NOTE, kernels_uncompiled
+
+    if kernels_uncompiled():
+        click.echo(NOTE, err=True)
+
+
 def _load(session: str | None, **overrides):
     """(document, the session file's path) or exit 2 with the refusal on stderr."""
     from .session_files import default_session, load_session
@@ -91,6 +98,7 @@ def replay(session, out, fmt, view, frames, fit, scale, delay, hold, force):
     """Replay SESSION (default: a bundled example) and export its animation."""
     from ..exporting import export
 
+    _note_first_compile()
     doc, path = _load(session, frames=frames, view=view, fit=_FIT.get(fit))
     if out is None:
         out = Path(path.stem + _SUFFIX[fmt or "gif"])
@@ -152,6 +160,7 @@ def show(session, where, plain):
         if not isinstance(cmd, Show):
             raise click.BadParameter(f"'{where}' is not a step", param_hint="STEP[.FRAME]")
         step, frame = cmd.step, cmd.frame
+    _note_first_compile()
     doc, _ = _load(session)
     try:
         ref = resolve(doc, step, frame)

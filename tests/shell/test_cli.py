@@ -240,3 +240,27 @@ def test_the_repl_reads_a_pipe_as_a_script(tmp_path):
 
     r = CliRunner().invoke(main, [], input="point E mid A B\npoints\n", env=env)
     assert r.exit_code == 0 and "E " in r.stdout
+
+
+def test_a_first_run_says_it_is_compiling(tmp_path, monkeypatch):
+    """With numba's cache empty a replay spends about half a minute compiling before its first
+    frame; it says so on stderr instead of looking hung, and only then."""
+    from origami_repl.shell import first_run
+
+    package = tmp_path / "display"
+    (package / "__pycache__").mkdir(parents=True)
+    monkeypatch.delenv("ORIGAMI_NO_JIT", raising=False)
+    assert first_run.kernels_uncompiled(package)
+    (package / "__pycache__" / "_jit.frame-812.py311.nbi").write_bytes(b"")
+    assert not first_run.kernels_uncompiled(package)
+    monkeypatch.setenv("ORIGAMI_NO_JIT", "1")
+    assert not first_run.kernels_uncompiled(tmp_path / "empty")
+
+    monkeypatch.delenv("ORIGAMI_NO_JIT")
+    monkeypatch.setattr(first_run, "kernels_uncompiled", lambda package=None: True)
+    monkeypatch.chdir(tmp_path)
+    r = CliRunner().invoke(main, ["replay", str(FIG5)], catch_exceptions=False)
+    assert r.exit_code == 0 and "compiling the folding and drawing kernels, once" in r.stderr
+    monkeypatch.setattr(first_run, "kernels_uncompiled", lambda package=None: False)
+    r = CliRunner().invoke(main, ["replay", str(FIG5), "--force"], catch_exceptions=False)
+    assert r.exit_code == 0 and "compiling" not in r.stderr
