@@ -28,6 +28,7 @@ INSIDE_EPS = 1e-9
 DEGENERATE_AREA2 = 1e-12
 SPAN_EPS = 1e-9
 ON_EDGE = 1.0
+WALK_EXACT = 2.0 ** 20  # |y| below which rasterise's edge walk skips rows exactly
 PAD = 8  # work buffers' length beyond the 65536 pixels (see rasterise)
 
 _M1 = np.uint64(0x00AA00AA00AA00AA)
@@ -130,6 +131,8 @@ def rasterise(X, Y, depth, tri, tri_id, tri_offset_face, face_offset, ids, zbuf,
     the same for this frame, so later passes skip what no triangle reached. An empty row has
     lo > hi.
     """
+    edge_lo = np.empty(SIZE + 2)  # per row of the triangle: its edges' crossings, min / max
+    edge_hi = np.empty(SIZE + 2)
     for r in range(SIZE):
         for i in range(np.uint64(r * SIZE + row_lo[r]), np.uint64(r * SIZE + row_hi[r] + 1)):
             ids[i] = -1
@@ -176,33 +179,39 @@ def rasterise(X, Y, depth, tri, tri_id, tri_offset_face, face_offset, ids, zbuf,
         dx1 = x2 - x1
         dx2 = x0 - x2
         for r in range(row0, row1 + 1):
+            edge_lo[r] = np.inf
+            edge_hi[r] = -np.inf
+        # Each edge is tested only on the rows it can cross, plus one row either side: below
+        # WALK_EXACT in |y| a row more than one away from both ends has tt < 0 or tt > 1 in
+        # rounded arithmetic too, so the rows left out are those the reference rejects. The
+        # rows walked are tested as the reference tests them (the same tt, at and order).
+        near = abs(y0) <= WALK_EXACT and abs(y1) <= WALK_EXACT and abs(y2) <= WALK_EXACT
+        for e in range(3):
+            if e == 0:
+                ya, yb, xa, dy, dx = y0, y1, x0, dy0, dx0
+            elif e == 1:
+                ya, yb, xa, dy, dx = y1, y2, x1, dy1, dx1
+            else:
+                ya, yb, xa, dy, dx = y2, y0, x2, dy2, dx2
+            if dy == 0:
+                continue
+            first = row0
+            last = row1
+            if near:  # (not for an infinite or NaN end: every row, as the reference)
+                first = max(row0, np.int64(np.floor(min(ya, yb))) - 1)
+                last = min(row1, np.int64(np.ceil(max(ya, yb))) + 1)
+            for r in range(first, last + 1):
+                tt = (float(r) - ya) / dy
+                if tt >= 0 and tt <= 1:
+                    at = xa + tt * dx
+                    if at < edge_lo[r]:
+                        edge_lo[r] = at
+                    if at > edge_hi[r]:
+                        edge_hi[r] = at
+        for r in range(row0, row1 + 1):
             row = float(r)
-            lo = np.inf
-            hi = -np.inf
-            if dy0 != 0:
-                tt = (row - y0) / dy0
-                if tt >= 0 and tt <= 1:
-                    at = x0 + tt * dx0
-                    if at < lo:
-                        lo = at
-                    if at > hi:
-                        hi = at
-            if dy1 != 0:
-                tt = (row - y1) / dy1
-                if tt >= 0 and tt <= 1:
-                    at = x1 + tt * dx1
-                    if at < lo:
-                        lo = at
-                    if at > hi:
-                        hi = at
-            if dy2 != 0:
-                tt = (row - y2) / dy2
-                if tt >= 0 and tt <= 1:
-                    at = x2 + tt * dx2
-                    if at < lo:
-                        lo = at
-                    if at > hi:
-                        hi = at
+            lo = edge_lo[r]
+            hi = edge_hi[r]
             left = lo - slack
             right = hi + slack
             if not (np.isfinite(left) and np.isfinite(right)):

@@ -229,3 +229,22 @@ def test_view_space_in_the_kernel_is_numpys_matmul_bit_for_bit():
         got = np.empty((3, n))
         _jit.view_space(positions, fast._view_of(view)[0], np.asarray(view.pivot), got)
         assert np.array_equal(got, view_space(positions, view))
+
+
+@pytest.mark.parametrize("scale", [1e5, 3e12, 1e17, 1e19])
+def test_edges_far_off_screen_are_walked_as_the_reference_tests_them(scale, numpy_only):
+    """rasterise tests each edge only on the rows it spans, one row either side; that skips
+    just the rows the reference rejects while |y| stays below _jit.WALK_EXACT (2^20), beyond
+    which every row is tested. A sheet pinned at a vertex on screen, at scales from 1e5 (ends
+    ~1e4 rows off) to 1e19 (ends ~1e18 off, a unit in the last place of 128 and more), puts
+    ends on both sides of that limit on triangles that still cross the picture."""
+    rng = np.random.default_rng(int(np.log10(scale)))
+    for n in (2, 5):
+        scene, positions = random_sheet(rng, n)
+        positions[2] = 0.0  # flat: the view is a plain scaling about the pivot
+        for pivot in (positions[:, 0], positions[:, n + 2], positions[:, -1]):
+            for theta in (0.0, 37.0, 60.0):
+                view = View(theta_deg=theta, pivot=tuple(pivot), scale=scale,
+                            centre=(128.25, 127.5))
+                same_frame(render(scene, positions, view),
+                           numpy_only(render_reference, scene, positions, view))
