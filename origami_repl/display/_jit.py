@@ -131,8 +131,10 @@ def rasterise(X, Y, depth, tri, tri_id, tri_offset_face, face_offset, ids, zbuf,
     the same for this frame, so later passes skip what no triangle reached. An empty row has
     lo > hi.
     """
-    edge_lo = np.empty(SIZE + 2)  # per row of the triangle: its edges' crossings, min / max
-    edge_hi = np.empty(SIZE + 2)
+    # per row of the triangle: its edges' crossings, min / max; back to +-inf on every row
+    # the triangle covers once its spans are drawn (the walk stays within those rows)
+    edge_lo = np.full(SIZE + 2, np.inf)
+    edge_hi = np.full(SIZE + 2, -np.inf)
     for r in range(SIZE):
         for i in range(np.uint64(r * SIZE + row_lo[r]), np.uint64(r * SIZE + row_hi[r] + 1)):
             ids[i] = -1
@@ -178,9 +180,6 @@ def rasterise(X, Y, depth, tri, tri_id, tri_offset_face, face_offset, ids, zbuf,
         dx0 = x1 - x0
         dx1 = x2 - x1
         dx2 = x0 - x2
-        for r in range(row0, row1 + 1):
-            edge_lo[r] = np.inf
-            edge_hi[r] = -np.inf
         # Each edge is tested only on the rows it can cross, plus one row either side: below
         # WALK_EXACT in |y| a row more than one away from both ends has tt < 0 or tt > 1 in
         # rounded arithmetic too, so the rows left out are those the reference rejects. The
@@ -212,6 +211,8 @@ def rasterise(X, Y, depth, tri, tri_id, tri_offset_face, face_offset, ids, zbuf,
             row = float(r)
             lo = edge_lo[r]
             hi = edge_hi[r]
+            edge_lo[r] = np.inf  # as the next triangle's walk expects it
+            edge_hi[r] = -np.inf
             left = lo - slack
             right = hi + slack
             if not (np.isfinite(left) and np.isfinite(right)):
