@@ -46,12 +46,8 @@ def key_frame_delays(doc: Document, delay: int, hold: int | None) -> list[int]:
     extra = 0 if hold is None else hold
     if isinstance(extra, bool) or not isinstance(extra, int) or extra < 0:
         raise ValueError(f"hold must be a whole number of milliseconds >= 0, got {hold!r}")
-    return [delay + (extra if ref.step < 0 or ref.j in (1, _frames_of(doc, ref)) else 0)
+    return [delay + (extra if ref.step < 0 or ref.j in (1, doc.steps[ref.step].frames) else 0)
             for ref in frame_refs(doc)]
-
-
-def _frames_of(doc: Document, ref) -> int:
-    return doc.steps[ref.step].frames if ref.step >= 0 else 1
 
 
 def export(

@@ -62,8 +62,8 @@ def test_the_camera_never_jumps_at_a_key(followed):
 
 
 def test_the_finished_crane_fills_the_screen_instead_of_a_corner():
-    last = FrameRef(len(crane(True).steps) - 1, crane(True).steps[-1].frames)
     on = crane(True)
+    last = FrameRef(len(on.steps) - 1, on.steps[-1].frames)
     x0, x1, y0, y1 = screen_box(on, last)
     whole = max(x1 - x0, y1 - y0)
     x0, x1, y0, y1 = screen_box(crane("follow"), last)

@@ -15,8 +15,8 @@ from origami_repl.timeline import FrameRef, render_ref
 SESSIONS = Path(__file__).resolve().parent.parent / "sessions"
 
 
-# Sessions whose stacks have no layer ties at a key (elsewhere a tie between two layers at the
-# same height can still let a different layer show at a key: see the notes of issue 6's session).
+# Sessions whose stacks have no layer ties at a key (elsewhere two overlapping layers at the same
+# height can still let a different one show from the next step's side, a layer-order matter).
 @pytest.mark.parametrize("name", ["kite_base", "fig4_parallel", "fig5_diagonal", "inside_reverse",
                                   "outside_reverse", "waterbomb_base_squash"])
 def test_each_key_draws_the_same_from_both_of_its_steps(name):

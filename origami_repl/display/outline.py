@@ -40,11 +40,6 @@ def _changes(ids: np.ndarray) -> tuple[np.ndarray, np.ndarray, np.ndarray, np.nd
     return p, q, mid_x, mid_y
 
 
-def horizontal_pairs(ids: np.ndarray) -> int:
-    """How many of `_changes`' pairs (the first ones) are left-right neighbours."""
-    return int(np.count_nonzero(ids[:, :-1] != ids[:, 1:]))
-
-
 def _segment_distance(px, py, ax, ay, bx, by) -> np.ndarray:
     """Distance from points P to segments AB, all arrays of one length."""
     vx, vy = bx - ax, by - ay
@@ -118,7 +113,7 @@ def outline_masks(scene: Scene, faces: ProjectedFaces, ids: np.ndarray,
     # to right on the screen (above a shallow one), decided exactly by the signs of the edge's
     # direction: of a left-right pair, p (the left pixel) iff the edge rises; of a lower-upper
     # pair, always q (the upper one).
-    on_p = (np.arange(p.size) < horizontal_pairs(ids)) & rising
+    on_p = (q - p == 1) & rising  # left-right pairs are the neighbours one apart
     crease = np.zeros(SIZE * SIZE, dtype=bool)
     crease[np.where(on_p, p, q)[hidden & creased]] = True
     crease &= ~outline  # a pixel that is on a real edge too shows the edge

@@ -21,6 +21,20 @@ import numpy as np
 _helpers = None  # None: not decided; False: they do not match numpy here; else (fma, gemm, gemv, dot3)
 
 
+def kernel_with_helpers(njit, namespace: dict, kernel):
+    """`kernel` compiled, after binding in its module's `namespace` the helpers (fma, gemm,
+    gemv, dot3) it declares there as None; None if numpy's products differ from them here (the
+    caller then keeps its numpy code). The kernel stays a plain module function, so numba's
+    cache keeps it across processes."""
+    got = helpers(njit)
+    if got is None:
+        return None
+    for name, helper in zip(("fma", "gemm", "gemv", "dot3"), got):
+        if name in namespace:
+            namespace[name] = helper
+    return njit(cache=True, nogil=True, error_model="numpy")(kernel)
+
+
 def helpers(njit):
     """(fma, gemm, gemv, dot3) as numba functions, or None if numpy's products differ from them."""
     global _helpers

@@ -25,29 +25,19 @@ Compiled code is cached beside this file (cache=True).
 
 from __future__ import annotations
 
-
 import numpy as np
 
+from . import blas_jit
 from .lazy_jit import lazy_kernel
 
 compiled = lazy_kernel(
-    lambda njit: _build(njit),
+    lambda njit: blas_jit.kernel_with_helpers(njit, globals(), _walk_kernel),
     "The compiled walk, or None (numba missing, or ORIGAMI_NO_JIT set).",
 )
 
 
-gemm = gemv = None  # blas_jit's, bound by _build before the kernel is compiled
+gemm = gemv = None  # blas_jit's, bound by kernel_with_helpers before the kernel is compiled
 
-
-def _build(njit):
-    global gemm, gemv
-    from . import blas_jit
-
-    got = blas_jit.helpers(njit)
-    if got is None:  # this BLAS sums otherwise: the numpy walk stays
-        return None
-    _, gemm, gemv, _ = got
-    return njit(cache=True, nogil=True, error_model="numpy")(_walk_kernel)
 
 
 def _walk_kernel(sin, cos, parent, turn, axis, pivot, face_slot, inc_face, inc_corner, first, later, later_first,

@@ -17,7 +17,6 @@ Compiled code is cached beside this file (cache=True).
 
 from __future__ import annotations
 
-
 import numpy as np
 
 from .lazy_jit import lazy_kernel

@@ -13,29 +13,19 @@ Compiled code is cached beside this file (cache=True).
 
 from __future__ import annotations
 
-
 import numpy as np
 
+from . import blas_jit
 from .lazy_jit import lazy_kernel
 
 compiled = lazy_kernel(
-    lambda njit: _build(njit),
+    lambda njit: blas_jit.kernel_with_helpers(njit, globals(), choices),
     "The compiled choices(start, roots, out), or None.",
 )
 
 
-dot3 = None  # blas_jit's, bound by _build before the kernel is compiled
+dot3 = None  # blas_jit's, bound by kernel_with_helpers before the kernel is compiled
 
-
-def _build(njit):
-    global dot3
-    from . import blas_jit
-
-    got = blas_jit.helpers(njit)
-    if got is None:
-        return None
-    dot3 = got[3]
-    return njit(cache=True, nogil=True, error_model="numpy")(choices)
 
 
 def choices(start, roots, out):

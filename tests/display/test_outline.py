@@ -3,6 +3,7 @@
 import numpy as np
 
 from origami_repl.display.palette import Palette, shade
+from origami_repl.display.projection import project
 from origami_repl.display.render import render, render_ids
 from scenes import (
     make_scene,
@@ -127,8 +128,6 @@ def test_a_crease_line_keeps_to_one_side_of_its_crease_whatever_the_face_numbers
         assert line.sum() > 50
         assert np.array_equal(line, _crease_pixels(swapped, positions, view))
         # Every line pixel's centre lies on the left of (above) the crease A -> C on the screen.
-        from origami_repl.display.projection import project
-
         X, Y, _ = project(positions, view)
         (ax, ay), (cx, cy) = (X[0], Y[0]), (X[2], Y[2])
         rows, cols = np.nonzero(line)

@@ -3,10 +3,12 @@ P [cross SEG]`: the kite fold's crease end, the crane's narrowing and wing creas
 the points as they lie instead of typed as decimals."""
 
 import math
+from pathlib import Path
 
 import numpy as np
 import pytest
 
+from origami_repl.api import Origami
 from origami_repl.errors import OrigamiError
 from origami_repl.language.interpreter import Interpreter
 from origami_repl.paper.points import position
@@ -129,10 +131,6 @@ def test_bad_constructions_are_refused_and_change_nothing(line, message, column)
 def test_the_kite_base_session_lays_both_edges_on_the_diagonal():
     # sessions/kite_base.ori: B and D land on AC at the edge's length from A, and the kite
     # narrows to 22.5 degrees each side of the diagonal at A.
-    from pathlib import Path
-
-    from origami_repl.api import Origami
-
     o = Origami.from_session(Path(__file__).resolve().parents[2] / "sessions" / "kite_base.ori")
     a, c = o.point("A"), o.point("C")
     axis = (c - a) / np.linalg.norm(c - a)
