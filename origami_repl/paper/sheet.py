@@ -315,7 +315,12 @@ class _FoldAngles:
         kernel = angles_jit.compiled()
         if kernel is not None:  # the same numbers, compiled (angles_jit)
             sin, cos = np.empty(len(self.edges)), np.empty(len(self.edges))
-            kernel(np.ascontiguousarray(pos, dtype=float), self.verts, self.starts, self.f, self.g, self.a, self.b, sin, cos)
+            # a writable C-ordered float copy where pos is not one already: numba compiles a
+            # read-only array argument as a type of its own (a second kernel on the first run)
+            pos = np.asarray(pos)
+            if not (pos.flags.writeable and pos.flags.c_contiguous and pos.dtype == np.float64):
+                pos = np.array(pos, dtype=np.float64, order="C")
+            kernel(pos, self.verts, self.starts, self.f, self.g, self.a, self.b, sin, cos)
             return dict(zip(self.edges, np.degrees(np.arctan2(sin, cos)).tolist()))
         return self.angles_numpy(pos)
 
