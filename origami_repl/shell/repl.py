@@ -27,6 +27,8 @@ from .state import history_path, log_path, sessions_dir, state_dir
 from .suggest import name_order
 
 PROMPT = "origami> "
+WARMING = ("compiling the folding and drawing kernels in the background, once (about half a "
+           "minute); a fold typed before they are ready waits for the rest")
 
 
 def describe(doc: Document) -> str:
@@ -91,14 +93,16 @@ def _no_echo(stream):
 
 def run_repl(resume: bool = False, *, input=None, output=None, stdout: TextIO | None = None,
              environ: Mapping[str, str] | None = None, fps: float = pictures.FPS,
-             interpreter: Interpreter | None = None) -> int:
+             interpreter: Interpreter | None = None, warm_up: bool | None = None) -> int:
     """Run the REPL until Ctrl-D or `quit`; returns the exit status.
 
     input/output: prompt_toolkit Input and Output (default: the terminal); stdout: where results
     and pictures are written (default sys.stdout); environ: for the state folder and colours.
     With no terminal on stdin (and no input given) lines are read from stdin without a prompt,
     and the status is 1 if any line was refused. interpreter: run lines in this one (tests and
-    embedding programs look at its document afterwards).
+    embedding programs look at its document afterwards). warm_up: make the kernels ready in
+    the background as the prompt appears (default: at a real terminal, input and output not
+    given; see warm_up.py).
     """
     env = os.environ if environ is None else environ
     out = sys.stdout if stdout is None else stdout
@@ -155,6 +159,15 @@ def run_repl(resume: bool = False, *, input=None, output=None, stdout: TextIO | 
     shell.size = size
     if input is None:
         shell.quiet = lambda: _no_echo(sys.stdin)
+    if warm_up is None:
+        warm_up = input is None and output is None  # a real terminal, not a test's pipes
+    if warm_up:
+        # The kernels compile (or load) while the user types the first line, not after it.
+        from . import first_run, warm_up as warming
+
+        if first_run.kernels_uncompiled():
+            notes.append((WARMING, False))
+        warming.start()
     # No picture on resume: in a small terminal it would scroll the resume message away; the
     # welcome's sheet line says where the model is, and `show` draws it.
     shell.say(welcome(interp.document))

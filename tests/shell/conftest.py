@@ -23,7 +23,8 @@ def environ(state) -> dict:
     return {"ORIGAMI_REPL_STATE": str(state), "NO_COLOR": "1", "TERM": "xterm-256color"}
 
 
-def drive(keys: str, environ: dict, *, resume: bool = False, interpreter=None) -> tuple[int, str]:
+def drive(keys: str, environ: dict, *, resume: bool = False, interpreter=None,
+          warm_up: bool | None = None) -> tuple[int, str]:
     """Run the REPL on `keys` (typed input; ends with Ctrl-D unless it leaves by itself) with no
     terminal: a pipe for input, DummyOutput for the prompt, a StringIO for what is printed."""
     from prompt_toolkit.application import create_app_session
@@ -38,7 +39,7 @@ def drive(keys: str, environ: dict, *, resume: bool = False, interpreter=None) -
         output = DummyOutput()
         with create_app_session(input=inp, output=output):
             rc = run_repl(resume=resume, input=inp, output=output, stdout=out, environ=environ,
-                          fps=1000, interpreter=interpreter)
+                          fps=1000, interpreter=interpreter, warm_up=warm_up)
     return rc, out.getvalue()
 
 
