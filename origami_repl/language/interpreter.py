@@ -33,7 +33,9 @@ class Outcome:
     """What a line did, for the shell to show.
 
     text: a report to print; show: a frame to preview; play: a step (1-based) or 0 for all;
-    changed: the document changed; quit: the person asked to leave; written: files written.
+    changed: the document changed; quit: the person asked to leave; written: files written;
+    note: what a fold did beyond what it was told, said after its picture (a flap taking the
+    layers lying over it).
     """
 
     text: str = ""
@@ -46,6 +48,7 @@ class Outcome:
     # A picture that is not a frame (the crease pattern): called with the preview's sample
     # spacing in pixels, so thin lines can be drawn wide enough to survive it.
     picture: Callable[[float], object] | None = None
+    note: str = ""
 
 
 class Interpreter:
@@ -126,7 +129,10 @@ class Interpreter:
             new = apply(doc, cmd, line)
             self._commit(new)
             ref = resolve(new, None, None)
-            return Outcome(changed=True, show=ref if isinstance(cmd, FOLD_COMMANDS + (c.New,)) else None, command=cmd)
+            grew = len(new.steps) > len(doc.steps)
+            note = new.steps[-1].info.get("note", "") if grew else ""
+            return Outcome(changed=True, show=ref if isinstance(cmd, FOLD_COMMANDS + (c.New,)) else None, command=cmd,
+                           note=note)
         if isinstance(cmd, c.Undo):
             n = cmd.times
             if n > len(self.undo_stack):

@@ -12,7 +12,8 @@ Conventions (the README repeats them):
   `diag X Y` moves X's side, and `parallel P Q` moves the side holding less paper, or on a tie
   the side on the left of P -> Q seen from the viewer.
 - all layers the crease crosses move (every face on the moving side joined to the crease), or
-  with `flap P` only the flap holding P: the faces joined to P's face on the moving side.
+  with `flap P` only the flap holding P: the faces joined to P's face on the moving side, and
+  the layers lying on it the way it turns, which it cannot pass through and so takes along.
 """
 
 from __future__ import annotations
@@ -122,14 +123,15 @@ def _components(sheet: Sheet, allowed: np.ndarray, seeds: list[int], blocked=fro
     return seen
 
 
-def _buried(sheet: Sheet, chosen: np.ndarray, others: np.ndarray, toward: np.ndarray) -> bool:
-    """Whether a face of `others` lies on a face of `chosen` on the side `toward` (the way the
-    chosen faces are about to turn): they would pass through it.
+def _lying_over(sheet: Sheet, chosen: np.ndarray, others: np.ndarray, toward: np.ndarray) -> np.ndarray:
+    """bool (f,): the faces of `others` lying on a face of `chosen` on the side `toward` (the
+    way the chosen faces are about to turn), sharing area with it: they would be passed through.
 
     The pairs of layers.overlapping_pairs that could answer yes (a chosen face under another
     along `toward`, in one plane) are the only ones tested for shared area: most pairs of a
     stack are two chosen faces or two others.
     """
+    out = np.zeros(sheet.face_count, dtype=bool)
     height = sheet.layer * (sheet.face_normals @ toward)
     for members, gn in plane_groups(sheet, sheet.positions, sheet.face_normals):
         if len(members) < 2:
@@ -142,9 +144,17 @@ def _buried(sheet: Sheet, chosen: np.ndarray, others: np.ndarray, toward: np.nda
         # group (in_plane's frame is its first face's).
         use = np.flatnonzero(under.any(axis=1) | under.any(axis=0))
         flat = in_plane(sheet, sheet.positions, members, gn, only=members[use])
-        if overlapping_polygons([flat[int(members[u])] for u in use], sheet.eps, under[np.ix_(use, use)]):
-            return True
-    return False
+        wanted = under[np.ix_(use, use)]
+        for i, j in overlapping_polygons([flat[int(members[u])] for u in use], sheet.eps, wanted):
+            for a, b in ((i, j), (j, i)):
+                if wanted[a, b]:  # a chosen, b lying over it
+                    out[int(members[use[b]])] = True
+    return out
+
+
+def _buried(sheet: Sheet, chosen: np.ndarray, others: np.ndarray, toward: np.ndarray) -> bool:
+    """Whether a face of `others` lies on a face of `chosen` on the side `toward` (_lying_over)."""
+    return bool(_lying_over(sheet, chosen, others, toward).any())
 
 
 def _touching(sheet: Sheet, crease: Crease) -> np.ndarray:
@@ -200,21 +210,22 @@ def basic_fold(sheet: Sheet, points: Mapping[str, PaperPoint], spec: FoldSpec, f
     chosen = _components(trial.sheet, plus, seeds, hinge)
     sense = 1.0 if spec.sense == VALLEY_SENSE else -1.0
     toward = crease.normal * sense
-    buried = spec.flap and _buried(trial.sheet, chosen, plus & ~chosen, toward)
-    if buried:
+    carried = ""
+    if spec.flap and _buried(trial.sheet, chosen, plus & ~chosen, toward):
         # The flap alone would turn up through layers lying over it: it takes them with it, as
-        # a hand turning a buried flap takes the pages above it (when they are joined to it).
-        wider = _components(trial.sheet, plus, seeds)
-        if (wider != chosen).any():
-            chosen = wider
-            buried = _buried(trial.sheet, chosen, plus & ~chosen, toward)
-    if buried:
-        where, way, other = ("under", "toward the viewer", "mountain") if sense > 0 else ("on", "away from the viewer", "valley")
-        raise FoldError(
-            f"the flap holding {flap_name} lies {where} other layers it is not joined to: turned {way} it would pass "
-            f"through them; fold it the other way ({other}), or turn the model over first",
-            subject=flap_name,
-        )
+        # a hand turning a flap takes the pages lying on it: first what is joined to it (beyond
+        # its hinge too), then the layers it would push up on its way, each with what is joined
+        # to it on this side (a dart's wing with the corner flaps folded onto it), until nothing
+        # on this side lies over what turns. Each of them meets the still part of the model
+        # only along the crease, so it turns about it with the flap.
+        chosen = _components(trial.sheet, plus, seeds)
+        joined = chosen.copy()
+        while (over := _lying_over(trial.sheet, chosen, plus & ~chosen, toward)).any():
+            chosen = chosen | _components(trial.sheet, plus, [int(f) for f in np.flatnonzero(over)], hinge)
+        if (chosen != joined).any():
+            on = "over" if sense > 0 else "under"
+            carried = (f"the flap holding {flap_name} takes the layers lying {on} it on this side of the crease "
+                       f"(it cannot pass through them); to leave them, fold it the other way or move them first")
     if not chosen.any():
         raise FoldError(f"the crease {_crease_words(spec)} does not cross the paper", subject=spec.b)
     if chosen.all():
@@ -229,6 +240,8 @@ def basic_fold(sheet: Sheet, points: Mapping[str, PaperPoint], spec: FoldSpec, f
 
     step = turn_faces(start, moving, crease, cut_normal, sense * math.radians(spec.angle), frames, text, spec.unfold)
     step.info.update(crease=spec.crease_name, moving_region=[start.paper[list(start.faces[f])] for f in np.flatnonzero(moving)])
+    if carried:
+        step.info["note"] = carried
     return step
 
 

@@ -165,6 +165,8 @@ class Shell:
                 store = outcome.picture(sample_spacing(size[0], rows, self.mode))
                 self.out.write(pictures.picture_text(doc, store, size, self.mode, pictures.RESERVED_ROWS))
                 self.out.flush()
+        if outcome.note:
+            self.say(outcome.note)
         if outcome.play is not None:
             if not pictures.fits(self.size()):
                 self.say("(the terminal is too small to play the animation)")

@@ -236,20 +236,73 @@ def test_a_flap_lifts_about_a_line_the_rest_lies_wholly_beside():
     assert folded.steps == 1 and np.array_equal(folded.positions(), before)
 
 
-def test_a_flap_turned_up_through_layers_it_is_not_joined_to_is_refused():
+def test_a_flap_turned_up_under_layers_it_is_not_joined_to_takes_them_along():
     # The bird base lies with D's petal in front: B's petal is underneath, joined to the layers
-    # over it only beyond the crease. Valley-folding it (toward the viewer) would pass it
-    # through them: refused, with the way that works, and nothing changed.
+    # over it only beyond the crease. Valley-folded (toward the viewer) B's petal cannot pass
+    # through D's: it pushes it up, so both tips turn, as folding the whole side does, and the
+    # step says why. Folded behind (mountain) nothing lies in its way: D's petal stays.
     from pathlib import Path
 
     from origami_repl import Origami
-    from origami_repl.errors import OrigamiError
 
-    o = Origami.from_session(Path(__file__).resolve().parents[2] / "sessions" / "bird_base.ori")
-    o.run("point Z on B P 0.585786437626905", "point Z2 on B Q 0.585786437626905")
-    steps = o.steps
-    with pytest.raises(OrigamiError, match=r"lies under other layers .* fold it the other way \(mountain\)"):
-        o.run("parallel Z Z2 move B flap B")
-    assert o.steps == steps
-    o.run("parallel Z Z2 mountain move B flap B")  # behind, as a book says
-    assert o.steps == steps + 1
+    def bird_base():
+        o = Origami.from_session(Path(__file__).resolve().parents[2] / "sessions" / "bird_base.ori")
+        return o.run("point Z on B P 0.585786437626905", "point Z2 on B Q 0.585786437626905")
+
+    d = bird_base().point("D")
+    whole = bird_base().run("parallel Z Z2 move B")
+    flap = bird_base().run("parallel Z Z2 move B flap B")
+    assert np.allclose(flap.positions(), whole.positions(), atol=1e-9)
+    assert np.allclose(flap.point("B"), flap.point("D"), atol=1e-9) and not np.allclose(flap.point("D"), d)
+    assert flap.document.steps[-1].info["note"].startswith(
+        "the flap holding B takes the layers lying over it on this side of the crease")
+    assert "note" not in whole.document.steps[-1].info
+    behind = bird_base().run("parallel Z Z2 mountain move B flap B")  # behind, as a book says
+    assert np.allclose(behind.point("D"), d, atol=1e-9) and not np.allclose(behind.point("B"), d)
+    assert "note" not in behind.document.steps[-1].info
+
+
+def dart_before_its_wings():
+    """sessions/dart.ori up to its wing folds: folded in half, the corner flaps outside."""
+    from pathlib import Path
+
+    from origami_repl import Origami
+
+    text = (Path(__file__).resolve().parents[2] / "sessions" / "dart.ori").read_text()
+    lines = [line for line in text.splitlines() if line.strip() and not line.startswith("#")]
+    wing = next(i for i, line in enumerate(lines) if line.startswith("parallel F W move K flap K"))
+    return Origami().run(*lines[:wing])
+
+
+def test_a_dart_wing_folds_down_with_the_corner_flaps_on_it():
+    # The paper dart: folded in half, its near wing (K's half beyond FW) carries the two corner
+    # flaps folded onto it; they lie over the wing, joined to it only near the nose, beyond
+    # the crease. `flap K` turns them all over FW: K lands across FW in the plane of the
+    # model, the far wing (the A half, behind) stays, and the paper does not stretch.
+    o = dart_before_its_wings()
+    a, j = o.point("A"), o.point("J")
+    o.run("parallel F W move K flap K")
+    assert "takes the layers lying over it" in o.document.steps[-1].info["note"]
+    f, w = o.point("F"), o.point("W")
+    u = (w - f) / np.linalg.norm(w - f)
+    k0 = o.point("K", step=o.steps, frame=1)
+    k1 = o.point("K")
+    # K reflected across the line FW, in the model's plane (z = 0)
+    foot = f + u * ((k0 - f) @ u)
+    assert np.allclose(k1, 2 * foot - k0, atol=1e-9) and abs(k1[2]) < 1e-9
+    assert np.allclose(o.point("A"), a, atol=1e-9) and np.allclose(o.point("J"), j, atol=1e-9)
+    assert o.check()["max_edge_rel_err"] < 1e-9
+    # the corner flap's paper (corner C's triangle F C H, folded onto the wing) turned with it
+    from origami_repl.paper.points import lookup
+
+    fp, cp, hp = (lookup(o.document.points, n).uv for n in "FCH")
+
+    def in_corner(q):
+        signs = [(b - a)[0] * (q - a)[1] - (b - a)[1] * (q - a)[0] for a, b in ((fp, cp), (cp, hp), (hp, fp))]
+        return all(x > 0 for x in signs) or all(x < 0 for x in signs)
+
+    turned = [poly.mean(axis=0) for poly in o.document.steps[-1].info["moving_region"]]
+    assert any(in_corner(c) for c in turned)
+    # and the other wing, after turning over, the same way
+    o.run("flip", "parallel F V move J flap J")
+    assert o.check()["max_edge_rel_err"] < 1e-9

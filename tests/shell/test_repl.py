@@ -10,7 +10,7 @@ from origami_repl.language.interpreter import Interpreter
 from origami_repl.shell.autosave import autosaves
 from origami_repl.shell.widgets import OrigamiCompleter
 
-from conftest import CTRL_C, ENTER, drive, typed
+from conftest import CTRL_C, ENTER, SESSIONS, drive, typed
 
 
 def picture_rows(text):
@@ -188,3 +188,17 @@ def test_creases_shows_the_crease_pattern(environ):
     assert "crease pattern: 1 crease edge" in out
     assert out.count("@") > 200  # the white sheet, drawn in the plain preview after the message
     assert out.count("+") > 20  # the valley crease BD, a line of '+' in plain text
+
+
+def test_a_fold_that_takes_more_than_its_flap_says_so_under_its_picture(environ):
+    # sessions/dart.ori typed line by line: each wing takes the corner flaps lying over it
+    # (tests/paper/test_basic_folds.py); the REPL says so after the picture and its caption,
+    # where the eye is when the prompt comes back.
+    lines = [line for line in (SESSIONS / "dart.ori").read_text().splitlines()
+             if line.strip() and not line.startswith("#")]
+    rc, out = drive(typed(*lines), environ)
+    assert rc == 0
+    for wing, fold in (("K", "parallel FW move K flap K"), ("J", "parallel FV move J flap J")):
+        caption = out.index(f"frame 9/9: {fold}")
+        note = out.index(f"the flap holding {wing} takes the layers lying over it")
+        assert caption < note < caption + 300
