@@ -17,7 +17,7 @@ SESSIONS = Path(__file__).resolve().parent.parent / "sessions"
 
 # Sessions whose stacks have no layer ties at a key (elsewhere two overlapping layers at the same
 # height can still let a different one show from the next step's side, a layer-order matter).
-@pytest.mark.parametrize("name", ["kite_base", "fig4_parallel", "fig5_diagonal", "inside_reverse",
+@pytest.mark.parametrize("name", ["dart", "kite_base", "fig4_parallel", "fig5_diagonal", "inside_reverse",
                                   "outside_reverse", "waterbomb_base_squash"])
 def test_each_key_draws_the_same_from_both_of_its_steps(name):
     doc = load_session(SESSIONS / f"{name}.ori", frames=3)
