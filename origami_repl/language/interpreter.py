@@ -28,6 +28,10 @@ from ..timeline import FrameRef, resolve
 MAX_LOAD_DEPTH = 8  # a session loading a session loading ... ends here, not in a loop
 
 
+def _commands(n: int) -> str:
+    return f"{n} command{'' if n == 1 else 's'}"
+
+
 @dataclass
 class Outcome:
     """What a line did, for the shell to show.
@@ -136,7 +140,7 @@ class Interpreter:
         if isinstance(cmd, c.Undo):
             n = cmd.times
             if n > len(self.undo_stack):
-                raise OrigamiError(f"nothing to undo" if not self.undo_stack else f"only {len(self.undo_stack)} commands can be undone", subject=str(n))
+                raise OrigamiError("nothing to undo" if not self.undo_stack else f"only {_commands(len(self.undo_stack))} can be undone", subject=str(n))
             for _ in range(n):
                 self.redo_stack.append(self.document)
                 self.document = self.undo_stack.pop()
@@ -144,7 +148,7 @@ class Interpreter:
         if isinstance(cmd, c.Redo):
             n = cmd.times
             if n > len(self.redo_stack):
-                raise OrigamiError("nothing to redo" if not self.redo_stack else f"only {len(self.redo_stack)} commands can be redone", subject=str(n))
+                raise OrigamiError("nothing to redo" if not self.redo_stack else f"only {_commands(len(self.redo_stack))} can be redone", subject=str(n))
             for _ in range(n):
                 self.undo_stack.append(self.document)
                 self.document = self.redo_stack.pop()

@@ -94,6 +94,13 @@ def test_undo_and_redo(environ):
     assert "undid 1 command" in out and "redid 1 command" in out
     _, out = drive(typed("undo"), environ)
     assert "nothing to undo" in out
+    # more than there is: the count in plain words, the caret under it, nothing undone
+    i = Interpreter()
+    _, out = drive(typed("diag A C", "undo 3", "redo 2"), environ, interpreter=i)
+    assert "undo 3\n     ^\nonly 1 command can be undone" in out
+    assert "nothing to redo" in out and len(i.document.steps) == 1
+    _, out = drive(typed("diag A C", "flip", "undo 2", "redo 3"), environ)
+    assert "only 2 commands can be redone" in out
 
 
 def test_ctrl_c_cancels_the_line_being_typed(environ):
