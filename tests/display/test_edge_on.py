@@ -1,0 +1,60 @@
+"""A model seen exactly edge-on is drawn as the line of its edges (display/edge_on.py), not as
+an empty screen: section 5.4 gives such a face no area (S2 = 0) and so no pixel, which made the
+middle frame of every turn-over blank."""
+
+import numpy as np
+
+from origami_repl.display.edge_on import edge_colour, edge_on_frame, edge_pixels
+from origami_repl.display.palette import Palette
+from origami_repl.display.projection import View
+
+from scenes import SCALE, square_one_face, view_of
+
+
+def test_a_square_on_edge_is_the_line_across_its_width():
+    # The unit square turned 90 degrees about x lies in the plane y' = 0: on the screen the
+    # row Y = 128.5 (pixel centres 128 and 129 tie; rint takes the even one) from X = 78.5 to
+    # 178.5, i.e. the 100 pixels of its width, and nothing else.
+    scene, positions = square_one_face()
+    mask = edge_pixels(scene, positions, view_of(90))
+    rows, cols = np.nonzero(mask)
+    assert set(rows + 1) == {128}
+    assert cols.min() + 1 == 78 and cols.max() + 1 == 178 and mask.sum() == 101
+
+
+def test_the_frame_is_background_and_the_paper_s_contrasting_side():
+    scene, positions = square_one_face()
+    store = edge_on_frame(scene, positions, view_of(90), Palette())
+    levels = store.levels()  # [Y-1, X-1]
+    assert tuple(levels[127, 100]) == Palette().back  # kami's white side on the dark blue
+    assert tuple(levels[10, 10]) == Palette().background
+    assert (levels != np.array(Palette().background)).any(axis=2).sum() == 101
+
+
+def test_the_edge_takes_the_side_farther_from_the_background():
+    assert edge_colour(Palette()) == (7, 7, 7)
+    pale = Palette(front=(1, 0, 0), back=(6, 6, 6), background=(7, 7, 7))
+    assert edge_colour(pale) == (1, 0, 0)  # a white background: the dark front shows
+    assert edge_colour(Palette(front=(0, 0, 7), back=(7, 0, 0), background=(0, 0, 0))) == (7, 0, 0)
+
+
+def test_a_model_off_the_screen_draws_nothing():
+    scene, positions = square_one_face()
+    far = View(theta_deg=90, pivot=(0.5, 0.5, 0.0), scale=SCALE, centre=(5000.0, 128.5))
+    assert edge_on_frame(scene, positions, far, Palette()) is None
+    # edges a trillion pixels long are sampled only where they cross the screen: the whole
+    # width, on the two rows either side of Y = 128.5 (cos 90 degrees is 6e-17, not 0)
+    huge = View(theta_deg=90, pivot=(0.5, 0.5, 0.0), scale=1e12)
+    mask = edge_pixels(scene, positions, huge)
+    assert mask.any(axis=0).all() and set(np.nonzero(mask)[0] + 1) <= {128, 129}
+
+
+def test_an_edge_reaching_far_off_screen_keeps_its_direction():
+    # A triangle in the plane x = y, seen from above (view 0) edge-on: its long edge runs from
+    # (-1e7, -1e7) to (1e7, 1e7), cut to the screen before sampling: the diagonal X = Y exactly.
+    from scenes import make_scene
+
+    scene = make_scene([[0, 1, 2]], [0], [1.0])
+    positions = np.array([[-1e7, 1e7, 0.0], [-1e7, 1e7, 0.0], [0.0, 0.0, 5.0]])
+    mask = edge_pixels(scene, positions, View(theta_deg=0, pivot=(0.0, 0.0, 0.0), scale=1.0))
+    assert np.array_equal(mask, np.eye(256, dtype=bool))
