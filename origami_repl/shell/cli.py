@@ -41,11 +41,23 @@ def _refuse(error: SessionFileError, path: Path | None) -> None:
 _FIT = {"on": True, "off": False, "follow": "follow"}  # --fit as the `fit` command sets it
 
 
-def _note_first_compile() -> None:
+def _note_first_compile():
+    """Say so when this run compiles the kernels, and start the drawing kernels' compile in a
+    second process meanwhile (warm_up.draw_elsewhere); returns it for `warm_up.finish`."""
     from .first_run import NOTE, kernels_uncompiled
 
     if kernels_uncompiled():
+        from .warm_up import draw_elsewhere
+
         click.echo(NOTE, err=True)
+        return draw_elsewhere()
+    return None
+
+
+def _finish(drawing) -> None:
+    from .warm_up import finish
+
+    finish(drawing)
 
 
 def _load(session: str | None, **overrides):
@@ -98,8 +110,9 @@ def replay(session, out, fmt, view, frames, fit, scale, delay, hold, force):
     """Replay SESSION (default: a bundled example) and export its animation."""
     from ..exporting import export
 
-    _note_first_compile()
+    drawing = _note_first_compile()
     doc, path = _load(session, frames=frames, view=view, fit=_FIT.get(fit))
+    _finish(drawing)
     if out is None:
         out = Path(path.stem + _SUFFIX[fmt or "gif"])
         fmt = fmt or "gif"
@@ -160,8 +173,9 @@ def show(session, where, plain):
         if not isinstance(cmd, Show):
             raise click.BadParameter(f"'{where}' is not a step", param_hint="STEP[.FRAME]")
         step, frame = cmd.step, cmd.frame
-    _note_first_compile()
+    drawing = _note_first_compile()
     doc, _ = _load(session)
+    _finish(drawing)
     try:
         ref = resolve(doc, step, frame)
     except IndexError as e:

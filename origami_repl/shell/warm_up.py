@@ -3,36 +3,39 @@
 In a fresh installation the first fold drawn compiles the numba kernels before its picture
 shows (about 20 s on two cores), and even with them cached the first fold loads numba and the
 kernels (about half a second). At the interactive prompt that wait falls on the first command,
-after the user has typed it. `start` instead folds and draws a small model in a thread as the
-prompt appears, the way a typed fold is folded and drawn, so the compiling or loading happens
-while the user reads the welcome and types; a command that comes sooner waits only for what is
-left (numba compiles one kernel at a time, the foreground takes it over from there).
+after the user has typed it. `start` instead folds and draws a model in a thread as the prompt
+appears (the default session: creases and a collapse), the way typed folds are, so the
+compiling or loading happens while the user reads the welcome and types; a command that comes
+sooner waits only for what is left (numba compiles one kernel at a time, the foreground takes
+it over from there).
 
-The model is the REPL's own fresh sheet, in an interpreter of its own: nothing the user sees
-or undoes is touched. Whatever goes wrong here is ignored, since the foreground runs the same
+The model is the bundled default session, in a document of its own: nothing the user sees or
+undoes is touched. Whatever goes wrong here is ignored, since the foreground runs the same
 code and reports its errors where they belong.
+
+numba compiles one kernel at a time in a process, so `replay` and `show` on a fresh
+installation hand the drawing kernels to a second process (`draw_elsewhere`, about half the
+compiling) while they fold the session themselves, and wait for it before the first frame;
+the frames then load the kernels it cached.
 """
 
 from __future__ import annotations
 
 import os
+import subprocess
+import sys
 import threading
-
-# A fold unfolded again (a crease), then a fold across it: the rotation kernels, the layer
-# order and the fold angles, then the frame kernels drawing faces with a crease line on them
-# (the compound folds' solver compiles on its first use).
-LINES = ("diag A C unfold", "diag B D")
 
 
 def _fold_and_draw() -> None:
+    """Fold the session `replay` shows when none is named (the preliminary base: creases, then
+    a collapse, so the solver's and the layer order's kernels too) and draw two of its frames."""
     from ..display.preview import preview_text
-    from ..language.interpreter import Interpreter
     from ..timeline import FrameRef, render_ref
+    from .session_files import default_session, load_session
 
-    interp = Interpreter()
-    for line in LINES:
-        interp.run_line(line)
-    doc = interp.document
+    with default_session() as path:
+        doc = load_session(path)
     last = len(doc.steps) - 1
     for j in (2, doc.steps[last].frames):  # an in-between frame (tilted faces) and the flat end
         preview_text(render_ref(doc, FrameRef(last, j)), 80, 24, "truecolor")
@@ -53,3 +56,37 @@ def start() -> threading.Thread | None:
     thread = threading.Thread(target=_quietly, name="origami-warm-up", daemon=True)
     thread.start()
     return thread
+
+
+def draw_flat_sheet() -> None:
+    """Draw the fresh sheet once with outlines: every drawing kernel compiled (and cached), no
+    fold kernel (the sheet is not folded)."""
+    from ..document import Document
+    from ..display.render import render
+    from ..timeline import palette_of, scene_for, view_of
+
+    doc = Document.new()
+    render(scene_for(doc.sheet), doc.sheet.positions, view_of(doc), palette_of(doc))
+
+
+def draw_elsewhere() -> subprocess.Popen | None:
+    """`draw_flat_sheet` in a process of its own (its output discarded), or None if it cannot
+    start; `finish` waits for it."""
+    code = "from origami_repl.shell.warm_up import draw_flat_sheet; draw_flat_sheet()"
+    try:
+        return subprocess.Popen([sys.executable, "-c", code], stdin=subprocess.DEVNULL,
+                                stdout=subprocess.DEVNULL, stderr=subprocess.DEVNULL)
+    except OSError:
+        return None
+
+
+def finish(process: subprocess.Popen | None, timeout: float = 300.0) -> None:
+    """Wait for `draw_elsewhere`'s process; whatever it did, the caller draws on (compiling
+    for itself whatever the other process did not cache)."""
+    if process is None:
+        return
+    try:
+        process.wait(timeout)
+    except subprocess.TimeoutExpired:
+        process.kill()
+        process.wait()

@@ -258,9 +258,27 @@ def test_a_first_run_says_it_is_compiling(tmp_path, monkeypatch):
 
     monkeypatch.delenv("ORIGAMI_NO_JIT")
     monkeypatch.setattr(first_run, "kernels_uncompiled", lambda package=None: True)
+    # the drawing kernels go to a second process, waited for before the first frame is drawn
+    from origami_repl.display import render as render_module
+    from origami_repl.shell import warm_up
+
+    events = []
+    monkeypatch.setattr(warm_up, "draw_elsewhere", lambda: events.append("started") or "process")
+    monkeypatch.setattr(warm_up, "finish", lambda p: events.append(("finished", p)))
+    real_render = render_module.render
+
+    def render(*args, **kwargs):
+        events.append("frame")
+        return real_render(*args, **kwargs)
+
+    monkeypatch.setattr(render_module, "render", render)
+    monkeypatch.setattr("origami_repl.timeline.render", render)
     monkeypatch.chdir(tmp_path)
     r = CliRunner().invoke(main, ["replay", str(FIG5)], catch_exceptions=False)
     assert r.exit_code == 0 and "compiling the folding and drawing kernels, once" in r.stderr
+    assert events[:3] == ["started", ("finished", "process"), "frame"]
+    events.clear()
     monkeypatch.setattr(first_run, "kernels_uncompiled", lambda package=None: False)
     r = CliRunner().invoke(main, ["replay", str(FIG5), "--force"], catch_exceptions=False)
     assert r.exit_code == 0 and "compiling" not in r.stderr
+    assert events[:2] == [("finished", None), "frame"]  # nothing started, nothing waited for

@@ -1,6 +1,7 @@
 """The kernels made ready in the background as the REPL's prompt appears (shell/warm_up.py):
-it folds and draws on its own fresh sheet, never touches the user's model, never reports its
-own failures, and is off where nothing is compiled."""
+it folds and draws the default session in a document of its own, never touches the user's
+model, never reports its own failures, and is off where nothing is compiled; a first replay's
+second process draws a flat sheet (drawing kernels only) and is waited for."""
 
 import threading
 
@@ -11,16 +12,6 @@ from origami_repl.shell import first_run, repl, warm_up
 from origami_repl.timeline import FrameRef, render_ref
 
 from conftest import drive, typed
-
-
-def test_the_warm_up_folds_are_real_folds_on_the_fresh_sheet():
-    # _quietly swallows errors, so a line that stopped being valid would warm up nothing
-    i = Interpreter()
-    for line in warm_up.LINES:
-        i.run_line(line)
-    assert [s.text for s in i.document.steps] == list(warm_up.LINES)
-    # the second fold crosses the first's crease: a frame with a crease line on turned faces
-    assert i.document.steps[0].end.creases and len(i.document.steps) == 2
 
 
 def test_the_thread_draws_and_ends_without_a_word(monkeypatch):
@@ -78,3 +69,39 @@ def test_tests_pipes_start_no_warm_up(environ, monkeypatch):
     monkeypatch.setattr(warm_up, "start", lambda: started.append(True))
     drive("", environ)  # input and output given: not a real terminal
     assert started == []
+
+
+def test_the_flat_sheet_draws_with_no_fold_kernel(monkeypatch):
+    # the second process of a first replay compiles the drawing kernels only: the fold
+    # engine's kernels (paper/*_jit, the solver's) are the replay's own, which needs them first
+    import importlib
+
+    from origami_repl.paper import solver
+
+    asked = []
+    for name in ("angles", "clip", "heights", "kinematics", "overlap", "track"):
+        module = importlib.import_module(f"origami_repl.paper.{name}_jit")
+        real = module.compiled
+        monkeypatch.setattr(module, "compiled", lambda real=real, name=name: asked.append(name) or real())
+    real_newton = solver._compiled
+    monkeypatch.setattr(solver, "_compiled", lambda: asked.append("solver") or real_newton())
+    warm_up.draw_flat_sheet()
+    assert asked == []
+    # (the spies do see folding: the REPL's warm-up, the default session, asks for them)
+    warm_up._fold_and_draw()
+    assert asked, "the spies saw no fold kernel asked for"
+
+
+def test_the_second_process_is_waited_for_and_a_hung_one_ended():
+    import subprocess
+    import sys
+    import time
+
+    warm_up.finish(None)  # nothing started: nothing to wait for
+    quick = subprocess.Popen([sys.executable, "-c", "pass"])
+    warm_up.finish(quick)
+    assert quick.returncode == 0
+    hung = subprocess.Popen([sys.executable, "-c", "import time; time.sleep(60)"])
+    start = time.monotonic()
+    warm_up.finish(hung, timeout=0.5)
+    assert hung.returncode is not None and time.monotonic() - start < 10
