@@ -213,16 +213,23 @@ def basic_fold(sheet: Sheet, points: Mapping[str, PaperPoint], spec: FoldSpec, f
     carried = ""
     if spec.flap and _buried(trial.sheet, chosen, plus & ~chosen, toward):
         # The flap alone would turn up through layers lying over it: it takes them with it, as
-        # a hand turning a flap takes the pages lying on it: first what is joined to it (beyond
-        # its hinge too), then the layers it would push up on its way, each with what is joined
-        # to it on this side (a dart's wing with the corner flaps folded onto it), until nothing
-        # on this side lies over what turns. Each of them meets the still part of the model
-        # only along the crease, so it turns about it with the flap.
-        chosen = _components(trial.sheet, plus, seeds)
-        joined = chosen.copy()
+        # a hand turning a flap takes the pages lying on it (a dart's wing with the corner
+        # flaps folded onto it), each with what is joined to it on this side short of the
+        # hinge, until nothing on this side lies over what turns. Each of them meets the still
+        # part of the model only along the crease, so it turns about it with the flap. (Not
+        # all that is joined to the flap beyond its hinge: where the rest of the model lies on
+        # this side too, that is all of it: a wing lifted again takes only its own layers.)
+        alone = chosen.copy()
         while (over := _lying_over(trial.sheet, chosen, plus & ~chosen, toward)).any():
             chosen = chosen | _components(trial.sheet, plus, [int(f) for f in np.flatnonzero(over)], hinge)
-        if (chosen != joined).any():
+        if chosen.all():
+            where, way, other = ("under", "toward the viewer", "mountain") if sense > 0 else ("on", "away from the viewer", "valley")
+            raise FoldError(
+                f"the flap holding {flap_name} lies {where} the rest of the model: turned {way} it would push all of it "
+                f"along; fold it the other way ({other}), or turn the model over first",
+                subject=flap_name,
+            )
+        if (chosen != alone).any():
             on = "over" if sense > 0 else "under"
             carried = (f"the flap holding {flap_name} takes the layers lying {on} it on this side of the crease "
                        f"(it cannot pass through them); to leave them, fold it the other way or move them first")

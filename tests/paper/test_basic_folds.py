@@ -306,3 +306,31 @@ def test_a_dart_wing_folds_down_with_the_corner_flaps_on_it():
     # and the other wing, after turning over, the same way
     o.run("flip", "parallel F V move J flap J")
     assert o.check()["max_edge_rel_err"] < 1e-9
+
+
+def test_the_dart_s_wing_lifts_again_with_its_own_layers_only():
+    # The finished dart (sessions/dart.ori): J's wing, folded down toward the viewer with the
+    # corner flaps it carried, lies on top, its layers interleaved with theirs. Lifted square
+    # again (90 degrees) it takes exactly what it turned with, not the keel joined to it
+    # beyond its hinge (all the rest, on this side too): J rises toward the viewer by its
+    # distance from the hinge FV while the keel (E, at the foot of the spine) and the other
+    # wing (K) stay. Pushed the other way it would take the whole model: refused, saying
+    # which way works, and nothing changes.
+    from pathlib import Path
+
+    from origami_repl import Origami
+    from origami_repl.errors import OrigamiError
+
+    o = Origami.from_session(Path(__file__).resolve().parents[2] / "sessions" / "dart.ori")
+    e, k, j, f, v = (o.point(n) for n in "EKJFV")
+    steps, before = o.steps, o.positions().copy()
+    with pytest.raises(OrigamiError, match=r"lies on the rest of the model: .* fold it the other way \(valley\)"):
+        o.run("parallel F V 90 mountain move J flap J")
+    assert o.steps == steps and np.array_equal(o.positions(), before)
+    o.run("parallel F V 90 move J flap J")
+    u = (v - f) / np.linalg.norm(v - f)
+    arm = (j - f) - u * ((j - f) @ u)  # J's distance from the hinge FV, in the plane
+    lifted = o.point("J")
+    assert lifted[2] == pytest.approx(np.linalg.norm(arm), abs=1e-9)  # stood straight up
+    assert np.allclose(o.point("E"), e, atol=1e-9) and np.allclose(o.point("K"), k, atol=1e-9)
+    assert o.check()["max_edge_rel_err"] < 1e-9
