@@ -69,12 +69,16 @@ class Crease:
         return np.linalg.norm(rel - np.outer(self.direction, along), axis=0)
 
 
-def _paper_plane_normal(sheet: Sheet, held: PaperPoint, others: list[np.ndarray], what: str) -> np.ndarray:
-    """Normal of a face holding `held` whose plane also contains `others`."""
+def _paper_plane_normal(sheet: Sheet, held: PaperPoint, others: list[np.ndarray], what: str,
+                        also: PaperPoint | None = None) -> np.ndarray:
+    """Normal of a face holding `held` whose plane also contains `others`: first of a face
+    holding `also` too (the crease's other end), since a line can lie in two planes of paper
+    (a dart's wing lifted about the line its other wing hinges on)."""
     eps = sheet.eps * 10
     normals = sheet.face_normals
     candidates = faces_holding(sheet, held.uv)
-    for f in candidates + list(range(sheet.face_count)):
+    both = [f for f in faces_holding(sheet, also.uv) if f in candidates] if also is not None else []
+    for f in both + candidates + list(range(sheet.face_count)):
         x0 = sheet.positions[:, sheet.faces[f][0]]
         if all(abs(normals[f] @ (o - x0)) <= eps for o in others):
             return viewer_facing(normals[f])
@@ -90,7 +94,7 @@ def resolve_crease(sheet: Sheet, points: Mapping[str, PaperPoint], spec: FoldSpe
             raise FoldError(f"a point cannot fold onto itself: diag {spec.a} {spec.b}", subject=spec.b)
         if np.linalg.norm(xb - xa) <= sheet.eps:
             raise FoldError(f"{spec.a} already lies on {spec.b}; there is nothing to fold", subject=spec.b)
-        n = _paper_plane_normal(sheet, pa, [xa, xb], f"the fold of {spec.a} onto {spec.b}")
+        n = _paper_plane_normal(sheet, pa, [xa, xb], f"the fold of {spec.a} onto {spec.b}", pb)
         d = xb - xa
         if abs(n @ unit(d)) > 1e-6:
             raise FoldError(f"{spec.a} and {spec.b} are not on one plane of paper; cannot fold one onto the other", subject=spec.b)
@@ -99,7 +103,7 @@ def resolve_crease(sheet: Sheet, points: Mapping[str, PaperPoint], spec: FoldSpe
         raise FoldError(
             f"crease {spec.crease_name} needs two points apart; {spec.a} and {spec.b} lie on each other", subject=spec.b
         )
-    n = _paper_plane_normal(sheet, pa, [xa, xb], f"crease {spec.crease_name}")
+    n = _paper_plane_normal(sheet, pa, [xa, xb], f"crease {spec.crease_name}", pb)
     u = unit(xb - xa)
     return Crease(xa, u, n), xa + np.cross(n, u)
 

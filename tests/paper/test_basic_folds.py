@@ -334,3 +334,11 @@ def test_the_dart_s_wing_lifts_again_with_its_own_layers_only():
     assert lifted[2] == pytest.approx(np.linalg.norm(arm), abs=1e-9)  # stood straight up
     assert np.allclose(o.point("E"), e, atol=1e-9) and np.allclose(o.point("K"), k, atol=1e-9)
     assert o.check()["max_edge_rel_err"] < 1e-9
+    # Turned over, the other wing lifts the same way: its crease FW lies where FV does, in the
+    # keel's plane and in the lifted wing's; the plane taken is the one of paper holding both
+    # F and W (the keel's), not the first face holding F (the standing wing's)
+    o.run("flip")
+    k = o.point("K")
+    o.run("parallel F W 90 move K flap K")
+    assert o.check()["max_edge_rel_err"] < 1e-9
+    assert np.linalg.norm(o.point("K") - k) > 50 and np.allclose(o.point("E"), o.point("E", step=o.steps, frame=1))
