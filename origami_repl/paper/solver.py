@@ -12,12 +12,12 @@ always gives the same answer.
 
 from __future__ import annotations
 
-import os
 from dataclasses import dataclass
 
 import numpy as np
 
 from ..errors import SolveError
+from .lazy_jit import lazy_kernel
 
 GRID = 64  # continuation points per step; fine enough that no frame is far from one
 MAX_ITER = 30  # Newton iterations per point of the path; quadratic convergence needs ~4-6
@@ -136,33 +136,15 @@ def _plan(c: Constraints, n: int) -> _Plan:
     return plan
 
 
-_kernel = None  # None: not decided; False: numpy only; else the compiled Newton
-
-
-def _compiled():
-    """The compiled Newton (numba), or None: numba missing, or ORIGAMI_NO_JIT set. numba is
-    imported on the first solve, not with the package."""
-    global _kernel
-    if _kernel is None:
-        _kernel = False
-        if os.environ.get("ORIGAMI_NO_JIT", "") in ("", "0"):
-            try:
-                _kernel = _build_kernel()
-            except ImportError:
-                _kernel = False
-    return _kernel or None
-
-
-def _build_kernel():
-    """Compile (or load from numba's cache beside this file) the Newton kernels. They are
-    plain module functions, compiled here, so numba is imported only on the first solve."""
+def _build_kernel(njit):
+    """The Newton kernels compiled (or loaded from numba's cache beside this file): plain
+    module functions, _gauss first, which _solve_blocks calls through its global."""
     global _gauss_jit
-    from numba import njit
-
     _gauss_jit = njit(cache=True, nogil=True, error_model="numpy")(_gauss)
     return njit(cache=True, nogil=True, error_model="numpy")(_solve_blocks)
 
 
+_compiled = lazy_kernel(_build_kernel, "The compiled Newton (numba), or None.")
 _gauss_jit = None  # _gauss compiled, which _solve_blocks calls
 
 
