@@ -25,6 +25,7 @@ import os
 import subprocess
 import sys
 import threading
+from pathlib import Path
 
 
 def _fold_and_draw() -> None:
@@ -72,7 +73,11 @@ def draw_flat_sheet() -> None:
 def draw_elsewhere() -> subprocess.Popen | None:
     """`draw_flat_sheet` in a process of its own (its output discarded), or None if it cannot
     start; `finish` waits for it."""
-    code = "from origami_repl.shell.warm_up import draw_flat_sheet; draw_flat_sheet()"
+    # This very package, not whatever `origami_repl` the working folder holds (a checkout
+    # beside an installed copy: the kernels would be cached in the other one)
+    root = str(Path(__file__).resolve().parents[2])
+    code = (f"import sys; sys.path.insert(0, {root!r}); "
+            "from origami_repl.shell.warm_up import draw_flat_sheet; draw_flat_sheet()")
     try:
         return subprocess.Popen([sys.executable, "-c", code], stdin=subprocess.DEVNULL,
                                 stdout=subprocess.DEVNULL, stderr=subprocess.DEVNULL)

@@ -105,3 +105,35 @@ def test_the_second_process_is_waited_for_and_a_hung_one_ended():
     start = time.monotonic()
     warm_up.finish(hung, timeout=0.5)
     assert hung.returncode is not None and time.monotonic() - start < 10
+
+
+def test_the_second_process_imports_this_package_not_the_working_folder_s(tmp_path, monkeypatch):
+    # replay run where another origami_repl sits in the working folder (a checkout beside the
+    # installed copy): the second process must cache the kernels of the package in use
+    import subprocess
+    import sys
+
+    import origami_repl
+
+    decoy = tmp_path / "origami_repl"
+    (decoy / "shell").mkdir(parents=True)
+    (decoy / "__init__.py").write_text("")
+    (decoy / "shell" / "__init__.py").write_text("")
+    (decoy / "shell" / "warm_up.py").write_text("raise SystemExit(3)\n")
+    monkeypatch.chdir(tmp_path)
+    seen = []
+    real = subprocess.Popen
+
+    def popen(args, **kwargs):
+        # the same command, printing which package it imported instead of drawing
+        code = args[-1].replace("draw_flat_sheet()", "print(__import__('origami_repl').__file__)")
+        process = real([*args[:-1], code], **{**kwargs, "stdout": subprocess.PIPE})
+        seen.append(process)
+        return process
+
+    monkeypatch.setattr(subprocess, "Popen", popen)
+    process = warm_up.draw_elsewhere()
+    out, _ = process.communicate(timeout=120)
+    assert process.returncode == 0
+    assert out.decode().strip() == origami_repl.__file__
+    assert sys.executable == process.args[0]
