@@ -121,15 +121,12 @@ def test_the_second_process_imports_this_package_not_the_working_folder_s(tmp_pa
     (decoy / "shell" / "__init__.py").write_text("")
     (decoy / "shell" / "warm_up.py").write_text("raise SystemExit(3)\n")
     monkeypatch.chdir(tmp_path)
-    seen = []
     real = subprocess.Popen
 
     def popen(args, **kwargs):
         # the same command, printing which package it imported instead of drawing
         code = args[-1].replace("draw_flat_sheet()", "print(__import__('origami_repl').__file__)")
-        process = real([*args[:-1], code], **{**kwargs, "stdout": subprocess.PIPE})
-        seen.append(process)
-        return process
+        return real([*args[:-1], code], **{**kwargs, "stdout": subprocess.PIPE})
 
     monkeypatch.setattr(subprocess, "Popen", popen)
     process = warm_up.draw_elsewhere()
