@@ -18,6 +18,8 @@ from origami_repl.display.framestore import SIZE, FrameStore
 from origami_repl.display.projection import project
 from origami_repl.display.scene import Scene
 
+HALF = 0.5 + 1e-6  # screen units: far below a pixel, far above the rounding of a turned model
+
 
 def edge_pixels(scene: Scene, positions: np.ndarray, view) -> np.ndarray:
     """bool (256, 256) [Y-1, X-1]: the pixels whose centres lie nearest the screen segments of
@@ -34,8 +36,11 @@ def edge_pixels(scene: Scene, positions: np.ndarray, view) -> np.ndarray:
     steps = np.ceil(2 * np.maximum(np.abs(xb - xa), np.abs(yb - ya))).astype(np.int64) + 1
     owner = np.repeat(np.arange(steps.size), steps)
     t = (np.arange(owner.size) - np.repeat(np.cumsum(steps) - steps, steps)) / np.maximum(steps[owner] - 1, 1)
-    col = np.rint(xa[owner] + t * (xb - xa)[owner]).astype(np.int64)
-    row = np.rint(ya[owner] + t * (yb - ya)[owner]).astype(np.int64)
+    # The nearest pixel centre, halves rounded up, and a hair more: a sheet standing on edge
+    # halfway between two columns (a flip about the model's centre) is at X = k + 0.5 give or
+    # take rounding, which would pick the column left or right of it point by point
+    col = np.floor(xa[owner] + t * (xb - xa)[owner] + HALF).astype(np.int64)
+    row = np.floor(ya[owner] + t * (yb - ya)[owner] + HALF).astype(np.int64)
     on = (col >= 1) & (col <= SIZE) & (row >= 1) & (row <= SIZE)
     mask[row[on] - 1, col[on] - 1] = True
     return mask

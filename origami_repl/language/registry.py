@@ -538,7 +538,7 @@ _SPECS: tuple[CommandSpec, ...] = (
         "Takes back the last N steps (default 1); redo brings them back.\nExample: undo 2",
         "undo 2",
         c.Undo,
-        (Optional(Integer("count", "N", noun="the number of steps to undo", lo=1, doc="how many steps (default 1)")),),
+        (Optional(Integer("count", "N", noun="the number of commands to undo", lo=1, doc="how many commands (default 1)")),),
     ),
     CommandSpec(
         "redo",
@@ -546,7 +546,7 @@ _SPECS: tuple[CommandSpec, ...] = (
         "Brings back the last N undone steps (default 1).\nExample: redo",
         "redo 1",
         c.Redo,
-        (Optional(Integer("count", "N", noun="the number of steps to redo", lo=1, doc="how many steps (default 1)")),),
+        (Optional(Integer("count", "N", noun="the number of commands to redo", lo=1, doc="how many commands (default 1)")),),
     ),
     CommandSpec(
         "help",

@@ -22,6 +22,7 @@ import numpy as np
 
 from ..errors import FoldError
 from . import kinematics_jit
+from .bounded import remember
 from .compound import vertex_names
 from .geometry import unit
 from .isometry import face_pairs, report
@@ -108,9 +109,7 @@ def _topology(sheet: Sheet, root: int) -> _Topology:
     if got is not None and got[0] is sheet.faces:
         return got[1]
     topo = _Topology(sheet, root)
-    if len(_topologies) >= 16:
-        _topologies.pop(next(iter(_topologies)))
-    _topologies[key] = (sheet.faces, topo)
+    remember(_topologies, key, (sheet.faces, topo), 16)
     return topo
 
 class FoldKinematics:

@@ -156,6 +156,14 @@ def _lying_over(sheet: Sheet, chosen: np.ndarray, others: np.ndarray, toward: np
     return out
 
 
+def _with_layers_over(sheet: Sheet, chosen: np.ndarray, plus: np.ndarray, toward: np.ndarray, hinge) -> np.ndarray:
+    """`chosen` with every face of `plus` it would push along turning `toward`: the layers
+    lying over it, each with what is joined to it short of the hinge, until none is left."""
+    while (over := _lying_over(sheet, chosen, plus & ~chosen, toward)).any():
+        chosen = chosen | _components(sheet, plus, [int(f) for f in np.flatnonzero(over)], hinge)
+    return chosen
+
+
 def _buried(sheet: Sheet, chosen: np.ndarray, others: np.ndarray, toward: np.ndarray) -> bool:
     """Whether a face of `others` lies on a face of `chosen` on the side `toward` (_lying_over)."""
     return bool(_lying_over(sheet, chosen, others, toward).any())
@@ -224,15 +232,16 @@ def basic_fold(sheet: Sheet, points: Mapping[str, PaperPoint], spec: FoldSpec, f
         # all that is joined to the flap beyond its hinge: where the rest of the model lies on
         # this side too, that is all of it: a wing lifted again takes only its own layers.)
         alone = chosen.copy()
-        while (over := _lying_over(trial.sheet, chosen, plus & ~chosen, toward)).any():
-            chosen = chosen | _components(trial.sheet, plus, [int(f) for f in np.flatnonzero(over)], hinge)
+        chosen = _with_layers_over(trial.sheet, alone, plus, toward, hinge)
         if chosen.all():
             where, way, other = ("under", "toward the viewer", "mountain") if sense > 0 else ("on", "away from the viewer", "valley")
-            raise FoldError(
-                f"the flap holding {flap_name} lies {where} the rest of the model: turned {way} it would push all of it "
-                f"along; fold it the other way ({other}), or turn the model over first",
-                subject=flap_name,
-            )
+            if _with_layers_over(trial.sheet, alone, plus, -toward, hinge).all():  # a letter fold's inner panel
+                message = (f"the flap holding {flap_name} lies between layers of the rest of the model: turned either way "
+                           f"it would push all of it along; unfold or lift the layers around it first")
+            else:
+                message = (f"the flap holding {flap_name} lies {where} the rest of the model: turned {way} it would push "
+                           f"all of it along; fold it the other way ({other}), or turn the model over first")
+            raise FoldError(message, subject=flap_name)
         if (chosen != alone).any():
             on = "over" if sense > 0 else "under"
             carried = (f"the flap holding {flap_name} takes the layers lying {on} it on this side of the crease "

@@ -16,6 +16,7 @@ from typing import Mapping
 import numpy as np
 
 from ..errors import FoldError, SolveError
+from .bounded import remember
 from .collapse import FoldKinematics, _check_maekawa, refuse_stretching
 from .compound import vertex_names
 from .isometry import face_pairs
@@ -161,9 +162,7 @@ def _constraints(sheet: Sheet, fixed: tuple, is_solved: np.ndarray, solved: np.n
     keep = is_solved[pairs[:, 0]] | is_solved[pairs[:, 1]]
     a, b = pairs[keep, 0], pairs[keep, 1]
     c = Constraints(a, b, np.linalg.norm(sheet.paper[a] - sheet.paper[b], axis=1), solved)
-    if len(_made) >= 16:
-        _made.pop(next(iter(_made)))
-    _made[key] = (sheet.faces, sheet.paper, c)
+    remember(_made, key, (sheet.faces, sheet.paper, c), 16)
     return c
 
 

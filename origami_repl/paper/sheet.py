@@ -16,6 +16,7 @@ from typing import Mapping
 import numpy as np
 
 from . import angles_jit
+from .bounded import remember
 from .geometry import TOL, newell_normal
 
 # Edge kinds as the FOLD format spells them: Boundary, Mountain, Valley, Flat (a remembered
@@ -209,9 +210,7 @@ def _of_faces(faces) -> _FacesTopology:
     if got is not None and got[0] is faces:
         return got[1]
     topo = _FacesTopology(faces)
-    if len(_topologies) >= 32:
-        _topologies.pop(next(iter(_topologies)))
-    _topologies[id(faces)] = (faces, topo)
+    remember(_topologies, id(faces), (faces, topo), 32)
     return topo
 
 

@@ -41,23 +41,31 @@ def _refuse(error: SessionFileError, path: Path | None) -> None:
 _FIT = {"on": True, "off": False, "follow": "follow"}  # --fit as the `fit` command sets it
 
 
-def _note_first_compile():
+def _note_first_compile(draws: bool = True):
     """Say so when this run compiles the kernels, and start the drawing kernels' compile in a
-    second process meanwhile (warm_up.draw_elsewhere); returns it for `warm_up.finish`."""
+    second process meanwhile (warm_up.draw_elsewhere) if it `draws`; returns it for `_loaded`."""
     from .first_run import NOTE, kernels_uncompiled
 
     if kernels_uncompiled():
         from .warm_up import draw_elsewhere
 
         click.echo(NOTE, err=True)
-        return draw_elsewhere()
+        return draw_elsewhere() if draws else None
     return None
 
 
-def _finish(drawing) -> None:
-    from .warm_up import finish
+def _loaded(drawing, session: str | None, **overrides):
+    """`_load`, then wait for the drawing kernels' process before anything is drawn; ended at
+    once when the session is refused (nothing will be drawn)."""
+    from .warm_up import finish, stop
 
+    try:
+        loaded = _load(session, **overrides)
+    except BaseException:
+        stop(drawing)
+        raise
     finish(drawing)
+    return loaded
 
 
 def _load(session: str | None, **overrides):
@@ -110,9 +118,9 @@ def replay(session, out, fmt, view, frames, fit, scale, delay, hold, force):
     """Replay SESSION (default: a bundled example) and export its animation."""
     from ..exporting import export
 
-    drawing = _note_first_compile()
-    doc, path = _load(session, frames=frames, view=view, fit=_FIT.get(fit))
-    _finish(drawing)
+    fold_only = fmt == "fold" or (fmt is None and out is not None and Path(out).suffix.lower() == ".fold")
+    drawing = _note_first_compile(draws=not fold_only)
+    doc, path = _loaded(drawing, session, frames=frames, view=view, fit=_FIT.get(fit))
     if out is None:
         out = Path(path.stem + _SUFFIX[fmt or "gif"])
         fmt = fmt or "gif"
@@ -174,8 +182,7 @@ def show(session, where, plain):
             raise click.BadParameter(f"'{where}' is not a step", param_hint="STEP[.FRAME]")
         step, frame = cmd.step, cmd.frame
     drawing = _note_first_compile()
-    doc, _ = _load(session)
-    _finish(drawing)
+    doc, _ = _loaded(drawing, session)
     try:
         ref = resolve(doc, step, frame)
     except IndexError as e:

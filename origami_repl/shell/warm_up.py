@@ -5,9 +5,10 @@ shows (about 20 s on two cores), and even with them cached the first fold loads 
 kernels (about half a second). At the interactive prompt that wait falls on the first command,
 after the user has typed it. `start` instead folds and draws a model in a thread as the prompt
 appears (the default session: creases and a collapse), the way typed folds are, so the
-compiling or loading happens while the user reads the welcome and types; a command that comes
-sooner waits only for what is left (numba compiles one kernel at a time, the foreground takes
-it over from there).
+compiling or loading happens while the user reads the welcome and types. A command that
+comes sooner either waits for the kernel being compiled (numba compiles one at a time) or,
+where the warm-up has claimed a kernel it has not finished, runs the numpy code that kernel
+repeats: the same pictures bit for bit, only slower that once.
 
 The model is the bundled default session, in a document of its own: nothing the user sees or
 undoes is touched. Whatever goes wrong here is ignored, since the foreground runs the same
@@ -83,6 +84,13 @@ def draw_elsewhere() -> subprocess.Popen | None:
                                 stdout=subprocess.DEVNULL, stderr=subprocess.DEVNULL)
     except OSError:
         return None
+
+
+def stop(process: subprocess.Popen | None) -> None:
+    """End `draw_elsewhere`'s process when nothing will be drawn (the session was refused)."""
+    if process is not None and process.poll() is None:
+        process.kill()
+        process.wait()
 
 
 def finish(process: subprocess.Popen | None, timeout: float = 300.0) -> None:

@@ -13,20 +13,35 @@ from scenes import SCALE, square_one_face, view_of
 
 def test_a_square_on_edge_is_the_line_across_its_width():
     # The unit square turned 90 degrees about x lies in the plane y' = 0: on the screen the
-    # row Y = 128.5 (pixel centres 128 and 129 tie; rint takes the even one) from X = 78.5 to
-    # 178.5, i.e. the 100 pixels of its width, and nothing else.
+    # row Y = 128.5 from X = 78.5 to 178.5. Halves round up: row 129, columns 79 to 179 (the
+    # faces' own pixels seen flat are 79 to 178), one pixel each and nothing else.
     scene, positions = square_one_face()
     mask = edge_pixels(scene, positions, view_of(90))
     rows, cols = np.nonzero(mask)
-    assert set(rows + 1) == {128}
-    assert cols.min() + 1 == 78 and cols.max() + 1 == 178 and mask.sum() == 101
+    assert set(rows + 1) == {129}
+    assert cols.min() + 1 == 79 and cols.max() + 1 == 179 and mask.sum() == 101
+
+
+def test_a_turned_over_model_on_edge_is_one_pixel_wide():
+    # Halfway through a flip the model stands on edge at its centre, X = 128.5 give or take
+    # rounding from point to point: one column (129) all the way, not a ragged pair.
+    from pathlib import Path
+
+    from origami_repl.language.interpreter import Interpreter
+    from origami_repl.timeline import FrameRef, positions_at, scene_for, view_at
+
+    doc = Interpreter().load_text("new 200\nview -30\nframes 9\ndiag A C\nflip\n", Path("flip.ori"))
+    ref = FrameRef(1, 5)
+    mesh, positions, layer = positions_at(doc, ref)
+    cols = np.nonzero(edge_pixels(scene_for(mesh, layer), positions, view_at(doc, ref)))[1]
+    assert set(cols + 1) == {129} and cols.size > 100
 
 
 def test_the_frame_is_background_and_the_paper_s_contrasting_side():
     scene, positions = square_one_face()
     store = edge_on_frame(scene, positions, view_of(90), Palette())
     levels = store.levels()  # [Y-1, X-1]
-    assert tuple(levels[127, 100]) == Palette().back  # kami's white side on the dark blue
+    assert tuple(levels[128, 100]) == Palette().back  # kami's white side on the dark blue
     assert tuple(levels[10, 10]) == Palette().background
     assert (levels != np.array(Palette().background)).any(axis=2).sum() == 101
 
@@ -43,7 +58,8 @@ def test_a_model_off_the_screen_draws_nothing():
     far = View(theta_deg=90, pivot=(0.5, 0.5, 0.0), scale=SCALE, centre=(5000.0, 128.5))
     assert edge_on_frame(scene, positions, far, Palette()) is None
     # edges a trillion pixels long are sampled only where they cross the screen: the whole
-    # width, on the two rows either side of Y = 128.5 (cos 90 degrees is 6e-17, not 0)
+    # width, on the rows either side of Y = 128.5 (cos 90 degrees is 6e-17, not 0: at this
+    # scale the sheet spans 128.5 +- 3e-5, across the half)
     huge = View(theta_deg=90, pivot=(0.5, 0.5, 0.0), scale=1e12)
     mask = edge_pixels(scene, positions, huge)
     assert mask.any(axis=0).all() and set(np.nonzero(mask)[0] + 1) <= {128, 129}

@@ -303,8 +303,17 @@ def test_a_dart_wing_folds_down_with_the_corner_flaps_on_it():
 
     turned = [poly.mean(axis=0) for poly in o.document.steps[-1].info["moving_region"]]
     assert any(in_corner(c) for c in turned)
-    # and the other wing, after turning over, the same way
-    o.run("flip", "parallel F V move J flap J")
+    # and the other wing, after turning over, the same way: J reflected across FV, the first
+    # wing (K, now behind) where it was, the corner flaps on J's wing taken along
+    o.run("flip")
+    k_behind, j0 = o.point("K"), o.point("J")
+    o.run("parallel F V move J flap J")
+    f, v = o.point("F"), o.point("V")
+    u = (v - f) / np.linalg.norm(v - f)
+    foot = f + u * ((j0 - f) @ u)
+    assert np.allclose(o.point("J"), 2 * foot - j0, atol=1e-9)
+    assert np.allclose(o.point("K"), k_behind, atol=1e-9)
+    assert "the flap holding J takes the layers lying over it" in o.document.steps[-1].info["note"]
     assert o.check()["max_edge_rel_err"] < 1e-9
 
 
@@ -342,3 +351,23 @@ def test_the_dart_s_wing_lifts_again_with_its_own_layers_only():
     o.run("parallel F W 90 move K flap K")
     assert o.check()["max_edge_rel_err"] < 1e-9
     assert np.linalg.norm(o.point("K") - k) > 50 and np.allclose(o.point("E"), o.point("E", step=o.steps, frame=1))
+
+
+def test_a_letter_fold_s_inner_panel_cannot_turn_alone_and_says_so():
+    # A letter fold: the A third folded over, then the B third over it. The A panel lies
+    # between the middle third and the B panel: turned either way it would push the whole
+    # model along. Both senses are refused with the same advice (not "the other way", which
+    # fails too), and nothing changes.
+    from origami_repl import Origami
+    from origami_repl.errors import OrigamiError
+
+    o = Origami().run("point P on A B 1/3", "point Q on D C 1/3", "point R on A B 2/3",
+                      "point S on D C 2/3", "parallel P Q move A", "parallel R S move B")
+    before = o.positions().copy()
+    for sense in ("", " mountain"):
+        with pytest.raises(OrigamiError, match=r"lies between layers of the rest of the model: turned either way .* "
+                                               r"unfold or lift the layers around it first"):
+            o.run(f"parallel P Q flap A{sense}")
+        assert o.steps == 2 and np.array_equal(o.positions(), before)
+    o.run("parallel R S flap B")  # the outer panel, on top, lifts back freely
+    assert o.steps == 3

@@ -282,3 +282,14 @@ def test_a_first_run_says_it_is_compiling(tmp_path, monkeypatch):
     r = CliRunner().invoke(main, ["replay", str(FIG5), "--force"], catch_exceptions=False)
     assert r.exit_code == 0 and "compiling" not in r.stderr
     assert events[:2] == [("finished", None), "frame"]  # nothing started, nothing waited for
+    # a refused session ends the second process at once; a FOLD export starts none
+    monkeypatch.setattr(first_run, "kernels_uncompiled", lambda package=None: True)
+    monkeypatch.setattr(warm_up, "stop", lambda p: events.append(("stopped", p)))
+    bad = tmp_path / "bad.ori"
+    bad.write_text("diag A Q\n")
+    events.clear()
+    r = CliRunner().invoke(main, ["replay", str(bad)])
+    assert r.exit_code == 2 and events == ["started", ("stopped", "process")]
+    events.clear()
+    r = CliRunner().invoke(main, ["replay", str(FIG5), "-o", "fig5.fold"], catch_exceptions=False)
+    assert r.exit_code == 0 and "started" not in events

@@ -44,8 +44,13 @@ def test_nothing_is_started_without_the_kernels(monkeypatch):
 
 def test_the_user_model_is_untouched_and_draws_the_same(environ, monkeypatch):
     monkeypatch.setattr(first_run, "kernels_uncompiled", lambda package=None: False)
+    started = []
+    real_start = warm_up.start
+    monkeypatch.setattr(warm_up, "start", lambda: started.append(real_start()))
     i = Interpreter()
     rc, out = drive(typed("diag A C"), environ, interpreter=i, warm_up=True)
+    started[0].join(120)  # (left running, it would fold on into the next tests)
+    assert not started[0].is_alive()
     assert rc == 0 and [s.text for s in i.document.steps] == ["diag A C"]
     alone = Interpreter()
     alone.run_line("diag A C")
@@ -105,6 +110,12 @@ def test_the_second_process_is_waited_for_and_a_hung_one_ended():
     start = time.monotonic()
     warm_up.finish(hung, timeout=0.5)
     assert hung.returncode is not None and time.monotonic() - start < 10
+    # a refused session: the process is ended, not waited for
+    warm_up.stop(None)
+    refused = subprocess.Popen([sys.executable, "-c", "import time; time.sleep(60)"])
+    start = time.monotonic()
+    warm_up.stop(refused)
+    assert refused.returncode is not None and time.monotonic() - start < 10
 
 
 def test_the_second_process_imports_this_package_not_the_working_folder_s(tmp_path, monkeypatch):
