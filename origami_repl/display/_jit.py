@@ -28,7 +28,6 @@ INSIDE_EPS = 1e-9
 DEGENERATE_AREA2 = 1e-12
 SPAN_EPS = 1e-9
 ON_EDGE = 1.0
-WALK_EXACT = 2.0 ** 20  # |y| below which rasterise's edge walk skips rows exactly
 PAD = 8  # work buffers' length beyond the 65536 pixels (see rasterise)
 
 _M1 = np.uint64(0x00AA00AA00AA00AA)
@@ -109,7 +108,7 @@ def _clip_int(v, low, high):
     return np.int64(v)
 
 
-@njit(cache=True, nogil=True)
+@njit(cache=True, nogil=True, error_model="numpy")
 def rasterise(X, Y, depth, tri, tri_id, tri_offset_face, face_offset, ids, zbuf, row_lo,
               row_hi):
     """Z-buffer the triangles into flat ids (int32) and zbuf (float64), in place.
@@ -117,6 +116,14 @@ def rasterise(X, Y, depth, tri, tri_id, tri_offset_face, face_offset, ids, zbuf,
     Reference: raster.rasterise and raster._samples. tri_offset_face[t] indexes face_offset
     (the layer tie-break of the triangle's face). Nearest sample wins; on an exact tie of depth
     the larger id, as the reference's two np.maximum.at passes decide.
+
+    Per triangle, first every row's span (the columns between its edges' crossings), then the
+    spans' samples. The spans are worked out as the reference does, all three edges on every
+    row of the triangle (the same tt, at, order and slack), without a branch, so LLVM does four
+    rows at once (the divisions four to an instruction): rows are taken in whole chunks of
+    four, the rows past the triangle's last written into scratch and never read.
+    (error_model="numpy": a horizontal edge divides by zero to +-inf or NaN, which the
+    reference's test rejects as it rejects its NaN; Python's error model would branch there.)
 
     ids and zbuf hold the 65536 pixels and at least PAD more (which the kernels never read):
     each row's span is walked in whole chunks of four samples, the lanes beyond the span
@@ -131,10 +138,10 @@ def rasterise(X, Y, depth, tri, tri_id, tri_offset_face, face_offset, ids, zbuf,
     the same for this frame, so later passes skip what no triangle reached. An empty row has
     lo > hi.
     """
-    # per row of the triangle: its edges' crossings, min / max; back to +-inf on every row
-    # the triangle covers once its spans are drawn (the walk stays within those rows)
-    edge_lo = np.full(SIZE + 2, np.inf)
-    edge_hi = np.full(SIZE + 2, -np.inf)
+    # each row's first and last column (1-based) of the triangle at hand, indexed by row
+    # 1..256, and up to three rows more of a last chunk of four
+    span_lo = np.empty(SIZE + 8, dtype=np.int64)
+    span_hi = np.empty(SIZE + 8, dtype=np.int64)
     for r in range(SIZE):
         for i in range(np.uint64(r * SIZE + row_lo[r]), np.uint64(r * SIZE + row_hi[r] + 1)):
             ids[i] = -1
@@ -155,6 +162,12 @@ def rasterise(X, Y, depth, tri, tri_id, tri_offset_face, face_offset, ids, zbuf,
         area2 = ex1 * ey2 - ex2 * ey1
         if not abs(area2) > DEGENERATE_AREA2:
             continue
+        ymin = min(y0, min(y1, y2))
+        ymax = max(y0, max(y1, y2))
+        row0 = _clip_int(np.ceil(ymin), 1.0, SIZE + 1.0)
+        row1 = _clip_int(np.floor(ymax), 0.0, float(SIZE))
+        if row0 > row1:
+            continue
         k0 = x0
         k1 = y0
         k2 = ey2 / area2
@@ -165,10 +178,6 @@ def rasterise(X, Y, depth, tri, tri_id, tri_offset_face, face_offset, ids, zbuf,
         k7 = z1 - z0
         k8 = z2 - z0
         sid = np.int32(tri_id[t])
-        ymin = min(y0, min(y1, y2))
-        ymax = max(y0, max(y1, y2))
-        row0 = _clip_int(np.ceil(ymin), 1.0, SIZE + 1.0)
-        row1 = _clip_int(np.floor(ymax), 0.0, float(SIZE))
         xmin = min(x0, min(x1, x2))
         xmax = max(x0, max(x1, x2))
         absmax = max(abs(x0), max(abs(x1), abs(x2)))
@@ -180,53 +189,52 @@ def rasterise(X, Y, depth, tri, tri_id, tri_offset_face, face_offset, ids, zbuf,
         dx0 = x1 - x0
         dx1 = x2 - x1
         dx2 = x0 - x2
-        # Each edge is tested only on the rows it can cross, plus one row either side: below
-        # WALK_EXACT in |y| a row more than one away from both ends has tt < 0 or tt > 1 in
-        # rounded arithmetic too, so the rows left out are those the reference rejects. The
-        # rows walked are tested as the reference tests them (the same tt, at and order).
-        near = abs(y0) <= WALK_EXACT and abs(y1) <= WALK_EXACT and abs(y2) <= WALK_EXACT
-        for e in range(3):
-            if e == 0:
-                ya, yb, xa, dy, dx = y0, y1, x0, dy0, dx0
-            elif e == 1:
-                ya, yb, xa, dy, dx = y1, y2, x1, dy1, dx1
-            else:
-                ya, yb, xa, dy, dx = y2, y0, x2, dy2, dx2
-            if dy == 0:
-                continue
-            first = row0
-            last = row1
-            if near:  # (not for an infinite or NaN end: every row, as the reference)
-                first = max(row0, np.int64(np.floor(min(ya, yb))) - 1)
-                last = min(row1, np.int64(np.ceil(max(ya, yb))) + 1)
-            for r in range(first, last + 1):
-                tt = (float(r) - ya) / dy
-                if tt >= 0 and tt <= 1:
-                    at = xa + tt * dx
-                    if at < edge_lo[r]:
-                        edge_lo[r] = at
-                    if at > edge_hi[r]:
-                        edge_hi[r] = at
-        for r in range(row0, row1 + 1):
+        for r in range(row0, row0 + ((row1 - row0 + 4) & ~np.int64(3))):
             row = float(r)
-            lo = edge_lo[r]
-            hi = edge_hi[r]
-            edge_lo[r] = np.inf  # as the next triangle's walk expects it
-            edge_hi[r] = -np.inf
+            t0 = (row - y0) / dy0
+            t1 = (row - y1) / dy1
+            t2 = (row - y2) / dy2
+            at0 = x0 + t0 * dx0
+            at1 = x1 + t1 * dx1
+            at2 = x2 + t2 * dx2
+            in0 = (t0 >= 0) & (t0 <= 1)
+            in1 = (t1 >= 0) & (t1 <= 1)
+            in2 = (t2 >= 0) & (t2 <= 1)
+            # the crossings' min and max, taken in edge order (a NaN crossing, of an infinite
+            # coordinate, is passed over)
+            lo = np.inf
+            hi = -np.inf
+            lo = at0 if in0 & (at0 < lo) else lo
+            hi = at0 if in0 & (at0 > hi) else hi
+            lo = at1 if in1 & (at1 < lo) else lo
+            hi = at1 if in1 & (at1 > hi) else hi
+            lo = at2 if in2 & (at2 < lo) else lo
+            hi = at2 if in2 & (at2 > hi) else hi
             left = lo - slack
             right = hi + slack
-            if not (np.isfinite(left) and np.isfinite(right)):
-                left = xmin
-                right = xmax
-            col0 = _clip_int(np.ceil(left), 1.0, SIZE + 1.0)
-            col1 = _clip_int(np.floor(right), 0.0, float(SIZE))
+            # rounding can leave a row through a tip crossing no edge: the box then
+            boxed = not ((np.abs(left) < np.inf) & (np.abs(right) < np.inf))
+            left = xmin if boxed else left
+            right = xmax if boxed else right
+            # _clip_int as selects (finite values here): np.clip(.., 1, 257), (.., 0, 256)
+            cl = np.ceil(left)
+            cl = 1.0 if cl < 1.0 else cl
+            cl = SIZE + 1.0 if cl > SIZE + 1.0 else cl
+            cr = np.floor(right)
+            cr = 0.0 if cr < 0.0 else cr
+            cr = float(SIZE) if cr > SIZE else cr
+            span_lo[r] = np.int64(cl)
+            span_hi[r] = np.int64(cr)
+        for r in range(row0, row1 + 1):
+            col0 = span_lo[r]
+            col1 = span_hi[r]
             if col0 > col1:
                 continue
             if col0 - 1 < row_lo[r - 1]:
                 row_lo[r - 1] = col0 - 1
             if col1 - 1 > row_hi[r - 1]:
                 row_hi[r - 1] = col1 - 1
-            dyr = row - k1
+            dyr = float(r) - k1
             k3d = k3 * dyr  # the same product for every sample of the row
             k5d = k5 * dyr
             base = np.uint64((r - 1) * SIZE - 1)

@@ -232,12 +232,12 @@ def test_view_space_in_the_kernel_is_numpys_matmul_bit_for_bit():
 
 
 @pytest.mark.parametrize("scale", [1e5, 3e12, 1e17, 1e19])
-def test_edges_far_off_screen_are_walked_as_the_reference_tests_them(scale, numpy_only):
-    """rasterise tests each edge only on the rows it spans, one row either side; that skips
-    just the rows the reference rejects while |y| stays below _jit.WALK_EXACT (2^20), beyond
-    which every row is tested. A sheet pinned at a vertex on screen, at scales from 1e5 (ends
-    ~1e4 rows off) to 1e19 (ends ~1e18 off, a unit in the last place of 128 and more), puts
-    ends on both sides of that limit on triangles that still cross the picture."""
+def test_edges_far_off_screen_are_tested_as_the_reference_tests_them(scale, numpy_only):
+    """rasterise works out every row's span as raster._samples does (all three edges tested on
+    every row of the triangle, the same tt, crossing, slack and box fallback), four rows at a
+    time. A sheet pinned at a vertex on screen, at scales from 1e5 (ends ~1e4 rows off) to 1e19
+    (ends ~1e18 off, a unit in the last place of 128 and more), crosses the picture with edges
+    whose tt and crossings round far from the pixel grid."""
     rng = np.random.default_rng(int(np.log10(scale)))
     for n in (2, 5):
         scene, positions = random_sheet(rng, n)
