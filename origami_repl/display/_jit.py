@@ -139,7 +139,8 @@ def rasterise(X, Y, depth, tri, tri_id, tri_offset_face, face_offset, ids, zbuf,
     lo > hi.
     """
     # each row's first and last column (1-based) of the triangle at hand, indexed by row
-    # 1..256, and up to three rows more of a last chunk of four
+    # 1..256, and up to three rows more of a last chunk of four (two arrays: as the two rows
+    # of one, LLVM no longer vectorised the spans' loop, 57 -> 82 us at 128 triangles)
     span_lo = np.empty(SIZE + 8, dtype=np.int64)
     span_hi = np.empty(SIZE + 8, dtype=np.int64)
     for r in range(SIZE):
@@ -1026,17 +1027,19 @@ def frame(p, scale, cx, cy, half_scale2, scale2, tri, tri_face, face_count, face
             if not np.isfinite(p[i, v]):
                 return 2
     f = face_count
-    X = np.empty(n)
-    Y = np.empty(n)
-    depth = np.empty(n)
-    fc = np.empty((f, 3))
+    # the per-vertex and per-face floats in one allocation (each costs ~50-80 ns)
+    work = np.empty(3 * n + 8 * f)
+    X = work[0:n]
+    Y = work[n:2 * n]
+    depth = work[2 * n:3 * n]
+    fc = work[3 * n:3 * n + 3 * f].reshape((f, 3))
+    length = work[3 * n + 3 * f:3 * n + 4 * f]
+    normals = work[3 * n + 4 * f:3 * n + 7 * f].reshape((f, 3))
+    offset = work[3 * n + 7 * f:3 * n + 8 * f]
     face_cross(p, scale, cx, cy, tri, tri_face, f, X, Y, depth, fc)
-    length = np.empty(f)
     for i in range(f):
         length[i] = math.sqrt((fc[i, 0] * fc[i, 0] + fc[i, 1] * fc[i, 1]) + fc[i, 2] * fc[i, 2])
-    normals = np.empty((f, 3))
     brightness = np.empty(f, dtype=np.int64)
-    offset = np.empty(f)
     front = np.empty(f, dtype=np.bool_)
     if not face_quantities(fc, length, half_scale2, scale2, face_area, face_layer,
                            layer_eps, nudge, normals, brightness, offset, front):
@@ -1061,16 +1064,50 @@ def frame(p, scale, cx, cy, half_scale2, scale2, tri, tri_face, face_count, face
 
 
 @njit(cache=True, nogil=True)
-def frame_from(positions, rotation, pivot, scale, cx, cy, half_scale2, scale2, tri, tri_face,
-               face_count, face_area, face_layer, layer_eps, nudge, coplanar_limit, edge_a,
-               edge_b, slot_key, slot_start, bits, dense, classes, keys, key_edge, edge_v,
-               edge_creased, face_vstart, face_verts, colours, with_outlines, ids, zbuf, line,
-               low, high, row_lo, row_hi):
-    """`frame` from model positions (3, n): view_space here, then the frame."""
+def frame_packed(positions, view, ints, floats, dense, edge_creased, classes, colours,
+                 with_outlines, ids, zbuf, line, low, high, row_lo, row_hi):
+    """`frame` from model positions (3, n), view_space done here, its arguments packed in fewer
+    arrays (a compiled call from Python costs ~75 ns an argument to dispatch; `frame` has 36).
+
+    view (20,) float64: R_x(theta) row-major (9), the pivot (3), scale, centre X, centre Y,
+    0.5 scale**2, scale**2, LAYER_EPS, BRIGHTNESS_NUDGE, COPLANAR (fast._packed_view).
+    ints (int64): triangles, faces, interior edges, bits, hash slots, face vertices, two
+    zeros; then tri (t, 3), tri_face (t), edge_a, edge_b (k), edge_v (k, 2), keys, key_edge
+    (k), slot_key, slot_start (slots), face_vstart (f + 1), face_verts, each flat
+    (fast._pack_ints). floats (2, f): face_area, face_layer.
+    """
+    t = ints[0]
+    f = ints[1]
+    k = ints[2]
+    bits = ints[3]
+    slots = ints[4]
+    verts = ints[5]
+    o = 8
+    tri = ints[o:o + 3 * t].reshape((t, 3))
+    o += 3 * t
+    tri_face = ints[o:o + t]
+    o += t
+    edge_a = ints[o:o + k]
+    o += k
+    edge_b = ints[o:o + k]
+    o += k
+    edge_v = ints[o:o + 2 * k].reshape((k, 2))
+    o += 2 * k
+    keys = ints[o:o + k]
+    o += k
+    key_edge = ints[o:o + k]
+    o += k
+    slot_key = ints[o:o + slots]
+    o += slots
+    slot_start = ints[o:o + slots]
+    o += slots
+    face_vstart = ints[o:o + f + 1]
+    o += f + 1
+    face_verts = ints[o:o + verts]
     p = np.empty((3, positions.shape[1]))
-    view_space(positions, rotation, pivot, p)
-    return frame(p, scale, cx, cy, half_scale2, scale2, tri, tri_face, face_count, face_area,
-                 face_layer, layer_eps, nudge, coplanar_limit, edge_a, edge_b, slot_key,
+    view_space(positions, view[0:9].reshape((3, 3)), view[9:12], p)
+    return frame(p, view[12], view[13], view[14], view[15], view[16], tri, tri_face, f,
+                 floats[0], floats[1], view[17], view[18], view[19], edge_a, edge_b, slot_key,
                  slot_start, bits, dense, classes, keys, key_edge, edge_v, edge_creased,
                  face_vstart, face_verts, colours, with_outlines, ids, zbuf, line, low, high,
                  row_lo, row_hi)

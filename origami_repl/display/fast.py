@@ -63,11 +63,11 @@ def _check_reduction_orders(K) -> None:
     _fused = ok
 
 
-_matmul = False  # whether `_jit.frame_from` may do view_space's matmul itself
+_matmul = False  # whether `_jit.frame_packed` may do view_space's matmul itself
 
 
 def _check_matmul(K) -> None:
-    """Let `_jit.frame_from` do view_space's (3, 3) @ (3, n) itself only if it gives this
+    """Let `_jit.frame_packed` do view_space's (3, 3) @ (3, n) itself only if it gives this
     numpy's matmul bit for bit (the BLAS numpy calls chooses its own arithmetic: here each
     element is a fused multiply-add chain) on a probe of sizes, rotations and magnitudes."""
     global _matmul
@@ -119,6 +119,11 @@ class SceneArrays:
     face_vstart: np.ndarray  # (f + 1,) int64: face g's vertices are face_verts[start[g]:start[g+1]]
     face_verts: np.ndarray  # the distinct vertices of each face's triangles, face by face
     face_count: int
+    # the same arrays packed for `_jit.frame_packed` (one argument where there were many: a
+    # compiled call costs ~75 ns an argument to dispatch): the int64 ones after a header of
+    # their sizes (the int64 fields above are views into it), and face_area, face_layer
+    ints: np.ndarray
+    floats: np.ndarray  # (2, f) float64
 
 
 # Up to this many faces the face pairs are a dense (f, f) int32 table (at most 1 MB), above
@@ -159,29 +164,61 @@ def scene_arrays(scene: Scene) -> SceneArrays:
         pairs = np.unique(np.stack([np.repeat(tri_face, 3), tri.ravel()], axis=1), axis=0)
         face_vstart = np.zeros(f + 1, dtype=np.int64)
         np.cumsum(np.bincount(pairs[:, 0], minlength=f), out=face_vstart[1:])
+        parts = {
+            "tri": tri,
+            "tri_face": tri_face,
+            "edge_a": faces[:, 0],
+            "edge_b": faces[:, 1],
+            "edge_v": np.asarray(scene.edge_vertices, dtype=np.int64).reshape(-1, 2),
+            "keys": sorted_keys,
+            "key_edge": order.astype(np.int64),
+            "slot_key": slot_key,
+            "slot_start": slot_start,
+            "face_vstart": face_vstart,
+            "face_verts": pairs[:, 1],
+        }
+        ints, views = _pack_ints(parts, f, bits)
+        floats = np.stack([np.asarray(scene.face_area, dtype=float).reshape(f),
+                           np.asarray(scene.face_layer, dtype=float).reshape(f)])
         got = SceneArrays(
-            tri=np.ascontiguousarray(np.asarray(scene.triangles, dtype=np.int64).reshape(-1, 3)),
-            tri_face=np.ascontiguousarray(scene.triangle_face, dtype=np.int64),
-            face_area=np.ascontiguousarray(scene.face_area, dtype=float),
-            face_layer=np.ascontiguousarray(scene.face_layer, dtype=float),
-            edge_a=np.ascontiguousarray(faces[:, 0]),
-            edge_b=np.ascontiguousarray(faces[:, 1]),
-            edge_v=np.ascontiguousarray(
-                np.asarray(scene.edge_vertices, dtype=np.int64).reshape(-1, 2)),
+            face_area=floats[0],
+            face_layer=floats[1],
             edge_creased=np.ascontiguousarray(
                 np.asarray(scene.edge_creased, dtype=bool).reshape(-1)),
-            keys=sorted_keys,
-            key_edge=np.ascontiguousarray(order.astype(np.int64)),
-            slot_key=slot_key,
-            slot_start=slot_start,
             bits=bits,
             dense=dense,
-            face_vstart=face_vstart,
-            face_verts=np.ascontiguousarray(pairs[:, 1]),
             face_count=f,
+            ints=ints,
+            floats=floats,
+            **views,
         )
         _prepared[scene] = got
     return got
+
+
+# _jit.frame_packed's header of `ints`: triangles, faces, interior edges, bits, hash slots, face
+# vertices; then the arrays in this order, each flat
+_INT_HEADER = 8
+_INT_ORDER = ("tri", "tri_face", "edge_a", "edge_b", "edge_v", "keys", "key_edge", "slot_key",
+              "slot_start", "face_vstart", "face_verts")
+
+
+def _pack_ints(parts: dict, face_count: int, bits: int):
+    """The int64 scene arrays in one array after their sizes (see _jit.frame_packed), and each
+    array as a view into it, in its own shape."""
+    sizes = [int(np.asarray(parts[name]).size) for name in _INT_ORDER]
+    ints = np.zeros(_INT_HEADER + sum(sizes), dtype=np.int64)
+    ints[:6] = (parts["tri"].shape[0], face_count, parts["edge_a"].shape[0], bits,
+                parts["slot_key"].shape[0], parts["face_verts"].shape[0])
+    views = {}
+    at = _INT_HEADER
+    for name, size in zip(_INT_ORDER, sizes):
+        part = np.asarray(parts[name], dtype=np.int64)
+        view = ints[at:at + size].reshape(part.shape)
+        view[...] = part
+        views[name] = view
+        at += size
+    return ints, views
 
 
 _NO_CREASE = np.array([-1, -1, -1], dtype=np.int64)
@@ -272,6 +309,27 @@ def _view_of(view):
     return got
 
 
+_packed_views: dict = {}
+
+
+def _packed_view(view) -> np.ndarray:
+    """_jit.frame_packed's view argument: R_x(theta) (9, row-major), the pivot (3), scale, centre
+    X, centre Y, 0.5 scale**2, scale**2 (as `_view_of` computes them), then the reference's
+    LAYER_EPS, BRIGHTNESS_NUDGE and COPLANAR: 20 float64."""
+    key = (view.theta_deg, view.pivot, view.scale, view.centre)
+    got = _packed_views.get(key)
+    if got is None:
+        rotation, _, scale, cx, cy, half_scale2, scale2, pivot = _view_of(view)
+        layer_eps, nudge, coplanar, _ = _constants()
+        got = np.concatenate([rotation.reshape(9), pivot,
+                              [scale, cx, cy, half_scale2, scale2, layer_eps, nudge, coplanar]])
+        got = np.ascontiguousarray(got, dtype=np.float64)
+        if len(_packed_views) > 256:
+            _packed_views.clear()
+        _packed_views[key] = got
+    return got
+
+
 def draw_frame(scene: Scene, positions, view, palette, outlines: bool):
     """One frame's stored form (low, high) with one kernel call (`_jit.frame`), or None when
     this frame needs `draw_packed` (the reductions' order not confirmed, unusual positions,
@@ -283,23 +341,28 @@ def draw_frame(scene: Scene, positions, view, palette, outlines: bool):
     if K is None:
         return None
     arrays = scene_arrays(scene)
-    rotation, pivot, scale, cx, cy, half_scale2, scale2, pivot_flat = _view_of(view)
-    layer_eps, nudge, coplanar, _ = _constants()
     low = np.empty(SIZE * SIZE // 8, dtype=np.uint64)
     high = np.empty(SIZE * SIZE // 8, dtype=np.uint8)
     buf = _buffers
-    rest = (scale, cx, cy, half_scale2, scale2, arrays.tri, arrays.tri_face, arrays.face_count,
-            arrays.face_area, arrays.face_layer, layer_eps, nudge, coplanar, arrays.edge_a,
-            arrays.edge_b, arrays.slot_key, arrays.slot_start, arrays.bits, arrays.dense,
-            buf.classes_of(arrays, K), arrays.keys, arrays.key_edge, arrays.edge_v,
-            arrays.edge_creased, arrays.face_vstart, arrays.face_verts,
-            _palette_colours(palette), bool(outlines), buf.ids, buf.zbuf, buf.line, low, high,
-            buf.row_lo, buf.row_hi)
     if _matmul:  # view_space in the kernel, the same bits as numpy's matmul (_check_matmul)
         # C order, as the kernel was compiled for (another layout would compile anew)
-        status = K.frame_from(np.ascontiguousarray(positions), rotation, pivot_flat, *rest)
+        status = K.frame_packed(np.ascontiguousarray(positions), _packed_view(view),
+                                arrays.ints, arrays.floats, arrays.dense, arrays.edge_creased,
+                                buf.classes_of(arrays, K), _palette_colours(palette),
+                                bool(outlines), buf.ids, buf.zbuf, buf.line, low, high, buf.row_lo,
+                                buf.row_hi)
     else:
-        status = K.frame(rotation @ (positions - pivot), *rest)  # view_space, as numpy does
+        rotation, pivot, scale, cx, cy, half_scale2, scale2, _ = _view_of(view)
+        layer_eps, nudge, coplanar, _ = _constants()
+        # view_space, as numpy does
+        status = K.frame(rotation @ (positions - pivot), scale, cx, cy, half_scale2, scale2,
+                         arrays.tri, arrays.tri_face, arrays.face_count, arrays.face_area,
+                         arrays.face_layer, layer_eps, nudge, coplanar, arrays.edge_a,
+                         arrays.edge_b, arrays.slot_key, arrays.slot_start, arrays.bits,
+                         arrays.dense, buf.classes_of(arrays, K), arrays.keys, arrays.key_edge,
+                         arrays.edge_v, arrays.edge_creased, arrays.face_vstart,
+                         arrays.face_verts, _palette_colours(palette), bool(outlines), buf.ids,
+                         buf.zbuf, buf.line, low, high, buf.row_lo, buf.row_hi)
     if status:
         return None
     return low, high
