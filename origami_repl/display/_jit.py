@@ -710,28 +710,45 @@ def outline_compose(ids, zbuf, face_count, dense, classes, keys, key_edge, copla
             lw[lrow + j] = 0  # row r's bytes become row r + 2's
 
 
+@njit(cache=True, nogil=True, inline="always")
+def _shade_codes(side, level, crease):
+    """A face's shade and crease shade as 9-bit codes, for its side's colour and its level."""
+    dark = level - 2 if level > 2 else 0
+    code = 0
+    dcode = 0
+    for ch in range(3):
+        code |= ((2 * side[ch] * level + 7) // 14) << (3 * ch)
+        if crease[0] < 0:
+            dcode |= ((2 * side[ch] * dark + 7) // 14) << (3 * ch)
+        else:
+            dcode |= crease[ch] << (3 * ch)
+    return code, dcode
+
+
 @njit(cache=True, nogil=True)
 def colour_table(front_facing, brightness, front, back, background, outline, crease, table):
     """The render's colour table as 9-bit plane codes (reference: render.render).
 
     Rows 0..f-1: each face's shade; f..2f-1: its crease shade; 2f: background; 2f+1: outline.
     A code's bit k is plane k = channel * 3 + bit. crease[0] < 0 means "two levels darker".
+    brightness is 0..7 (face_quantities and the numpy path both clip it). The codes of both
+    sides at the eight levels are worked out once, then looked up per face (six divisions a
+    face were ~11 ns at 128 faces).
     """
     f = brightness.shape[0]
+    codes = np.empty(32, dtype=np.int64)  # [side * 8 + level]: shade; 16 + the same: crease
+    for level in range(8):
+        c, d = _shade_codes(front, level, crease)
+        codes[level] = c
+        codes[16 + level] = d
+        c, d = _shade_codes(back, level, crease)
+        codes[8 + level] = c
+        codes[24 + level] = d
     for i in range(f):
-        side = front if front_facing[i] else back
-        level = brightness[i]
-        dark = level - 2 if level > 2 else 0
-        code = 0
-        dcode = 0
-        for ch in range(3):
-            code |= ((2 * side[ch] * level + 7) // 14) << (3 * ch)
-            if crease[0] < 0:
-                dcode |= ((2 * side[ch] * dark + 7) // 14) << (3 * ch)
-            else:
-                dcode |= crease[ch] << (3 * ch)
-        table[i] = code
-        table[f + i] = dcode
+        level = min(max(brightness[i], 0), 7)  # (already: no read outside codes regardless)
+        at = level if front_facing[i] else 8 + level
+        table[i] = codes[at]
+        table[f + i] = codes[16 + at]
     table[2 * f] = background[0] | (background[1] << 3) | (background[2] << 6)
     table[2 * f + 1] = outline[0] | (outline[1] << 3) | (outline[2] << 6)
 

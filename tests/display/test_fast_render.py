@@ -248,3 +248,28 @@ def test_edges_far_off_screen_are_tested_as_the_reference_tests_them(scale, nump
                             centre=(128.25, 127.5))
                 same_frame(render(scene, positions, view),
                            numpy_only(render_reference, scene, positions, view))
+
+
+@pytest.mark.parametrize("crease", [None, (2, 5, 1)])
+def test_colour_table_holds_the_references_shades(crease):
+    """_jit.colour_table looks each face's codes up in the 32 it works out per frame (both
+    sides at the eight levels); every face must get render_reference's shade (section 5.4:
+    the side's colour at the face's brightness) and its crease shade (two levels darker, or
+    the palette's crease colour), as 9-bit codes R | G << 3 | B << 6."""
+    from origami_repl.display import _jit
+    from origami_repl.display.palette import shade_array
+
+    rng = np.random.default_rng(5)
+    palette = Palette(front=(7, 6, 5), back=(3, 4, 7), crease=crease)
+    f = 200
+    brightness = rng.integers(0, 8, f)
+    front = rng.random(f) < 0.5
+    table = np.empty(2 * f + 2, dtype=np.uint16)
+    _jit.colour_table(front, brightness, *fast._palette_colours(palette), table)
+    side = np.where(front[:, None], palette.front, palette.back)
+    dark = (np.broadcast_to(crease, (f, 3)) if crease is not None
+            else shade_array(side, np.maximum(brightness - 2, 0)))
+    codes = lambda rgb: (np.asarray(rgb, dtype=np.int64) * [1, 8, 64]).sum(axis=-1)  # noqa: E731
+    assert np.array_equal(table[:f], codes(shade_array(side, brightness)))
+    assert np.array_equal(table[f:2 * f], codes(dark))
+    assert table[2 * f] == codes(palette.background) and table[2 * f + 1] == codes(palette.outline)
