@@ -28,7 +28,6 @@ INSIDE_EPS = 1e-9
 DEGENERATE_AREA2 = 1e-12
 SPAN_EPS = 1e-9
 ON_EDGE = 1.0
-WALK_EXACT = 2.0 ** 20  # |y| below which rasterise's edge walk skips rows exactly
 PAD = 8  # work buffers' length beyond the 65536 pixels (see rasterise)
 
 _M1 = np.uint64(0x00AA00AA00AA00AA)
@@ -109,7 +108,7 @@ def _clip_int(v, low, high):
     return np.int64(v)
 
 
-@njit(cache=True, nogil=True)
+@njit(cache=True, nogil=True, error_model="numpy")
 def rasterise(X, Y, depth, tri, tri_id, tri_offset_face, face_offset, ids, zbuf, row_lo,
               row_hi):
     """Z-buffer the triangles into flat ids (int32) and zbuf (float64), in place.
@@ -117,6 +116,14 @@ def rasterise(X, Y, depth, tri, tri_id, tri_offset_face, face_offset, ids, zbuf,
     Reference: raster.rasterise and raster._samples. tri_offset_face[t] indexes face_offset
     (the layer tie-break of the triangle's face). Nearest sample wins; on an exact tie of depth
     the larger id, as the reference's two np.maximum.at passes decide.
+
+    Per triangle, first every row's span (the columns between its edges' crossings), then the
+    spans' samples. The spans are worked out as the reference does, all three edges on every
+    row of the triangle (the same tt, at, order and slack), without a branch, so LLVM does four
+    rows at once (the divisions four to an instruction): rows are taken in whole chunks of
+    four, the rows past the triangle's last written into scratch and never read.
+    (error_model="numpy": a horizontal edge divides by zero to +-inf or NaN, which the
+    reference's test rejects as it rejects its NaN; Python's error model would branch there.)
 
     ids and zbuf hold the 65536 pixels and at least PAD more (which the kernels never read):
     each row's span is walked in whole chunks of four samples, the lanes beyond the span
@@ -131,10 +138,11 @@ def rasterise(X, Y, depth, tri, tri_id, tri_offset_face, face_offset, ids, zbuf,
     the same for this frame, so later passes skip what no triangle reached. An empty row has
     lo > hi.
     """
-    # per row of the triangle: its edges' crossings, min / max; back to +-inf on every row
-    # the triangle covers once its spans are drawn (the walk stays within those rows)
-    edge_lo = np.full(SIZE + 2, np.inf)
-    edge_hi = np.full(SIZE + 2, -np.inf)
+    # each row's first and last column (1-based) of the triangle at hand, indexed by row
+    # 1..256, and up to three rows more of a last chunk of four (two arrays: as the two rows
+    # of one, LLVM no longer vectorised the spans' loop, 57 -> 82 us at 128 triangles)
+    span_lo = np.empty(SIZE + 8, dtype=np.int64)
+    span_hi = np.empty(SIZE + 8, dtype=np.int64)
     for r in range(SIZE):
         for i in range(np.uint64(r * SIZE + row_lo[r]), np.uint64(r * SIZE + row_hi[r] + 1)):
             ids[i] = -1
@@ -155,6 +163,12 @@ def rasterise(X, Y, depth, tri, tri_id, tri_offset_face, face_offset, ids, zbuf,
         area2 = ex1 * ey2 - ex2 * ey1
         if not abs(area2) > DEGENERATE_AREA2:
             continue
+        ymin = min(y0, min(y1, y2))
+        ymax = max(y0, max(y1, y2))
+        row0 = _clip_int(np.ceil(ymin), 1.0, SIZE + 1.0)
+        row1 = _clip_int(np.floor(ymax), 0.0, float(SIZE))
+        if row0 > row1:
+            continue
         k0 = x0
         k1 = y0
         k2 = ey2 / area2
@@ -165,10 +179,6 @@ def rasterise(X, Y, depth, tri, tri_id, tri_offset_face, face_offset, ids, zbuf,
         k7 = z1 - z0
         k8 = z2 - z0
         sid = np.int32(tri_id[t])
-        ymin = min(y0, min(y1, y2))
-        ymax = max(y0, max(y1, y2))
-        row0 = _clip_int(np.ceil(ymin), 1.0, SIZE + 1.0)
-        row1 = _clip_int(np.floor(ymax), 0.0, float(SIZE))
         xmin = min(x0, min(x1, x2))
         xmax = max(x0, max(x1, x2))
         absmax = max(abs(x0), max(abs(x1), abs(x2)))
@@ -180,53 +190,52 @@ def rasterise(X, Y, depth, tri, tri_id, tri_offset_face, face_offset, ids, zbuf,
         dx0 = x1 - x0
         dx1 = x2 - x1
         dx2 = x0 - x2
-        # Each edge is tested only on the rows it can cross, plus one row either side: below
-        # WALK_EXACT in |y| a row more than one away from both ends has tt < 0 or tt > 1 in
-        # rounded arithmetic too, so the rows left out are those the reference rejects. The
-        # rows walked are tested as the reference tests them (the same tt, at and order).
-        near = abs(y0) <= WALK_EXACT and abs(y1) <= WALK_EXACT and abs(y2) <= WALK_EXACT
-        for e in range(3):
-            if e == 0:
-                ya, yb, xa, dy, dx = y0, y1, x0, dy0, dx0
-            elif e == 1:
-                ya, yb, xa, dy, dx = y1, y2, x1, dy1, dx1
-            else:
-                ya, yb, xa, dy, dx = y2, y0, x2, dy2, dx2
-            if dy == 0:
-                continue
-            first = row0
-            last = row1
-            if near:  # (not for an infinite or NaN end: every row, as the reference)
-                first = max(row0, np.int64(np.floor(min(ya, yb))) - 1)
-                last = min(row1, np.int64(np.ceil(max(ya, yb))) + 1)
-            for r in range(first, last + 1):
-                tt = (float(r) - ya) / dy
-                if tt >= 0 and tt <= 1:
-                    at = xa + tt * dx
-                    if at < edge_lo[r]:
-                        edge_lo[r] = at
-                    if at > edge_hi[r]:
-                        edge_hi[r] = at
-        for r in range(row0, row1 + 1):
+        for r in range(row0, row0 + ((row1 - row0 + 4) & ~np.int64(3))):
             row = float(r)
-            lo = edge_lo[r]
-            hi = edge_hi[r]
-            edge_lo[r] = np.inf  # as the next triangle's walk expects it
-            edge_hi[r] = -np.inf
+            t0 = (row - y0) / dy0
+            t1 = (row - y1) / dy1
+            t2 = (row - y2) / dy2
+            at0 = x0 + t0 * dx0
+            at1 = x1 + t1 * dx1
+            at2 = x2 + t2 * dx2
+            in0 = (t0 >= 0) & (t0 <= 1)
+            in1 = (t1 >= 0) & (t1 <= 1)
+            in2 = (t2 >= 0) & (t2 <= 1)
+            # the crossings' min and max, taken in edge order (a NaN crossing, of an infinite
+            # coordinate, is passed over)
+            lo = np.inf
+            hi = -np.inf
+            lo = at0 if in0 & (at0 < lo) else lo
+            hi = at0 if in0 & (at0 > hi) else hi
+            lo = at1 if in1 & (at1 < lo) else lo
+            hi = at1 if in1 & (at1 > hi) else hi
+            lo = at2 if in2 & (at2 < lo) else lo
+            hi = at2 if in2 & (at2 > hi) else hi
             left = lo - slack
             right = hi + slack
-            if not (np.isfinite(left) and np.isfinite(right)):
-                left = xmin
-                right = xmax
-            col0 = _clip_int(np.ceil(left), 1.0, SIZE + 1.0)
-            col1 = _clip_int(np.floor(right), 0.0, float(SIZE))
+            # rounding can leave a row through a tip crossing no edge: the box then
+            boxed = not ((np.abs(left) < np.inf) & (np.abs(right) < np.inf))
+            left = xmin if boxed else left
+            right = xmax if boxed else right
+            # _clip_int as selects (finite values here): np.clip(.., 1, 257), (.., 0, 256)
+            cl = np.ceil(left)
+            cl = 1.0 if cl < 1.0 else cl
+            cl = SIZE + 1.0 if cl > SIZE + 1.0 else cl
+            cr = np.floor(right)
+            cr = 0.0 if cr < 0.0 else cr
+            cr = float(SIZE) if cr > SIZE else cr
+            span_lo[r] = np.int64(cl)
+            span_hi[r] = np.int64(cr)
+        for r in range(row0, row1 + 1):
+            col0 = span_lo[r]
+            col1 = span_hi[r]
             if col0 > col1:
                 continue
             if col0 - 1 < row_lo[r - 1]:
                 row_lo[r - 1] = col0 - 1
             if col1 - 1 > row_hi[r - 1]:
                 row_hi[r - 1] = col1 - 1
-            dyr = row - k1
+            dyr = float(r) - k1
             k3d = k3 * dyr  # the same product for every sample of the row
             k5d = k5 * dyr
             base = np.uint64((r - 1) * SIZE - 1)
@@ -701,28 +710,45 @@ def outline_compose(ids, zbuf, face_count, dense, classes, keys, key_edge, copla
             lw[lrow + j] = 0  # row r's bytes become row r + 2's
 
 
+@njit(cache=True, nogil=True, inline="always")
+def _shade_codes(side, level, crease):
+    """A face's shade and crease shade as 9-bit codes, for its side's colour and its level."""
+    dark = level - 2 if level > 2 else 0
+    code = 0
+    dcode = 0
+    for ch in range(3):
+        code |= ((2 * side[ch] * level + 7) // 14) << (3 * ch)
+        if crease[0] < 0:
+            dcode |= ((2 * side[ch] * dark + 7) // 14) << (3 * ch)
+        else:
+            dcode |= crease[ch] << (3 * ch)
+    return code, dcode
+
+
 @njit(cache=True, nogil=True)
 def colour_table(front_facing, brightness, front, back, background, outline, crease, table):
     """The render's colour table as 9-bit plane codes (reference: render.render).
 
     Rows 0..f-1: each face's shade; f..2f-1: its crease shade; 2f: background; 2f+1: outline.
     A code's bit k is plane k = channel * 3 + bit. crease[0] < 0 means "two levels darker".
+    brightness is 0..7 (face_quantities and the numpy path both clip it). The codes of both
+    sides at the eight levels are worked out once, then looked up per face (six divisions a
+    face were ~11 ns at 128 faces).
     """
     f = brightness.shape[0]
+    codes = np.empty(32, dtype=np.int64)  # [side * 8 + level]: shade; 16 + the same: crease
+    for level in range(8):
+        c, d = _shade_codes(front, level, crease)
+        codes[level] = c
+        codes[16 + level] = d
+        c, d = _shade_codes(back, level, crease)
+        codes[8 + level] = c
+        codes[24 + level] = d
     for i in range(f):
-        side = front if front_facing[i] else back
-        level = brightness[i]
-        dark = level - 2 if level > 2 else 0
-        code = 0
-        dcode = 0
-        for ch in range(3):
-            code |= ((2 * side[ch] * level + 7) // 14) << (3 * ch)
-            if crease[0] < 0:
-                dcode |= ((2 * side[ch] * dark + 7) // 14) << (3 * ch)
-            else:
-                dcode |= crease[ch] << (3 * ch)
-        table[i] = code
-        table[f + i] = dcode
+        level = min(max(brightness[i], 0), 7)  # (already: no read outside codes regardless)
+        at = level if front_facing[i] else 8 + level
+        table[i] = codes[at]
+        table[f + i] = codes[16 + at]
     table[2 * f] = background[0] | (background[1] << 3) | (background[2] << 6)
     table[2 * f + 1] = outline[0] | (outline[1] << 3) | (outline[2] << 6)
 
@@ -1018,17 +1044,19 @@ def frame(p, scale, cx, cy, half_scale2, scale2, tri, tri_face, face_count, face
             if not np.isfinite(p[i, v]):
                 return 2
     f = face_count
-    X = np.empty(n)
-    Y = np.empty(n)
-    depth = np.empty(n)
-    fc = np.empty((f, 3))
+    # the per-vertex and per-face floats in one allocation (each costs ~50-80 ns)
+    work = np.empty(3 * n + 8 * f)
+    X = work[0:n]
+    Y = work[n:2 * n]
+    depth = work[2 * n:3 * n]
+    fc = work[3 * n:3 * n + 3 * f].reshape((f, 3))
+    length = work[3 * n + 3 * f:3 * n + 4 * f]
+    normals = work[3 * n + 4 * f:3 * n + 7 * f].reshape((f, 3))
+    offset = work[3 * n + 7 * f:3 * n + 8 * f]
     face_cross(p, scale, cx, cy, tri, tri_face, f, X, Y, depth, fc)
-    length = np.empty(f)
     for i in range(f):
         length[i] = math.sqrt((fc[i, 0] * fc[i, 0] + fc[i, 1] * fc[i, 1]) + fc[i, 2] * fc[i, 2])
-    normals = np.empty((f, 3))
     brightness = np.empty(f, dtype=np.int64)
-    offset = np.empty(f)
     front = np.empty(f, dtype=np.bool_)
     if not face_quantities(fc, length, half_scale2, scale2, face_area, face_layer,
                            layer_eps, nudge, normals, brightness, offset, front):
@@ -1053,16 +1081,50 @@ def frame(p, scale, cx, cy, half_scale2, scale2, tri, tri_face, face_count, face
 
 
 @njit(cache=True, nogil=True)
-def frame_from(positions, rotation, pivot, scale, cx, cy, half_scale2, scale2, tri, tri_face,
-               face_count, face_area, face_layer, layer_eps, nudge, coplanar_limit, edge_a,
-               edge_b, slot_key, slot_start, bits, dense, classes, keys, key_edge, edge_v,
-               edge_creased, face_vstart, face_verts, colours, with_outlines, ids, zbuf, line,
-               low, high, row_lo, row_hi):
-    """`frame` from model positions (3, n): view_space here, then the frame."""
+def frame_packed(positions, view, ints, floats, dense, edge_creased, classes, colours,
+                 with_outlines, ids, zbuf, line, low, high, row_lo, row_hi):
+    """`frame` from model positions (3, n), view_space done here, its arguments packed in fewer
+    arrays (a compiled call from Python costs ~75 ns an argument to dispatch; `frame` has 36).
+
+    view (20,) float64: R_x(theta) row-major (9), the pivot (3), scale, centre X, centre Y,
+    0.5 scale**2, scale**2, LAYER_EPS, BRIGHTNESS_NUDGE, COPLANAR (fast._packed_view).
+    ints (int64): triangles, faces, interior edges, bits, hash slots, face vertices, two
+    zeros; then tri (t, 3), tri_face (t), edge_a, edge_b (k), edge_v (k, 2), keys, key_edge
+    (k), slot_key, slot_start (slots), face_vstart (f + 1), face_verts, each flat
+    (fast._pack_ints). floats (2, f): face_area, face_layer.
+    """
+    t = ints[0]
+    f = ints[1]
+    k = ints[2]
+    bits = ints[3]
+    slots = ints[4]
+    verts = ints[5]
+    o = 8
+    tri = ints[o:o + 3 * t].reshape((t, 3))
+    o += 3 * t
+    tri_face = ints[o:o + t]
+    o += t
+    edge_a = ints[o:o + k]
+    o += k
+    edge_b = ints[o:o + k]
+    o += k
+    edge_v = ints[o:o + 2 * k].reshape((k, 2))
+    o += 2 * k
+    keys = ints[o:o + k]
+    o += k
+    key_edge = ints[o:o + k]
+    o += k
+    slot_key = ints[o:o + slots]
+    o += slots
+    slot_start = ints[o:o + slots]
+    o += slots
+    face_vstart = ints[o:o + f + 1]
+    o += f + 1
+    face_verts = ints[o:o + verts]
     p = np.empty((3, positions.shape[1]))
-    view_space(positions, rotation, pivot, p)
-    return frame(p, scale, cx, cy, half_scale2, scale2, tri, tri_face, face_count, face_area,
-                 face_layer, layer_eps, nudge, coplanar_limit, edge_a, edge_b, slot_key,
+    view_space(positions, view[0:9].reshape((3, 3)), view[9:12], p)
+    return frame(p, view[12], view[13], view[14], view[15], view[16], tri, tri_face, f,
+                 floats[0], floats[1], view[17], view[18], view[19], edge_a, edge_b, slot_key,
                  slot_start, bits, dense, classes, keys, key_edge, edge_v, edge_creased,
                  face_vstart, face_verts, colours, with_outlines, ids, zbuf, line, low, high,
                  row_lo, row_hi)

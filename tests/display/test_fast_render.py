@@ -232,12 +232,12 @@ def test_view_space_in_the_kernel_is_numpys_matmul_bit_for_bit():
 
 
 @pytest.mark.parametrize("scale", [1e5, 3e12, 1e17, 1e19])
-def test_edges_far_off_screen_are_walked_as_the_reference_tests_them(scale, numpy_only):
-    """rasterise tests each edge only on the rows it spans, one row either side; that skips
-    just the rows the reference rejects while |y| stays below _jit.WALK_EXACT (2^20), beyond
-    which every row is tested. A sheet pinned at a vertex on screen, at scales from 1e5 (ends
-    ~1e4 rows off) to 1e19 (ends ~1e18 off, a unit in the last place of 128 and more), puts
-    ends on both sides of that limit on triangles that still cross the picture."""
+def test_edges_far_off_screen_are_tested_as_the_reference_tests_them(scale, numpy_only):
+    """rasterise works out every row's span as raster._samples does (all three edges tested on
+    every row of the triangle, the same tt, crossing, slack and box fallback), four rows at a
+    time. A sheet pinned at a vertex on screen, at scales from 1e5 (ends ~1e4 rows off) to 1e19
+    (ends ~1e18 off, a unit in the last place of 128 and more), crosses the picture with edges
+    whose tt and crossings round far from the pixel grid."""
     rng = np.random.default_rng(int(np.log10(scale)))
     for n in (2, 5):
         scene, positions = random_sheet(rng, n)
@@ -248,3 +248,28 @@ def test_edges_far_off_screen_are_walked_as_the_reference_tests_them(scale, nump
                             centre=(128.25, 127.5))
                 same_frame(render(scene, positions, view),
                            numpy_only(render_reference, scene, positions, view))
+
+
+@pytest.mark.parametrize("crease", [None, (2, 5, 1)])
+def test_colour_table_holds_the_references_shades(crease):
+    """_jit.colour_table looks each face's codes up in the 32 it works out per frame (both
+    sides at the eight levels); every face must get render_reference's shade (section 5.4:
+    the side's colour at the face's brightness) and its crease shade (two levels darker, or
+    the palette's crease colour), as 9-bit codes R | G << 3 | B << 6."""
+    from origami_repl.display import _jit
+    from origami_repl.display.palette import shade_array
+
+    rng = np.random.default_rng(5)
+    palette = Palette(front=(7, 6, 5), back=(3, 4, 7), crease=crease)
+    f = 200
+    brightness = rng.integers(0, 8, f)
+    front = rng.random(f) < 0.5
+    table = np.empty(2 * f + 2, dtype=np.uint16)
+    _jit.colour_table(front, brightness, *fast._palette_colours(palette), table)
+    side = np.where(front[:, None], palette.front, palette.back)
+    dark = (np.broadcast_to(crease, (f, 3)) if crease is not None
+            else shade_array(side, np.maximum(brightness - 2, 0)))
+    codes = lambda rgb: (np.asarray(rgb, dtype=np.int64) * [1, 8, 64]).sum(axis=-1)  # noqa: E731
+    assert np.array_equal(table[:f], codes(shade_array(side, brightness)))
+    assert np.array_equal(table[f:2 * f], codes(dark))
+    assert table[2 * f] == codes(palette.background) and table[2 * f + 1] == codes(palette.outline)
