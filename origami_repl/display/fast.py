@@ -368,6 +368,13 @@ def draw_frame(scene: Scene, positions, view, palette, outlines: bool):
     return low, high
 
 
+def drew_nothing() -> bool:
+    """Whether the frame this thread drew last covers no pixel: every row's span empty
+    (rasterise's row_hi), the middle row asked first since nearly every frame fills it."""
+    row_hi = _buffers.row_hi
+    return bool(row_hi[SIZE // 2] < 0 and row_hi.max() < 0)
+
+
 def draw_packed(scene: Scene, positions: np.ndarray, view, palette, outlines: bool,
                 want_buffers: bool = False):
     """One frame into the frame store's stored form (low, high) with the kernels.

@@ -9,6 +9,9 @@ with n_z the z component of the face's current unit front normal (+z points at t
 turning the whole stack over reverses the order, as it does with real paper. Each pixel shows
 its face's visible side (front if front-facing, section 5.3) at the face's brightness (5.4).
 
+A frame no face covers although the model is on the screen is the model seen exactly edge-on
+(the middle of a turn-over): it is drawn as the line of its edges (edge_on.py), not as nothing.
+
 `render` and `render_ids` run the compiled kernels when they are there (display/fast.py);
 `render_reference` and `render_ids_reference` are the numpy code the kernels repeat, and give
 the same frame store bit for bit.
@@ -19,6 +22,7 @@ from __future__ import annotations
 import numpy as np
 
 from origami_repl.display import fast
+from origami_repl.display.edge_on import edge_on_frame
 from origami_repl.display.framestore import FrameStore
 from origami_repl.display.outline import outline_masks
 from origami_repl.display.palette import Palette, shade_array
@@ -62,8 +66,18 @@ def render(scene: Scene, positions: np.ndarray, view: View, palette: Palette = P
         packed = fast.draw_frame(scene, positions, view, palette, outlines)
         if packed is None:
             packed = fast.draw_packed(scene, positions, view, palette, outlines)[0]
+        if fast.drew_nothing():
+            return _seen_edge_on(scene, positions, view, palette, FrameStore._from_packed(*packed))
         return FrameStore._from_packed(*packed)
     return render_reference(scene, positions, view, palette, outlines)
+
+
+def _seen_edge_on(scene: Scene, positions: np.ndarray, view: View, palette: Palette,
+                  empty: FrameStore) -> FrameStore:
+    """A frame no face covers: the model seen exactly edge-on (mid-flip) as the line of its
+    edges, or the empty frame when even they miss the screen (edge_on.py)."""
+    line = edge_on_frame(scene, positions, view, palette)
+    return empty if line is None else line
 
 
 def render_reference(scene: Scene, positions: np.ndarray, view: View,
@@ -81,6 +95,8 @@ def render_reference(scene: Scene, positions: np.ndarray, view: View,
     table = np.vstack([shade_array(side, faces.brightness), crease_shades,
                        palette.background, palette.outline])
     background, outline_colour = 2 * count, 2 * count + 1
+    if not (ids >= 0).any():
+        return _seen_edge_on(scene, positions, view, palette, FrameStore.blank(palette.background))
     code = np.where(ids >= 0, ids, background)
     if outlines:
         outline, crease = outline_masks(scene, faces, ids, zbuf)

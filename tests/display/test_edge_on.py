@@ -74,3 +74,26 @@ def test_an_edge_reaching_far_off_screen_keeps_its_direction():
     positions = np.array([[-1e7, 1e7, 0.0], [-1e7, 1e7, 0.0], [0.0, 0.0, 5.0]])
     mask = edge_pixels(scene, positions, View(theta_deg=0, pivot=(0.0, 0.0, 0.0), scale=1.0))
     assert np.array_equal(mask, np.eye(256, dtype=bool))
+
+
+def test_no_turn_over_of_a_shipped_session_blinks_to_an_empty_frame():
+    # Every `flip` passes the model through edge-on at mid-turn (8 flips in 7 shipped sessions):
+    # that frame shows the sheet's edge, a line, where it showed nothing at all.
+    from pathlib import Path
+
+    from origami_repl.language.interpreter import Interpreter
+    from origami_repl.timeline import FrameRef, palette_of, render_ref
+
+    flips = 0
+    for path in sorted((Path(__file__).resolve().parents[2] / "sessions").glob("*.ori")):
+        doc = Interpreter(base_dir=path.parent).load_file(path)
+        background = np.array(palette_of(doc).background)
+        for i, step in enumerate(doc.steps):
+            if step.kind != "flip":
+                continue
+            flips += 1
+            middle = render_ref(doc, FrameRef(i, (step.frames + 1) // 2)).levels()
+            drawn = (middle != background).any(axis=2)
+            assert drawn.sum() >= 50, f"{path.name} step {i + 1} is empty at mid-turn"
+            assert drawn.any(axis=0).sum() <= 3  # a line (the sheet on edge), not a face
+    assert flips >= 8

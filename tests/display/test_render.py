@@ -8,7 +8,7 @@ import pytest
 from origami_repl.display.framestore import SIZE, FrameStore
 from origami_repl.display.palette import Palette, shade
 from origami_repl.display.projection import View, project
-from origami_repl.display.render import render, render_ids
+from origami_repl.display.render import render, render_ids, render_reference
 from scenes import grid_scene, index_of, square_one_face, two_coplanar_squares, view_of
 
 PALETTE = Palette()
@@ -26,13 +26,24 @@ def test_shaded_pixel_colour_of_a_tilted_square(theta, level):
     assert centre_levels(store) == shade(PALETTE.front, level)
 
 
-def test_edge_on_square_covers_nothing():
-    """Section 5.4: at 90 degrees S2 = 0, I = 0 (black); the face has no area to fill."""
+def test_edge_on_square_covers_nothing_and_shows_its_edge():
+    """Section 5.4: at 90 degrees S2 = 0, I = 0 (black); the face has no area to fill. A frame
+    that would be empty shows the sheet's edge instead (edge_on.py): row 129 (Y = 128.5
+    rounded up), the square's width, in the paper's white side; everything else background."""
     scene, positions = square_one_face()
     assert shade(PALETTE.front, 0) == (0, 0, 0)
     ids = render_ids(scene, positions, view_of(90))
     assert (ids == -1).all()
-    assert render(scene, positions, view_of(90)) == FrameStore.blank(PALETTE.background)
+    for draw in (render, render_reference):
+        levels = draw(scene, positions, view_of(90)).levels()
+        drawn = (levels != np.array(PALETTE.background)).any(axis=2)
+        rows, cols = np.nonzero(drawn)
+        assert set(rows + 1) == {129} and cols.min() + 1 == 79 and cols.max() + 1 == 179
+        assert (levels[drawn] == np.array(PALETTE.back)).all()
+    # off the screen it stays empty
+    away = View(theta_deg=90, pivot=(0.5, 0.5, 0.0), scale=100.0, centre=(5000.0, 128.5))
+    assert render(scene, positions, away) == FrameStore.blank(PALETTE.background)
+    assert render_reference(scene, positions, away) == FrameStore.blank(PALETTE.background)
 
 
 @pytest.mark.parametrize("theta, side, level", [(0, "front", 7), (-30, "front", 6),
