@@ -26,6 +26,9 @@ MAX_BRIGHTNESS = 7
 # Where S2 / S1 is exactly a level boundary k / 8 (cos 60 = 1/2), rounding in the area sums may
 # land a hair under it and floor() would drop a level; the nudge is far below any real change.
 BRIGHTNESS_NUDGE = 1e-9
+# Screen units per model unit at most: shading squares the scale (1e150 squared is still a
+# float; the smallest sheet `new` takes, 1e-100, fits the screen at 2.4e102).
+MAX_SCALE = 1e150
 # An adjacent-overlap area ratio this small counts as edge-on (0), not as a sign.
 EDGE_ON = 1e-9
 
@@ -46,6 +49,9 @@ class View:
             raise ValueError("a view's pivot is (x, y, z) and its centre is (X, Y)")
         if not (np.isfinite(self.scale) and self.scale > 0):
             raise ValueError(f"a view's scale must be a positive number, got {self.scale!r}")
+        if self.scale > MAX_SCALE:  # the area shading squares it: past ~1e154 that overflows
+            raise ValueError(f"a view's scale must be at most {MAX_SCALE:g} screen units a model unit, "
+                             f"got {self.scale!r}")
         if not np.isfinite([self.theta_deg, *pivot, *centre]).all():
             raise ValueError("a view's angle, pivot and centre must be finite numbers")
         object.__setattr__(self, "theta_deg", float(self.theta_deg))

@@ -36,9 +36,12 @@ def test_project_rotates_about_x_then_scales_and_centres():
 
 
 def test_view_validates():
-    """A view needs a positive, finite scale."""
+    """A view needs a positive, finite scale, small enough to square (area shading)."""
     with pytest.raises(ValueError):
         View(scale=0)
+    with pytest.raises(ValueError, match="scale must be at most 1e\\+150"):
+        View(scale=1e200)
+    View(scale=1e150)
     with pytest.raises(ValueError):
         View(pivot=(0, 0))
 
