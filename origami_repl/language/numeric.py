@@ -134,8 +134,19 @@ def read_integer(span: Span, noun: str) -> int:
     return int(span.text)
 
 
+def _shown(bound):
+    """A bound as a user types it: a fraction with a short decimal form as that decimal (1/1000
+    as 0.001), anything else as it is."""
+    if isinstance(bound, Fraction) and bound.denominator != 1:
+        decimal = repr(float(bound))
+        if Fraction(decimal) == bound:
+            return decimal
+    return bound
+
+
 def describe_range(lo, hi, lo_open: bool = False, hi_open: bool = False) -> str:
     """'from 2 to 10000', 'greater than 0 and at most 180', 'at least 1', ..."""
+    lo, hi = _shown(lo), _shown(hi)
     if lo is not None and hi is not None and not lo_open and not hi_open:
         return f"from {lo} to {hi}"
     parts = []

@@ -8,6 +8,7 @@ a command (say `squash`), write its dataclass in commands.py and one `_spec(...)
 from __future__ import annotations
 
 from dataclasses import dataclass
+from fractions import Fraction
 
 from ..errors import ParseError
 from . import commands as c
@@ -42,6 +43,9 @@ from .tokens import Span
 
 FRAMES_MIN, FRAMES_MAX = 2, 10000
 SCALE_MAX = 16
+# The smallest sheet `new` makes: the engine's lengths below 1e-8 count as zero, so a sheet must
+# be far larger than that for its points a 64th apart to stay apart (smaller ones could not fold).
+MIN_SHEET = Fraction(1, 1000)
 DELAY_MAX = 10000
 EXPORT_FORMATS = ("png", "gif", "apng", "fold", "text")
 
@@ -136,7 +140,7 @@ _SPECS: tuple[CommandSpec, ...] = (
         "new 200",
         c.New,
         (
-            Optional(Number("size", "SIZE", noun="the sheet size", lo=0, lo_open=True, doc="side length of the square")),
+            Optional(Number("size", "SIZE", noun="the sheet size", lo=MIN_SHEET, doc="side length of the square")),
             Optional(Corners()),
         ),
     ),
