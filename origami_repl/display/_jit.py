@@ -21,6 +21,7 @@ import numpy as np
 from numba import njit, types
 from numba.cpython.unsafe.numbers import trailing_zeros
 from numba.extending import intrinsic
+from llvmlite import ir
 
 SIZE = 256
 
@@ -37,6 +38,24 @@ _M3 = np.uint64(0x00000000F0F0F0F0)
 _PACK = np.uint64(0x8040201008040201)
 _BYTE = np.uint64(0xFF)
 _HASH = np.uint64(0x9E3779B97F4A7C15)  # Fibonacci hashing of face-pair keys
+# A word of eight 0/1 flag bytes times this has flag k at bit 56 + k (the products 2^(8k + 7j
+# + 7) of its bytes and the constant's are distinct bits, so nothing carries).
+_GATHER = np.uint64(0x0102040810204080)
+_ONES = np.uint64(0x0101010101010101)
+
+
+def _set_bit_positions():
+    """For each 8-bit mask, the positions of its set bits as bytes 0, 1, ... of a uint64."""
+    out = np.zeros(256, dtype=np.uint64)
+    for mask in range(256):
+        value = 0
+        for n, k in enumerate(b for b in range(8) if mask >> b & 1):
+            value |= k << (8 * n)
+        out[mask] = value
+    return out
+
+
+_POSITIONS = _set_bit_positions()
 
 
 @intrinsic
@@ -46,6 +65,35 @@ def _fma(typingctx, a, b, c):
 
     def codegen(context, builder, signature, args):
         return builder.fma(*args)
+
+    return sig, codegen
+
+
+@intrinsic
+def _popcount(typingctx, x):
+    """The number of bits set in a uint64 (LLVM's ctpop: one instruction where the CPU has it)."""
+    sig = types.uint64(types.uint64)
+
+    def codegen(context, builder, signature, args):
+        return builder.ctpop(args[0])
+
+    return sig, codegen
+
+
+@intrinsic
+def _store8(typingctx, array, index, value):
+    """Store value's 8 bytes (little-endian) at array[index:index + 8] of a uint8 array, any
+    alignment; the caller keeps index + 8 within the array."""
+    if not (isinstance(array, types.Array) and array.dtype == types.uint8):
+        return None
+    sig = types.void(array, types.uint64, types.uint64)
+
+    def codegen(context, builder, signature, args):
+        arr = context.make_array(signature.args[0])(context, builder, args[0])
+        ptr = builder.gep(arr.data, [args[1]])
+        ptr = builder.bitcast(ptr, ir.IntType(64).as_pointer())
+        builder.store(args[2], ptr, align=1)
+        return context.get_dummy_value()
 
     return sig, codegen
 
@@ -340,9 +388,25 @@ def _rising(vx, vy):
     return vx * vy > 0 or vx == 0
 
 
+@njit(cache=True, nogil=True, inline="always")
+def _band_class(band, band_value, k, mid_x, mid_y):
+    """The class of a boundary of midpoint (mid_x, mid_y) of the pair of band record k (uint64):
+    the pair's flat class if the midpoint projects within the record's bounds (see
+    classify_pairs), else TEST_EACH."""
+    along = (mid_x - band[k, 0]) * band[k, 2] + (mid_y - band[k, 1]) * band[k, 3]
+    inside = (along >= band[k, 4]) & (along <= band[k, 5])
+    return np.int64(band_value[k]) if inside else TEST_EACH
+
+
 # Per-pair classes of `classify_pairs`: what every boundary between two faces is, this frame.
 OUTLINE, HIDDEN, CREASE_LINE, TEST_EACH = 0, 1, 3, 4
 CREASE_RISING = 7  # a crease line on an edge rising left to right (bit 4 on CREASE_LINE)
+# BAND + k: a pair decided by band record k (see classify_pairs), one of BANDS at most a frame
+BAND = 8
+BANDS = 256 - BAND
+# A BAND pair's one edge UV is at least this long (squared, screen units), so the rounding of a
+# boundary's projection onto it stays far below the half pixel of slack (see classify_pairs).
+BAND_MIN_LENGTH2 = 1e-2
 # Screen coordinates beyond this leave the pair test to each boundary (see classify_pairs).
 PAIR_COORD_LIMIT = 1e6
 PAIR_TOL = 1e-6  # screen units a face's vertex may lie beyond the edge's band or line
@@ -350,7 +414,7 @@ PAIR_TOL = 1e-6  # screen units a face's vertex may lie beyond the edge's band o
 
 @njit(cache=True, nogil=True)
 def classify_pairs(classes, face_count, keys, key_edge, coplanar, edge_a, edge_b, edge_v,
-                   edge_creased, face_vstart, face_verts, X, Y):
+                   edge_creased, face_vstart, face_verts, X, Y, band, band_value):
     """Each face pair with an interior edge, its class this frame in classes ((f + 1)^2,)
     uint8, indexed (a + 1) (f + 1) + (b + 1) with -1 the background. The other entries stay
     OUTLINE: a boundary between faces that share no edge, or with the background, is always
@@ -358,8 +422,13 @@ def classify_pairs(classes, face_count, keys, key_edge, coplanar, edge_a, edge_b
 
     What every boundary between the two faces of a pair is: OUTLINE when none of the pair's
     edges is coplanar (the reference then never hides a boundary of it), HIDDEN / CREASE_LINE
-    when every boundary of the pair is provably on its one flat edge, TEST_EACH otherwise
-    (each boundary tested as the reference does, `_flat_edge`).
+    when every boundary of the pair is provably on its one flat edge, BAND + k when every
+    boundary whose midpoint projects onto that edge (within half a pixel past its ends)
+    provably is (`_band_class`), TEST_EACH otherwise (each boundary tested as the reference
+    does, `_flat_edge`). Band record k (k < BANDS, in the order met; later such pairs are
+    TEST_EACH) is band[k] ((BANDS, 6) float64: U, V - U, and the bounds of (M - U) . (V - U)
+    for a midpoint M) and the class of the boundaries within the bounds, band_value[k]
+    (uint8).
 
     Why a whole pair can be decided at once: let the pair share exactly one edge UV, coplanar,
     face a lie (all its vertices, within PAIR_TOL) on one side of line UV and b on the other,
@@ -371,12 +440,21 @@ def classify_pairs(classes, face_count, keys, key_edge, coplanar, edge_a, edge_b
     midpoint: the midpoint is within 0.5 + 0.02 of segment UV, and the reference's test
     (distance <= ON_EDGE = 1) holds for every such boundary.
 
+    When only the sides hold (a vertex projects beyond U or V, as a triangle's apex does over
+    its short side), the midpoint of every boundary of the pair is still within 0.52 of line
+    UV. If its projection (M - U) . (V - U), computed with an error below 1e-3 (|M| <= 256,
+    coordinates below PAIR_COORD_LIMIT), lies within half a pixel times |V - U| of [0, |V -
+    U|^2], M is within 0.51 along and 0.52 across of segment UV, so within 0.73 of it, and
+    the reference's test holds again: that pair is BAND (its edge at least
+    sqrt(BAND_MIN_LENGTH2) long, so the 1e-3 is below 0.01 pixel along the edge).
+
     Written out in one loop, no helper taking arrays: numba counted the references of a
     helper's dozen array arguments at every call (~120 ns a pair, 21 us a frame at 128
     triangles, against ~1 us without deciding).
     """
     n = keys.shape[0]
     f1 = np.uint64(face_count + 1)
+    bands = 0
     for i in range(n):
         if i > 0 and keys[i - 1] == keys[i]:
             continue  # a pair's first key stands for all of its keys
@@ -406,7 +484,8 @@ def classify_pairs(classes, face_count, keys, key_edge, coplanar, edge_a, edge_b
                 tol = PAIR_TOL * math.sqrt(length2)  # PAIR_TOL screen units, times |V - U|
                 # each face's vertices W: side = (V - U) x (W - U), along = (V - U) . (W - U),
                 # both |V - U| times the distance they stand for
-                ok = True
+                coords = True  # every vertex of both faces below PAIR_COORD_LIMIT
+                within = True  # ... and projecting within [U, V]
                 sa0 = sb0 = np.inf
                 sa1 = sb1 = -np.inf
                 for side_of in range(2):
@@ -419,23 +498,37 @@ def classify_pairs(classes, face_count, keys, key_edge, coplanar, edge_a, edge_b
                         w = face_verts[k]
                         wx = X[w]
                         wy = Y[w]
-                        ok = ok and abs(wx) < PAIR_COORD_LIMIT and abs(wy) < PAIR_COORD_LIMIT
+                        coords = (coords and abs(wx) < PAIR_COORD_LIMIT
+                                  and abs(wy) < PAIR_COORD_LIMIT)
                         side = vx * (wy - uy) - vy * (wx - ux)
                         along = vx * (wx - ux) + vy * (wy - uy)
                         s0 = min(s0, side)
                         s1 = max(s1, side)
                         a0 = min(a0, along)
                         a1 = max(a1, along)
-                    ok = ok and a0 >= -tol and a1 <= length2 + tol
+                    within = within and a0 >= -tol and a1 <= length2 + tol
                     if side_of == 0:
                         sa0, sa1 = s0, s1
                     else:
                         sb0, sb1 = s0, s1
-                if ok and ((sa0 >= -tol and sb1 <= tol) or (sa1 <= tol and sb0 >= -tol)):
+                if coords and ((sa0 >= -tol and sb1 <= tol) or (sa1 <= tol and sb0 >= -tol)):
                     if not edge_creased[e]:
-                        value = HIDDEN
+                        flat_value = HIDDEN
                     else:
-                        value = CREASE_RISING if _rising(vx, vy) else CREASE_LINE
+                        flat_value = CREASE_RISING if _rising(vx, vy) else CREASE_LINE
+                    if within:
+                        value = flat_value
+                    elif length2 >= BAND_MIN_LENGTH2 and bands < BANDS:
+                        value = BAND + bands
+                        slack = 0.5 * math.sqrt(length2)  # half a pixel, times |V - U|
+                        band[bands, 0] = ux
+                        band[bands, 1] = uy
+                        band[bands, 2] = vx
+                        band[bands, 3] = vy
+                        band[bands, 4] = -slack
+                        band[bands, 5] = length2 + slack
+                        band_value[bands] = flat_value
+                        bands += 1
         a = np.uint64(keys[i] // face_count + 1)
         b = np.uint64(keys[i] % face_count + 1)
         classes[a * f1 + b] = value
@@ -547,27 +640,37 @@ def outline_compose(ids, zbuf, face_count, dense, classes, keys, key_edge, copla
     of face pair (a, b) at a f + b and b f + a, -1 where the pair has no edge). classes
     ((f + 1)^2,) uint8 (see classify_pairs; OUTLINE outside the edge pairs, which it sets
     each frame): one load decides most boundaries, background ones included, without a
-    branch on which. An edge pair's class is worked out once a frame (`classify_pairs`); only
-    a TEST_EACH pair's boundaries are tested one by one (`_flat_edge`).
+    branch on which. An edge pair's class is worked out once a frame (`classify_pairs`); a
+    BAND pair's boundaries are decided from its band record (`_band_class`), and only those
+    it leaves, and a TEST_EACH pair's, are tested one by one (`_flat_edge`). Both kinds are
+    visited after a row's others, from a list, so the common visit has no branch.
+    A group not of one face is drawn from `pixel_tables` (one load a pixel and plane set).
     """
     f = face_count
+    band = np.empty((BANDS, 6))
+    band_value = np.empty(BANDS, dtype=np.uint8)
     classify_pairs(classes, f, keys, key_edge, coplanar, edge_a, edge_b, edge_v, edge_creased,
-                   face_vstart, face_verts, X, Y)
+                   face_vstart, face_verts, X, Y, band, band_value)
     n = table.shape[0]
     uniform_low = np.empty(n, dtype=np.uint64)
     uniform_high = np.empty(n, dtype=np.uint8)
     spread_table(table, uniform_low, uniform_high)
     background = np.int64(2 * f)
-    outline = background + 1
     bg_low = uniform_low[background]
     bg_high = uniform_high[background]
+    shift = np.uint64(_bit_length(f + 1))
+    pixel_low = np.empty(4 << shift, dtype=np.uint64)
+    pixel_high = np.empty(4 << shift, dtype=np.uint8)
+    pixel_tables(uniform_low, uniform_high, f, shift, pixel_low, pixel_high)
     # the boundary flags of a row: within it (bytes 0..255), with the next row (256..511)
     flags = np.zeros(2 * SIZE, dtype=np.uint8)
     words = flags.view(np.uint64)
     lines = np.zeros(2 * SIZE, dtype=np.uint8)  # the marks of rows r (cur) and r + 1 (nxt)
     lw = lines.view(np.uint64)
-    wlist = np.empty(SIZE // 8, dtype=np.uint64)  # the words of flags with a flag set
-    pos = np.empty(SIZE, dtype=np.uint64)  # the columns of the flags set
+    pos = np.empty(SIZE + 8, dtype=np.uint8)  # the columns of the flags set
+    rares = np.empty(SIZE, dtype=np.uint8)  # ... of those whose pair is BAND or TEST_EACH
+    kinds = np.empty(SIZE, dtype=np.uint8)  # the classes of the boundaries at pos
+    positions = _POSITIONS
     glist = np.empty(SIZE // 8, dtype=np.uint64)  # the groups of a row not of one face
     f1 = np.uint64(f + 1)
     groups = SIZE // 8
@@ -610,20 +713,18 @@ def outline_compose(ids, zbuf, face_count, dense, classes, keys, key_edge, copla
             # the flags' positions listed without a branch on any flag (a test per word
             # of flags was a mispredicted branch at about every boundary), then visited
             wbase = np.uint64(half * (SIZE // 8))
-            m = np.uint64(0)
-            for wj in range(np.uint64(w0), np.uint64(w1 + 1)):
-                wlist[m] = wj
-                m += np.uint64(words[wbase + wj] != 0)
             n = np.uint64(0)
-            for i in range(m):
-                wj = wlist[i]
-                w = words[wbase + wj]
-                for k in range(8):
-                    pos[n] = np.uint64(8) * wj + np.uint64(k)
-                    n += (w >> np.uint64(8 * k)) & np.uint64(1)
+            for wj in range(np.uint64(w0), np.uint64(w1 + 1)):
+                # the word's flags as 8 bits, their columns as bytes from a table, all 8
+                # stored at once (the bytes past its count are overwritten or never read)
+                bits = (words[wbase + wj] * _GATHER) >> np.uint64(56)
+                _store8(pos, n, positions[bits] + _ONES * (np.uint64(8) * wj))
+                n += _popcount(bits)
+            # the visits: no branch, the rarer pairs (BAND, TEST_EACH) listed for later
+            rising = np.int64(CREASE_RISING if half == 0 else -1)  # crease lines on p
+            rare = np.uint64(0)
             for i in range(n):
-                cu = pos[i]
-                c = np.int64(cu)
+                cu = np.uint64(pos[i])
                 p = base + cu
                 q = p + step
                 ip = np.int64(ids[p])
@@ -636,20 +737,44 @@ def outline_compose(ids, zbuf, face_count, dense, classes, keys, key_edge, copla
                 zq = zq if iq >= 0 else -np.inf
                 mark = cur + cu if (zp > zq) | ((zp == zq) & (ip > iq)) else lq + cu
                 # one byte per ordered pair, the background included: OUTLINE unless
-                # the pair has an edge, whose class is worked out when first met
+                # the pair has an edge (see classify_pairs)
                 slot = np.uint64(ip + 1) * f1 + np.uint64(iq + 1)
                 found = np.int64(classes[slot])
-                if found == TEST_EACH:  # rare
-                    start = np.int64(dense[np.uint64(ip * np.int64(f) + iq)])
-                    want = min(ip, iq) * np.int64(f) + max(ip, iq)
-                    found = _flat_edge(start, want, c + 1.5 if half == 0 else c + 1.0,
-                                       r + 1.0 if half == 0 else r + 1.5, keys, key_edge,
-                                       coplanar, edge_v, edge_creased, X, Y)
+                kinds[i] = np.uint8(found)
                 # a crease line in one plane keeps to the left of its edge (outline_masks):
                 # pixel p of a left-right pair on a rising edge, else q
+                crease_mark = cur + cu if found == rising else lq + cu
+                mark = crease_mark if found & 2 else mark
+                # OUTLINE (0) -> bit 1, HIDDEN (1) -> nothing, CREASE_LINE (3, 7) -> bit 2,
+                # TEST_EACH (4) and BAND + k (8 and up) -> nothing yet
+                crease = found & 2 if found < BAND else 0
+                lines[mark] |= np.uint8(found == OUTLINE) | np.uint8(crease)
+            for i in range(n):
+                rares[rare] = pos[i]
+                rare += np.uint64(kinds[i] >= TEST_EACH)
+            for i in range(rare):
+                cu = np.uint64(rares[i])
+                c = np.int64(cu)
+                p = base + cu
+                q = p + step
+                ip = np.int64(ids[p])
+                iq = np.int64(ids[q])
+                zp = zbuf[p]
+                zq = zbuf[q]
+                # both are faces here (a pair with an edge)
+                mark = cur + cu if (zp > zq) | ((zp == zq) & (ip > iq)) else lq + cu
+                found = np.int64(classes[np.uint64(ip + 1) * f1 + np.uint64(iq + 1)])
+                mid_x = c + 1.5 if half == 0 else c + 1.0
+                mid_y = r + 1.0 if half == 0 else r + 1.5
+                if found >= BAND:
+                    found = _band_class(band, band_value, np.uint64(found - BAND), mid_x, mid_y)
+                if found == TEST_EACH:
+                    start = np.int64(dense[np.uint64(ip * np.int64(f) + iq)])
+                    want = min(ip, iq) * np.int64(f) + max(ip, iq)
+                    found = _flat_edge(start, want, mid_x, mid_y, keys, key_edge, coplanar,
+                                       edge_v, edge_creased, X, Y)
                 crease_mark = cur + cu if (half == 0) & (found == CREASE_RISING) else lq + cu
                 mark = crease_mark if found & 2 else mark
-                # OUTLINE (0) -> bit 1, HIDDEN (1) -> nothing, CREASE_LINE (3, 7) -> bit 2
                 lines[mark] |= np.uint8(found == OUTLINE) | np.uint8(found & 2)
         # row r's marks are final: compose it
         if row_lo[r] <= row_hi[r]:
@@ -682,21 +807,18 @@ def outline_compose(ids, zbuf, face_count, dense, classes, keys, key_edge, copla
         for i in range(m):
             j = glist[i]
             gu = rowg + j
-            x = np.uint64(0)
-            h = np.uint64(0)
             pb = np.uint64(8) * gu
             lb = cur + np.uint64(8) * j
+            x = np.uint64(0)
+            h = np.uint64(0)
             for e in range(8):
-                mk = np.int64(lines[lb + np.uint64(e)])
-                k = np.int64(ids[pb + np.uint64(e)])
-                index = k + (f if mk & 2 else 0)
-                index = background if k < 0 else index
-                index = outline if mk & 1 else index
-                code = np.uint64(table[np.uint64(index)])
-                x |= (code & _BYTE) << np.uint64(56 - 8 * e)
-                h |= (code >> np.uint64(8)) << np.uint64(7 - e)
-            low[gu] = _transpose8(x)
-            high[gu] = np.uint8(h & _BYTE)
+                # a pixel's planes, already spread to bit 0 of each byte, by its mark and id
+                at = ((np.uint64(lines[lb + np.uint64(e)]) << shift)
+                      + np.uint64(np.int64(ids[pb + np.uint64(e)]) + 1))
+                x |= pixel_low[at] << np.uint64(7 - e)
+                h |= np.uint64(pixel_high[at]) << np.uint64(7 - e)
+            low[gu] = x
+            high[gu] = np.uint8(h)
         for j in range(np.uint64(g0), np.uint64(g1 + 1)):
             lw[lrow + j] = 0  # row r's bytes become row r + 2's
 
@@ -767,6 +889,35 @@ def spread_table(table, uniform_low, uniform_high):
                 x |= _BYTE << np.uint64(8 * k)
         uniform_low[i] = x
         uniform_high[i] = np.uint8(0xFF) if (c >> np.uint64(8)) & np.uint64(1) else np.uint8(0)
+
+
+@njit(cache=True, nogil=True, inline="always")
+def _bit_length(v):
+    """The number of bits of a positive int (v < 2^k iff k >= this)."""
+    k = 0
+    while (v >> k) != 0:
+        k += 1
+    return k
+
+
+@njit(cache=True, nogil=True)
+def pixel_tables(uniform_low, uniform_high, face_count, shift, pixel_low, pixel_high):
+    """A pixel's contribution to its group's planes by its mark m (0..3) and face id k (-1 for
+    the background), at (m << shift) + k + 1 (shift: k + 1 < 2^shift): pixel_low has bit k of
+    its 9-bit code at bit 0 of byte k, pixel_high bit 8 at bit 0, so pixel e of a group is the
+    or of these shifted left by 7 - e (as `_mixed_group` packs it, its reference). The colour
+    `_mixed_group` selects: the outline on a mark with bit 1, else the background where no face
+    is, else the face's crease shade on bit 2, else its shade (uniform_low / uniform_high:
+    `spread_table`'s groups of one colour, 0xFF in byte k for bit k)."""
+    f = face_count
+    for m in range(4):
+        for k1 in range(f + 1):
+            k = k1 - 1
+            index = k + (f if m & 2 else 0)
+            index = 2 * f if k < 0 else index
+            index = 2 * f + 1 if m & 1 else index
+            pixel_low[(m << shift) + k1] = uniform_low[index] & _ONES
+            pixel_high[(m << shift) + k1] = uniform_high[index] & np.uint8(1)
 
 
 @njit(cache=True, nogil=True)

@@ -186,10 +186,13 @@ def test_face_pairs_decided_per_frame_agree_with_each_boundarys_test(seed):
     f = scene.face_count
     want = np.minimum(ip, iq) * f + np.maximum(ip, iq)
     classes = np.full((f + 1) ** 2, _jit.OUTLINE, dtype=np.uint8)
+    band = np.full((_jit.BANDS, 6), np.nan)
+    band_value = np.zeros(_jit.BANDS, dtype=np.uint8)
     _jit.classify_pairs(classes, f, arrays.keys, arrays.key_edge, coplanar, arrays.edge_a,
                         arrays.edge_b, arrays.edge_v, arrays.edge_creased, arrays.face_vstart,
-                        arrays.face_verts, faces.X, faces.Y)
+                        arrays.face_verts, faces.X, faces.Y, band, band_value)
     decided = 0
+    banded = 0  # boundaries a band record decided
     for key in np.unique(want):
         start = int(np.searchsorted(arrays.keys, key))
         a, b = divmod(int(key), f)
@@ -202,6 +205,14 @@ def test_face_pairs_decided_per_frame_agree_with_each_boundarys_test(seed):
         at = want == key
         if got == _jit.TEST_EACH:
             continue
+        if got >= _jit.BAND:  # decided boundary by boundary, from the pair's record
+            k = np.uint64(got - _jit.BAND)
+            each = np.array([_jit._band_class(band, band_value, k, float(x), float(y))
+                             for x, y in zip(mid_x[at], mid_y[at])])
+            by_band = each != _jit.TEST_EACH
+            banded += int(by_band.sum())
+            got = int(band_value[k])
+            at = np.flatnonzero(at)[by_band]
         decided += got != _jit.OUTLINE
         expect_hidden = got in (_jit.HIDDEN, _jit.CREASE_LINE, _jit.CREASE_RISING)
         assert (hidden[at] == expect_hidden).all(), (key, got)
@@ -209,7 +220,83 @@ def test_face_pairs_decided_per_frame_agree_with_each_boundarys_test(seed):
         if got in (_jit.CREASE_LINE, _jit.CREASE_RISING):  # and the side its line is drawn on
             assert (rising[at] == (got == _jit.CREASE_RISING)).all(), (key, got)
     if seed % 2 == 0:  # the flat sheets have pairs decided flat: the rule was put to the test
-        assert decided > 0
+        assert decided > 0 and banded > 0
+
+
+@pytest.mark.parametrize("creased", [False, True])
+def test_boundaries_past_a_flat_edges_end_get_the_references_outline(creased, numpy_only):
+    """Two coplanar triangles on either side of their edge UV, both apexes a little past V:
+    the pair is decided boundary by boundary from its band record (`_jit.classify_pairs`,
+    BAND + k). Past V the two triangles' pixels still meet, in the thin wedge between their
+    other edges, for several pixels; the reference hides (or draws as a crease line) only the
+    boundaries within ON_EDGE of segment UV, and draws the others as outlines. The kernels
+    trust the band only up to half a pixel past the ends; so every frame here has both kinds,
+    each as the reference has it."""
+    from origami_repl.display import _jit
+    from origami_repl.display.outline import _changes, _flat_edges
+    from origami_repl.display.projection import project_faces
+
+    length, past, half_width = 120.0, 40.0, 4.0  # pixels; the wedge is 8 px wide 40 px past V
+    points = np.array([[0.0, 0.0], [length, 0.0], [length + past, half_width],
+                       [length + past, -half_width]])
+    scene = Scene(triangles=np.array([[0, 1, 2], [1, 0, 3]]), triangle_face=np.arange(2),
+                  face_area=np.full(2, 0.5 * length * half_width), face_layer=np.zeros(2),
+                  edge_faces=np.array([[0, 1]]), edge_vertices=np.array([[0, 1]]),
+                  edge_creased=np.array([creased]))
+    rng = np.random.default_rng(7 + creased)
+    outlined = flat = 0
+    for _ in range(12):
+        turn = rng.uniform(0, 2 * np.pi)
+        rotate = np.array([[np.cos(turn), -np.sin(turn)], [np.sin(turn), np.cos(turn)]])
+        xy = points @ rotate.T - [length / 2, 0.0]
+        positions = np.vstack([xy.T, np.zeros(4)])
+        view = View(scale=1.0, centre=tuple(rng.uniform(120, 136, 2)))
+        faces = project_faces(scene, positions, view)
+        arrays = fast.scene_arrays(scene)
+        classes = np.zeros(9, dtype=np.uint8)
+        _jit.classify_pairs(classes, 2, arrays.keys, arrays.key_edge, np.array([True]),
+                            arrays.edge_a, arrays.edge_b, arrays.edge_v, arrays.edge_creased,
+                            arrays.face_vstart, arrays.face_verts, faces.X, faces.Y,
+                            np.empty((_jit.BANDS, 6)), np.empty(_jit.BANDS, dtype=np.uint8))
+        assert classes[1 * 3 + 2] >= _jit.BAND  # the pair (0, 1): a band record
+        got = render(scene, positions, view)
+        same_frame(got, numpy_only(render_reference, scene, positions, view))
+        ids = render_ids(scene, positions, view)
+        p, q, mid_x, mid_y = _changes(ids)
+        ip, iq = ids.ravel()[p], ids.ravel()[q]
+        both = (ip >= 0) & (iq >= 0)
+        hidden, _, _ = _flat_edges(scene, faces, ip[both], iq[both], mid_x[both], mid_y[both])
+        outlined += int((~hidden).sum())
+        flat += int(hidden.sum())
+    assert outlined > 0 and flat > 0  # boundaries of the pair of both kinds
+
+
+def test_pairs_past_the_last_band_record_are_tested_each(numpy_only):
+    """A frame has _jit.BANDS band records; a flat 16 x 16 sheet (512 faces, still one class
+    per pair) has more pairs that would take one: those after the last are TEST_EACH, every
+    boundary tested as the reference does, and the frame is the reference's."""
+    from origami_repl.display import _jit
+    from origami_repl.display.projection import project_faces
+
+    rng = np.random.default_rng(16)
+    scene, positions = random_sheet(rng, 16)
+    positions[2] = 0.0
+    assert scene.face_count <= fast.DENSE_FACES
+    view = View(theta_deg=20.0, pivot=(0.5, 0.5, 0.0), scale=180.0, centre=(128.0, 128.0))
+    faces = project_faces(scene, positions, view)
+    arrays = fast.scene_arrays(scene)
+    f = scene.face_count
+    classes = np.zeros((f + 1) ** 2, dtype=np.uint8)
+    _jit.classify_pairs(classes, f, arrays.keys, arrays.key_edge,
+                        np.ones(arrays.edge_a.shape[0], dtype=bool), arrays.edge_a, arrays.edge_b,
+                        arrays.edge_v, arrays.edge_creased, arrays.face_vstart, arrays.face_verts,
+                        faces.X, faces.Y, np.empty((_jit.BANDS, 6)),
+                        np.empty(_jit.BANDS, dtype=np.uint8))
+    assert set(range(_jit.BAND, 256)) <= set(classes.tolist())  # every record used...
+    assert (classes == _jit.TEST_EACH).any()  # ... and pairs left to be tested each
+    for palette in (Palette(), Palette(crease=(0, 7, 0))):
+        same_frame(render(scene, positions, view, palette),
+                   numpy_only(render_reference, scene, positions, view, palette))
 
 
 def test_view_space_in_the_kernel_is_numpys_matmul_bit_for_bit():
