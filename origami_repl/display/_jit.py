@@ -404,6 +404,12 @@ CREASE_RISING = 7  # a crease line on an edge rising left to right (bit 4 on CRE
 # BAND + k: a pair decided by band record k (see classify_pairs), one of BANDS at most a frame
 BAND = 8
 BANDS = 256 - BAND
+# the mark a boundary of each class gets: bit 1 an outline, bit 2 a crease line, 0 none (or
+# none yet: TEST_EACH and BAND + k are decided boundary by boundary)
+_MARKS_OF = np.zeros(256, dtype=np.uint8)
+_MARKS_OF[OUTLINE] = 1
+_MARKS_OF[CREASE_LINE] = 2
+_MARKS_OF[CREASE_RISING] = 2
 # A BAND pair's one edge UV is at least this long (squared, screen units), so the rounding of a
 # boundary's projection onto it stays far below the half pixel of slack (see classify_pairs).
 BAND_MIN_LENGTH2 = 1e-2
@@ -667,10 +673,11 @@ def outline_compose(ids, zbuf, face_count, dense, classes, keys, key_edge, copla
     words = flags.view(np.uint64)
     lines = np.zeros(2 * SIZE, dtype=np.uint8)  # the marks of rows r (cur) and r + 1 (nxt)
     lw = lines.view(np.uint64)
-    pos = np.empty(SIZE + 8, dtype=np.uint8)  # the columns of the flags set
-    rares = np.empty(SIZE, dtype=np.uint8)  # ... of those whose pair is BAND or TEST_EACH
-    kinds = np.empty(SIZE, dtype=np.uint8)  # the classes of the boundaries at pos
+    pos = np.empty(2 * SIZE + 8, dtype=np.uint8)  # the columns of a row's flags set
+    rares = np.empty(2 * SIZE, dtype=np.uint16)  # ... where in pos the BAND, TEST_EACH ones
+    kinds = np.empty(2 * SIZE, dtype=np.uint8)  # the classes of the boundaries at pos
     positions = _POSITIONS
+    marks_of = _MARKS_OF
     glist = np.empty(SIZE // 8, dtype=np.uint64)  # the groups of a row not of one face
     f1 = np.uint64(f + 1)
     groups = SIZE // 8
@@ -678,15 +685,18 @@ def outline_compose(ids, zbuf, face_count, dense, classes, keys, key_edge, copla
         cur = np.uint64((r & 1) * SIZE)
         nxt = np.uint64(SIZE) - cur
         base = np.uint64(r * SIZE)
-        # the boundaries within row r (half 0), then those between rows r and r + 1 (half 1)
+        # the boundaries within row r (half 0), then those between rows r and r + 1 (half 1):
+        # their flags, and the columns of the flags set listed without a branch on any flag (a
+        # test per word of flags was a mispredicted branch at about every boundary), half 0's
+        # first (n0 of them), then all visited in one loop (fewer short loops a row)
+        n = np.uint64(0)
+        n0 = np.uint64(0)
         for half in range(2):
             if half == 0:
                 if row_lo[r] > row_hi[r]:
                     continue
                 lo = row_lo[r] - 1 if row_lo[r] > 0 else 0
                 hi = row_hi[r]
-                step = np.uint64(1)
-                lq = cur + np.uint64(1)  # pixel c + 1's mark byte is lq + c
             else:
                 if r == SIZE - 1:
                     continue
@@ -694,8 +704,6 @@ def outline_compose(ids, zbuf, face_count, dense, classes, keys, key_edge, copla
                 hi = max(row_hi[r], row_hi[r + 1])
                 if lo > hi:
                     continue
-                step = np.uint64(SIZE)
-                lq = nxt
             w0 = lo // 8
             w1 = hi // 8
             # unsigned indices: no wraparound test, so the comparisons are vectorised
@@ -710,72 +718,80 @@ def outline_compose(ids, zbuf, face_count, dense, classes, keys, key_edge, copla
                 up = base + np.uint64(SIZE)
                 for c in range(c0, c1):
                     flags[np.uint64(SIZE) + c] = ids[base + c] != ids[up + c]
-            # the flags' positions listed without a branch on any flag (a test per word
-            # of flags was a mispredicted branch at about every boundary), then visited
             wbase = np.uint64(half * (SIZE // 8))
-            n = np.uint64(0)
             for wj in range(np.uint64(w0), np.uint64(w1 + 1)):
                 # the word's flags as 8 bits, their columns as bytes from a table, all 8
                 # stored at once (the bytes past its count are overwritten or never read)
                 bits = (words[wbase + wj] * _GATHER) >> np.uint64(56)
                 _store8(pos, n, positions[bits] + _ONES * (np.uint64(8) * wj))
                 n += _popcount(bits)
-            # the visits: no branch, the rarer pairs (BAND, TEST_EACH) listed for later
-            rising = np.int64(CREASE_RISING if half == 0 else -1)  # crease lines on p
-            rare = np.uint64(0)
-            for i in range(n):
-                cu = np.uint64(pos[i])
-                p = base + cu
-                q = p + step
-                ip = np.int64(ids[p])
-                iq = np.int64(ids[q])
-                # both depths read whatever they hold, then the background's -inf
-                # selected: no branches
-                zp = zbuf[p]
-                zq = zbuf[q]
-                zp = zp if ip >= 0 else -np.inf
-                zq = zq if iq >= 0 else -np.inf
-                mark = cur + cu if (zp > zq) | ((zp == zq) & (ip > iq)) else lq + cu
-                # one byte per ordered pair, the background included: OUTLINE unless
-                # the pair has an edge (see classify_pairs)
-                slot = np.uint64(ip + 1) * f1 + np.uint64(iq + 1)
-                found = np.int64(classes[slot])
-                kinds[i] = np.uint8(found)
-                # a crease line in one plane keeps to the left of its edge (outline_masks):
-                # pixel p of a left-right pair on a rising edge, else q
-                crease_mark = cur + cu if found == rising else lq + cu
-                mark = crease_mark if found & 2 else mark
-                # OUTLINE (0) -> bit 1, HIDDEN (1) -> nothing, CREASE_LINE (3, 7) -> bit 2,
-                # TEST_EACH (4) and BAND + k (8 and up) -> nothing yet
-                crease = found & 2 if found < BAND else 0
-                lines[mark] |= np.uint8(found == OUTLINE) | np.uint8(crease)
-            for i in range(n):
-                rares[rare] = pos[i]
-                rare += np.uint64(kinds[i] >= TEST_EACH)
-            for i in range(rare):
-                cu = np.uint64(rares[i])
-                c = np.int64(cu)
-                p = base + cu
-                q = p + step
-                ip = np.int64(ids[p])
-                iq = np.int64(ids[q])
-                zp = zbuf[p]
-                zq = zbuf[q]
-                # both are faces here (a pair with an edge)
-                mark = cur + cu if (zp > zq) | ((zp == zq) & (ip > iq)) else lq + cu
-                found = np.int64(classes[np.uint64(ip + 1) * f1 + np.uint64(iq + 1)])
-                mid_x = c + 1.5 if half == 0 else c + 1.0
-                mid_y = r + 1.0 if half == 0 else r + 1.5
-                if found >= BAND:
-                    found = _band_class(band, band_value, np.uint64(found - BAND), mid_x, mid_y)
-                if found == TEST_EACH:
-                    start = np.int64(dense[np.uint64(ip * np.int64(f) + iq)])
-                    want = min(ip, iq) * np.int64(f) + max(ip, iq)
-                    found = _flat_edge(start, want, mid_x, mid_y, keys, key_edge, coplanar,
-                                       edge_v, edge_creased, X, Y)
-                crease_mark = cur + cu if (half == 0) & (found == CREASE_RISING) else lq + cu
-                mark = crease_mark if found & 2 else mark
-                lines[mark] |= np.uint8(found == OUTLINE) | np.uint8(found & 2)
+            if half == 0:
+                n0 = n
+        # the visits: no branch, the rarer pairs (BAND, TEST_EACH) listed for later. Half 0:
+        # q = p + 1, its mark byte cur + c + 1; half 1: q = p + SIZE, mark byte nxt + c.
+        lq0 = cur + np.uint64(1)
+        lq_step = nxt - lq0  # unsigned: wraps, and so does lq0 + lq_step
+        for i in range(n):
+            cu = np.uint64(pos[i])
+            h = np.uint64(i >= n0)
+            p = base + cu
+            q = p + np.uint64(1) + h * np.uint64(SIZE - 1)
+            lq = lq0 + h * lq_step
+            ip = np.int64(ids[p])
+            iq = np.int64(ids[q])
+            # both depths read whatever they hold, then the background's -inf
+            # selected: no branches
+            zp = zbuf[p]
+            zq = zbuf[q]
+            zp = zp if ip >= 0 else -np.inf
+            zq = zq if iq >= 0 else -np.inf
+            nearer = np.uint64((zp > zq) | ((zp == zq) & (ip > iq)))  # p carries it
+            # one byte per ordered pair, the background included: OUTLINE unless
+            # the pair has an edge (see classify_pairs)
+            slot = np.uint64(ip + 1) * f1 + np.uint64(iq + 1)
+            found = classes[slot]
+            kinds[i] = found
+            # OUTLINE -> bit 1, HIDDEN -> nothing, CREASE_LINE / _RISING -> bit 2,
+            # TEST_EACH and BAND + k -> nothing yet: a table, not selects (LLVM made
+            # them a branch, mispredicted at about every BAND boundary)
+            bits = np.uint64(marks_of[found])
+            crease = bits >> np.uint64(1)
+            # a crease line in one plane keeps to the left of its edge (outline_masks):
+            # pixel p of a left-right pair on a rising edge, else q
+            rising = np.uint64(found == CREASE_RISING) & (h ^ np.uint64(1))
+            on_p = (crease & rising) | ((crease ^ np.uint64(1)) & nearer)
+            lines[lq + cu - on_p * (lq - cur)] |= np.uint8(bits)
+        rare = np.uint64(0)
+        for i in range(n):
+            rares[rare] = np.uint16(i)
+            rare += np.uint64(kinds[i] >= TEST_EACH)
+        for k in range(rare):
+            i = np.uint64(rares[k])
+            cu = np.uint64(pos[i])
+            c = np.int64(cu)
+            half0 = i < n0
+            p = base + cu
+            q = p + (np.uint64(1) if half0 else np.uint64(SIZE))
+            lq = cur + np.uint64(1) if half0 else nxt
+            ip = np.int64(ids[p])
+            iq = np.int64(ids[q])
+            zp = zbuf[p]
+            zq = zbuf[q]
+            # both are faces here (a pair with an edge)
+            mark = cur + cu if (zp > zq) | ((zp == zq) & (ip > iq)) else lq + cu
+            found = np.int64(classes[np.uint64(ip + 1) * f1 + np.uint64(iq + 1)])
+            mid_x = c + 1.5 if half0 else c + 1.0
+            mid_y = r + 1.0 if half0 else r + 1.5
+            if found >= BAND:
+                found = _band_class(band, band_value, np.uint64(found - BAND), mid_x, mid_y)
+            if found == TEST_EACH:
+                start = np.int64(dense[np.uint64(ip * np.int64(f) + iq)])
+                want = min(ip, iq) * np.int64(f) + max(ip, iq)
+                found = _flat_edge(start, want, mid_x, mid_y, keys, key_edge, coplanar,
+                                   edge_v, edge_creased, X, Y)
+            crease_mark = cur + cu if half0 & (found == CREASE_RISING) else lq + cu
+            mark = crease_mark if found & 2 else mark
+            lines[mark] |= np.uint8(found == OUTLINE) | np.uint8(found & 2)
         # row r's marks are final: compose it
         if row_lo[r] <= row_hi[r]:
             g0 = row_lo[r] // 8
