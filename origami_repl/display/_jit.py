@@ -675,7 +675,6 @@ def outline_compose(ids, zbuf, face_count, dense, classes, keys, key_edge, copla
     lw = lines.view(np.uint64)
     pos = np.empty(2 * SIZE + 8, dtype=np.uint8)  # the columns of a row's flags set
     rares = np.empty(2 * SIZE, dtype=np.uint16)  # ... where in pos the BAND, TEST_EACH ones
-    kinds = np.empty(2 * SIZE, dtype=np.uint8)  # the classes of the boundaries at pos
     positions = _POSITIONS
     marks_of = _MARKS_OF
     glist = np.empty(SIZE // 8, dtype=np.uint64)  # the groups of a row not of one face
@@ -727,10 +726,11 @@ def outline_compose(ids, zbuf, face_count, dense, classes, keys, key_edge, copla
                 n += _popcount(bits)
             if half == 0:
                 n0 = n
-        # the visits: no branch, the rarer pairs (BAND, TEST_EACH) listed for later. Half 0:
-        # q = p + 1, its mark byte cur + c + 1; half 1: q = p + SIZE, mark byte nxt + c.
+        # the visits: no branch, the rarer pairs' (BAND, TEST_EACH) listed (rares) for later.
+        # Half 0: q = p + 1, its mark byte cur + c + 1; half 1: q = p + SIZE, mark byte nxt + c.
         lq0 = cur + np.uint64(1)
         lq_step = nxt - lq0  # unsigned: wraps, and so does lq0 + lq_step
+        rare = np.uint64(0)
         for i in range(n):
             cu = np.uint64(pos[i])
             h = np.uint64(i >= n0)
@@ -750,7 +750,8 @@ def outline_compose(ids, zbuf, face_count, dense, classes, keys, key_edge, copla
             # the pair has an edge (see classify_pairs)
             slot = np.uint64(ip + 1) * f1 + np.uint64(iq + 1)
             found = classes[slot]
-            kinds[i] = found
+            rares[rare] = np.uint16(i)
+            rare += np.uint64(found >= TEST_EACH)
             # OUTLINE -> bit 1, HIDDEN -> nothing, CREASE_LINE / _RISING -> bit 2,
             # TEST_EACH and BAND + k -> nothing yet: a table, not selects (LLVM made
             # them a branch, mispredicted at about every BAND boundary)
@@ -761,10 +762,6 @@ def outline_compose(ids, zbuf, face_count, dense, classes, keys, key_edge, copla
             rising = np.uint64(found == CREASE_RISING) & (h ^ np.uint64(1))
             on_p = (crease & rising) | ((crease ^ np.uint64(1)) & nearer)
             lines[lq + cu - on_p * (lq - cur)] |= np.uint8(bits)
-        rare = np.uint64(0)
-        for i in range(n):
-            rares[rare] = np.uint16(i)
-            rare += np.uint64(kinds[i] >= TEST_EACH)
         for k in range(rare):
             i = np.uint64(rares[k])
             cu = np.uint64(pos[i])
@@ -953,20 +950,23 @@ def compose(ids, line, table, face_count, low, high, row_lo, row_hi):
     Reference: render.render: the face's shade (table row id), its crease shade (id + f) on a
     crease line, the background (2f) where no face is, the outline colour (2f + 1) on an
     outline whatever else. low (8192,) uint64 and high (8192,) uint8 are the planes' groups.
-    A group of eight pixels of one face and no line (most of them) is one table look-up;
-    groups beyond a row's span (row_lo..row_hi, see rasterise) are background without a look.
+    A group of eight pixels of one face and no line (most of them) is one table look-up, the
+    others are drawn pixel by pixel from `pixel_tables`; groups beyond a row's span
+    (row_lo..row_hi, see rasterise) are background without a look.
     """
     n = table.shape[0]
     uniform_low = np.empty(n, dtype=np.uint64)
     uniform_high = np.empty(n, dtype=np.uint8)
     spread_table(table, uniform_low, uniform_high)
     background = np.int64(2 * face_count)
-    outline = background + 1
     iw = ids.view(np.uint64)
     lw = line.view(np.uint64)
-    c = np.empty(8, dtype=np.uint16)
     bg_low = uniform_low[background]
     bg_high = uniform_high[background]
+    shift = np.uint64(_bit_length(face_count + 1))
+    pixel_low = np.empty(4 << shift, dtype=np.uint64)
+    pixel_high = np.empty(4 << shift, dtype=np.uint8)
+    pixel_tables(uniform_low, uniform_high, face_count, shift, pixel_low, pixel_high)
     groups = SIZE // 8
     for r in range(SIZE):
         if row_lo[r] <= row_hi[r]:
@@ -981,14 +981,14 @@ def compose(ids, line, table, face_count, low, high, row_lo, row_hi):
         for g in range(np.uint64(r * groups + g1 + 1), np.uint64((r + 1) * groups)):
             low[g] = bg_low
             high[g] = bg_high
-        _compose_groups(ids, line, table, face_count, low, high, iw, lw, uniform_low,
-                        uniform_high, background, outline, c, np.uint64(r * groups + g0),
+        _compose_groups(ids, line, low, high, iw, lw, uniform_low, uniform_high, pixel_low,
+                        pixel_high, shift, background, np.uint64(r * groups + g0),
                         np.uint64(r * groups + g1 + 1))
 
 
 @njit(cache=True, nogil=True, inline="always")
-def _compose_groups(ids, line, table, face_count, low, high, iw, lw, uniform_low, uniform_high,
-                    background, outline, c, g_start, g_stop):
+def _compose_groups(ids, line, low, high, iw, lw, uniform_low, uniform_high, pixel_low,
+                    pixel_high, shift, background, g_start, g_stop):
     # unsigned indices throughout: no wraparound tests, fewer registers in the common path
     bg = np.uint64(background)
     for gu in range(g_start, g_stop):
@@ -1003,12 +1003,24 @@ def _compose_groups(ids, line, table, face_count, low, high, iw, lw, uniform_low
             low[gu] = uniform_low[index]
             high[gu] = uniform_high[index]
         else:
-            _mixed_group(ids, line, table, face_count, low, high, background, outline, gu)
+            # pixel by pixel, as _mixed_group does it (see pixel_tables)
+            pb = np.uint64(8) * gu
+            x = np.uint64(0)
+            h = np.uint64(0)
+            for e in range(8):
+                at = ((np.uint64(line[pb + np.uint64(e)]) << shift)
+                      + np.uint64(np.int64(ids[pb + np.uint64(e)]) + 1))
+                x |= pixel_low[at] << np.uint64(7 - e)
+                h |= np.uint64(pixel_high[at]) << np.uint64(7 - e)
+            low[gu] = x
+            high[gu] = np.uint8(h)
 
 
 @njit(cache=True, nogil=True, inline="always")
 def _mixed_group(ids, line, table, face_count, low, high, background, outline, gu):
-    """A group of eight pixels not all of one face, or with a line: pixel by pixel."""
+    """A group of eight pixels not all of one face, or with a line: pixel by pixel, each
+    pixel's colour picked and packed one at a time (the reference of `pixel_tables`, which
+    the kernels draw such groups from)."""
     x = np.uint64(0)
     h = np.uint64(0)
     b = np.uint64(8) * gu

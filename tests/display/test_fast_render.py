@@ -299,6 +299,38 @@ def test_pairs_past_the_last_band_record_are_tested_each(numpy_only):
                    numpy_only(render_reference, scene, positions, view, palette))
 
 
+@pytest.mark.parametrize("faces", [1, 5, 63, 64, 700])
+def test_groups_drawn_from_the_pixel_tables_are_the_colour_picked_per_pixel(faces):
+    """compose draws a group of eight pixels that is not of one face from `_jit.pixel_tables`
+    (one load a pixel by its mark and id); `_jit._mixed_group` picks each pixel's colour as
+    render.render does (outline on bit 1, else background where no face is, else the crease
+    shade on bit 2, else the face's shade) and packs it. Every group, any ids and marks,
+    face counts either side of a power of two (the tables' row length), must agree."""
+    from origami_repl.display import _jit
+
+    rng = np.random.default_rng(faces)
+    groups = SIZE * SIZE // 8
+    ids = rng.integers(-1, faces, SIZE * SIZE + _jit.PAD).astype(np.int32)
+    line = rng.choice(np.arange(4, dtype=np.uint8), SIZE * SIZE, p=[0.7, 0.1, 0.1, 0.1])
+    one_face = rng.random(groups) < 0.3  # some groups of one face and no line, too
+    for g in np.flatnonzero(one_face):
+        ids[8 * g:8 * g + 8] = ids[8 * g]
+        line[8 * g:8 * g + 8] = 0
+    table = rng.integers(0, 512, 2 * faces + 2).astype(np.uint16)
+    row_lo = np.zeros(SIZE, dtype=np.int64)
+    row_hi = np.full(SIZE, SIZE - 1, dtype=np.int64)
+    low = np.zeros(groups, dtype=np.uint64)
+    high = np.zeros(groups, dtype=np.uint8)
+    _jit.compose(ids, line, table, faces, low, high, row_lo, row_hi)
+    want_low = np.zeros(groups, dtype=np.uint64)
+    want_high = np.zeros(groups, dtype=np.uint8)
+    for g in range(groups):
+        _jit._mixed_group(ids, line, table, faces, want_low, want_high, 2 * faces,
+                          2 * faces + 1, np.uint64(g))
+    assert np.array_equal(low, want_low)
+    assert np.array_equal(high, want_high)
+
+
 def test_view_space_in_the_kernel_is_numpys_matmul_bit_for_bit():
     """projection.view_space is R_x(theta) (p - pivot) by numpy's matmul (BLAS, here a fused
     multiply-add chain per element); the kernel computes it itself only when fast's probe
