@@ -38,10 +38,7 @@ _M3 = np.uint64(0x00000000F0F0F0F0)
 _PACK = np.uint64(0x8040201008040201)
 _BYTE = np.uint64(0xFF)
 _HASH = np.uint64(0x9E3779B97F4A7C15)  # Fibonacci hashing of face-pair keys
-# A word of eight 0/1 flag bytes times this has flag k at bit 56 + k (the products 2^(8k + 7j
-# + 7) of its bytes and the constant's are distinct bits, so nothing carries).
-_GATHER = np.uint64(0x0102040810204080)
-_ONES = np.uint64(0x0101010101010101)
+_ONES = np.uint64(0x0101010101010101)  # one in each byte
 
 
 def _set_bit_positions():
@@ -94,6 +91,27 @@ def _store8(typingctx, array, index, value):
         ptr = builder.bitcast(ptr, ir.IntType(64).as_pointer())
         builder.store(args[2], ptr, align=1)
         return context.get_dummy_value()
+
+    return sig, codegen
+
+
+@intrinsic
+def _differ8(typingctx, ids, a, b):
+    """Bit k set iff ids[a + k] != ids[b + k], k < 8 (int32 ids; the caller keeps both eight
+    within the array): one compare of eight lanes where the CPU has vectors."""
+    if not (isinstance(ids, types.Array) and ids.dtype == types.int32):
+        return None
+    sig = types.uint64(ids, types.uint64, types.uint64)
+
+    def codegen(context, builder, signature, args):
+        lanes = ir.VectorType(ir.IntType(32), 8)
+        data = context.make_array(signature.args[0])(context, builder, args[0]).data
+        x = builder.load(builder.bitcast(builder.gep(data, [args[1]]), lanes.as_pointer()),
+                         align=4)
+        y = builder.load(builder.bitcast(builder.gep(data, [args[2]]), lanes.as_pointer()),
+                         align=4)
+        bits = builder.bitcast(builder.icmp_unsigned("!=", x, y), ir.IntType(8))
+        return builder.zext(bits, ir.IntType(64))
 
     return sig, codegen
 
@@ -626,11 +644,6 @@ def outlines(ids, zbuf, face_count, slot_key, slot_start, bits, keys, key_edge, 
                         line[p if half == 0 and found == CREASE_RISING else q] |= 2
 
 
-# The 8-byte word of a group's horizontal flags with the last byte (the flag between the
-# group's last pixel and the next group's first) masked off: zero iff all eight ids are equal.
-_INNER_FLAGS = np.uint64(0x00FFFFFFFFFFFFFF)
-
-
 @njit(cache=True, nogil=True)
 def outline_compose(ids, zbuf, face_count, dense, classes, keys, key_edge, coplanar, edge_a,
                     edge_b, edge_v, edge_creased, face_vstart, face_verts, X, Y, table, low, high,
@@ -668,9 +681,8 @@ def outline_compose(ids, zbuf, face_count, dense, classes, keys, key_edge, copla
     pixel_low = np.empty(4 << shift, dtype=np.uint64)
     pixel_high = np.empty(4 << shift, dtype=np.uint8)
     pixel_tables(uniform_low, uniform_high, f, shift, pixel_low, pixel_high)
-    # the boundary flags of a row: within it (bytes 0..255), with the next row (256..511)
-    flags = np.zeros(2 * SIZE, dtype=np.uint8)
-    words = flags.view(np.uint64)
+    # the boundary flags within row r, eight columns a byte (bit k: column 8 j + k and the next)
+    inner = np.zeros(SIZE // 8, dtype=np.uint8)
     lines = np.zeros(2 * SIZE, dtype=np.uint8)  # the marks of rows r (cur) and r + 1 (nxt)
     lw = lines.view(np.uint64)
     pos = np.empty(2 * SIZE + 8, dtype=np.uint8)  # the columns of a row's flags set
@@ -705,23 +717,16 @@ def outline_compose(ids, zbuf, face_count, dense, classes, keys, key_edge, copla
                     continue
             w0 = lo // 8
             w1 = hi // 8
-            # unsigned indices: no wraparound test, so the comparisons are vectorised
-            c0 = np.uint64(8 * w0)
-            if half == 0:
-                c1 = np.uint64(min(8 * w1 + 8, SIZE - 1))
-                for c in range(c0, c1):
-                    flags[c] = ids[base + c] != ids[base + c + np.uint64(1)]
-                flags[SIZE - 1] = 0
-            else:
-                c1 = np.uint64(8 * w1 + 8)
-                up = base + np.uint64(SIZE)
-                for c in range(c0, c1):
-                    flags[np.uint64(SIZE) + c] = ids[base + c] != ids[up + c]
-            wbase = np.uint64(half * (SIZE // 8))
+            step = np.uint64(1 if half == 0 else SIZE)
             for wj in range(np.uint64(w0), np.uint64(w1 + 1)):
-                # the word's flags as 8 bits, their columns as bytes from a table, all 8
-                # stored at once (the bytes past its count are overwritten or never read)
-                bits = (words[wbase + wj] * _GATHER) >> np.uint64(56)
+                # eight columns' flags as 8 bits (pixel 255 has no right neighbour), their
+                # columns as bytes from a table, all 8 stored at once (the bytes past the
+                # count are overwritten or never read)
+                a = base + np.uint64(8) * wj
+                bits = _differ8(ids, a, a + step)
+                bits &= np.uint64(0x7F) if (half == 0) & (wj == SIZE // 8 - 1) else _BYTE
+                if half == 0:
+                    inner[wj] = np.uint8(bits)
                 _store8(pos, n, positions[bits] + _ONES * (np.uint64(8) * wj))
                 n += _popcount(bits)
             if half == 0:
@@ -816,7 +821,7 @@ def outline_compose(ids, zbuf, face_count, dense, classes, keys, key_edge, copla
             high[gu] = uniform_high[index]
             glist[m] = j
             # no mark, and no boundary inside the group (all eight ids equal): one face
-            m += np.uint64((lw[lrow + j] | (words[j] & _INNER_FLAGS)) != 0)
+            m += np.uint64((lw[lrow + j] | np.uint64(inner[j] & np.uint8(0x7F))) != 0)
         for i in range(m):
             j = glist[i]
             gu = rowg + j
