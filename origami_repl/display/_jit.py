@@ -553,8 +553,9 @@ def classify_pairs(classes, face_count, keys, key_edge, coplanar, edge_a, edge_b
                         band[bands, 5] = length2 + slack
                         band_value[bands] = flat_value
                         bands += 1
-        a = np.uint64(keys[i] // face_count + 1)
-        b = np.uint64(keys[i] % face_count + 1)
+        # the pair's two faces, off its first edge (not keys[i] // f and % f: two divisions)
+        a = np.uint64(edge_a[key_edge[i]] + 1)
+        b = np.uint64(edge_b[key_edge[i]] + 1)
         classes[a * f1 + b] = value
         classes[b * f1 + a] = value
 
