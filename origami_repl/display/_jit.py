@@ -37,6 +37,9 @@ _M3 = np.uint64(0x00000000F0F0F0F0)
 _PACK = np.uint64(0x8040201008040201)
 _BYTE = np.uint64(0xFF)
 _HASH = np.uint64(0x9E3779B97F4A7C15)  # Fibonacci hashing of face-pair keys
+_LOW7 = np.uint64(0x7F7F7F7F7F7F7F7F)  # each byte's bits 0-6 (words_of: a byte all 0s or 1s)
+_LSB = np.uint64(0x0101010101010101)  # each byte's bit 0
+_GATHER = np.uint64(0x0102040810204080)  # bit 8 k -> bit 56 + k under multiplication
 _ONES = np.uint64(0x0101010101010101)  # one in each byte
 
 
@@ -1111,15 +1114,25 @@ def words_of(low, high, words, out):
     as RGBX: `words` holds each 9-bit code's bytes R, G, B, 0, see FrameStore._rgbx).
 
     The same codes as levels_of (unpack_codes' bit order), one word stored per pixel instead of
-    three bytes, so Pillow takes the rows without unpacking 3-byte pixels.
+    three bytes, so Pillow takes the rows without unpacking 3-byte pixels. A group of eight
+    pixels of one colour (most of a frame: background and face interiors) has every plane byte
+    0x00 or 0xFF; its code is read off the bytes' low bits with one multiply (bit 8 k moves to
+    bit 56 + k, no two partial products meet) and stored eight times, without the transpose.
     """
     groups = SIZE // 8
     for r in range(SIZE):
         row = (SIZE - 1 - r) * SIZE
         for j in range(groups):
-            x = _transpose8(low[r * groups + j])
+            v = low[r * groups + j]
             hb = np.uint64(high[r * groups + j])
             o = row + 8 * j
+            if ((v ^ (v >> np.uint64(1))) & _LOW7) == 0 and (hb == 0 or hb == _BYTE):
+                b = ((v & _LSB) * _GATHER) >> np.uint64(56)
+                w = words[np.int64(b | ((hb & np.uint64(1)) << np.uint64(8)))]
+                for i in range(8):
+                    out[o + i] = w
+                continue
+            x = _transpose8(v)
             for i in range(8):
                 lo = (x >> np.uint64(8 * (7 - i))) & _BYTE
                 code = lo | (((hb >> np.uint64(7 - i)) & np.uint64(1)) << np.uint64(8))

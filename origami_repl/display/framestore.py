@@ -20,6 +20,8 @@ otherwise; both give the same bits.
 
 from __future__ import annotations
 
+import threading
+
 import numpy as np
 
 SIZE = 256
@@ -35,6 +37,15 @@ _BYTE_TO_LEVEL = np.full(256, -1, dtype=np.int16)
 _BYTE_TO_LEVEL[LEVEL_TO_BYTE] = np.arange(LEVELS)
 
 _SHIFTS = np.arange(BITS, dtype=np.uint8)
+class _Scratch(threading.local):
+    """Per-thread read-out buffers (FrameStore._rgbx)."""
+
+    def __init__(self):
+        self.rgbx = np.empty((SIZE, SIZE, 4), dtype=np.uint8)
+
+
+_scratch = _Scratch()
+
 # Each 9-bit code's 24-bit colour as the bytes R, G, B, 0 of one native uint32 (for `_rgbx`).
 _CODES = np.arange(1 << PLANES)
 _WORDS = np.stack([LEVEL_TO_BYTE[(_CODES >> (BITS * c)) & (LEVELS - 1)] for c in range(3)]
@@ -201,11 +212,15 @@ class FrameStore:
 
     def _rgbx(self) -> np.ndarray | None:
         """to_rgb24 with a fourth byte 0 per pixel, (256, 256, 4) uint8, from the kernels; None
-        without them. Pillow reads such rows ("RGBX") with a plain copy (export.to_image)."""
+        without them. Pillow reads such rows ("RGBX") with a plain copy (export.to_image).
+
+        The array is this thread's own, overwritten by its next call: a fresh 256 KB array
+        each frame came from the system and was faulted in page by page (~15 us a frame of a
+        replay's encoding), and the caller copies it at once anyway."""
         K = _kernels()
         if K is None:
             return None
-        out = np.empty((SIZE, SIZE, 4), dtype=np.uint8)
+        out = _scratch.rgbx
         K.words_of(self._low, self._high, _WORDS, out.reshape(-1).view(np.uint32))
         return out
 

@@ -77,6 +77,22 @@ def test_to_image_shows_each_of_the_512_colours_as_to_rgb24_does(jit):
     assert len(np.unique(rgb.reshape(-1, 3), axis=0)) == 512
 
 
+def test_groups_of_one_colour_read_out_as_every_other_pixel():
+    # The read-out's short cut (a group of eight pixels of one colour, most of a frame) for
+    # each of the 512 colours, beside groups of eight different ones, against to_rgb24; and an
+    # image made first keeps its pixels when the next is made (the read-out buffer is reused).
+    codes = np.repeat(np.arange(SIZE * SIZE // 8) % 512, 8)  # each group one colour
+    mixed = np.arange(SIZE * SIZE) % 509  # and rows where every group is mixed
+    codes = np.where((np.arange(SIZE * SIZE) // SIZE) % 4 == 3, mixed, codes)
+    levels = np.stack([(codes >> (3 * c)) & 7 for c in range(3)], axis=1).astype(np.uint8)
+    store = FrameStore.from_levels(levels.reshape(SIZE, SIZE, 3))
+    first = to_image(store)
+    kept = np.asarray(first).copy()
+    other = to_image(FrameStore.blank((7, 0, 0)))
+    assert np.array_equal(np.asarray(first), store.to_rgb24()) and np.array_equal(np.asarray(first), kept)
+    assert (np.asarray(other) == (255, 0, 0)).all()
+
+
 @pytest.mark.parametrize("scale", [0, 17, 2.5, True, "2"])
 def test_scale_is_a_whole_number_1_to_16(scale):
     """Scales outside 1..16 are refused before anything is written."""
