@@ -1,7 +1,7 @@
 """Whether this run must first compile the numba kernels (their cache is empty), to say so.
 
 The kernels are compiled once per installation and cached beside the package (numba's
-cache=True); until then a replay spends about half a minute compiling before its first frame,
+cache=True); until then a replay spends about 15 s compiling before its first frame,
 which a new user would otherwise take for a hang.
 """
 
@@ -11,7 +11,7 @@ import importlib.util
 import os
 from pathlib import Path
 
-NOTE = ("origami-repl: compiling the folding and drawing kernels, once (about half a minute); "
+NOTE = ("origami-repl: compiling the folding and drawing kernels, once (about 15 s); "
         "they are cached for every later run")
 
 

@@ -1,7 +1,7 @@
 """The compiled kernels made ready in the background while the REPL waits for the first line.
 
 In a fresh installation the first fold drawn compiles the numba kernels before its picture
-shows (about 20 s on two cores), and even with them cached the first fold loads numba and the
+shows (about 18 s on two cores), and even with them cached the first fold loads numba and the
 kernels (about half a second). At the interactive prompt that wait falls on the first command,
 after the user has typed it. `start` instead folds and draws a model in a thread as the prompt
 appears (the default session: creases and a collapse), the way typed folds are, so the

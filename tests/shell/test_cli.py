@@ -243,7 +243,7 @@ def test_the_repl_reads_a_pipe_as_a_script(tmp_path):
 
 
 def test_a_first_run_says_it_is_compiling(tmp_path, monkeypatch):
-    """With numba's cache empty a replay spends about half a minute compiling before its first
+    """With numba's cache empty a replay spends about 15 s compiling before its first
     frame; it says so on stderr instead of looking hung, and only then."""
     from origami_repl.shell import first_run
 
