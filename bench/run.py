@@ -135,11 +135,12 @@ def replay_public(path: Path, folder: Path) -> int:
 
 def bench_pipeline(cfg) -> list[dict]:
     """Each session: the replay to PNG bytes (stages timed), bare encoding of the same frames
-    and the replay to files, each run measuring the three back to back.
+    and the replay to files, each run measuring them back to back.
 
-    "of bare" is the median over runs of each run's pipeline rate over the bare encode rate
-    measured right after it: a load spike from other work then slows both sides of the ratio
-    it lands in, instead of one of two medians taken apart.
+    "of bare" is the median over runs of each run's pipeline rate over its bare encode rate;
+    within a run each replay is followed by the bare encoding of the same frames, in turn, so a
+    burst of other work on the machine slows both sides of the ratio it lands in, instead of
+    one of two medians taken apart (or one of two seconds measured one after the other).
     """
     from origami_repl.language.interpreter import Interpreter
     from origami_repl.timeline import iter_frames
@@ -152,18 +153,25 @@ def bench_pipeline(cfg) -> list[dict]:
         with tempfile.TemporaryDirectory() as tmp:
             for _ in range(cfg.runs):
                 total = {"engine": 0.0, "render": 0.0, "encode": 0.0}
-                frames = 0
+                frames = bare_frames = 0
+                bare = 0.0
                 start = time.perf_counter()
-                while time.perf_counter() - start < cfg.seconds:
+                # one replay, then the bare encoding of the same frames, in turn: a burst of
+                # other work lands on both sides of the ratio, not on a second of one of them
+                while time.perf_counter() - start < 2 * cfg.seconds:
                     n, t = replay_stages(path)
                     frames += n
                     for key in total:
                         total[key] += t[key]
+                    c0 = time.perf_counter()
+                    for im in images:
+                        im.save(io.BytesIO(), format="PNG")
+                    bare += time.perf_counter() - c0
+                    bare_frames += len(images)
                 spent = sum(total.values())
                 fps_runs.append(frames / spent)
                 stages_runs.append({key: total[key] / spent for key in total})
-                bare_runs.append(rate(lambda: [im.save(io.BytesIO(), format="PNG")
-                                               for im in images], len(images), cfg.seconds))
+                bare_runs.append(bare_frames / bare)
                 files_runs.append(rate(lambda: replay_public(path, Path(tmp)), len(images),
                                        cfg.seconds))
         row = {
