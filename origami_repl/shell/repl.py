@@ -27,8 +27,7 @@ from .state import history_path, log_path, sessions_dir, state_dir
 from .suggest import name_order
 
 PROMPT = "origami> "
-WARMING = ("compiling the folding and drawing kernels in the background, once (about 20 s); "
-           "a fold typed before they are ready waits for them or runs slower that once")
+WARMING = "compiling the kernels in the background, once (about 20 s); a first fold may wait for them"
 
 
 def describe(doc: Document) -> str:
