@@ -121,7 +121,7 @@ _FOLD_OPTIONS = Options(
         ("all", "flap"),
         then={"flap": Optional(Point("flap_point", needs="the point on the flap"))},
         doc="all: every layer the crease crosses moves (default); flap: only the flap holding P "
-        "(default: the moving side's point)",
+        "(default: the moving side's point), with the layers lying on it the way it turns",
     ),
     Flag("unfold", "unfold", doc="fold, then unfold in the same step, leaving the crease"),
     noun="fold option",
