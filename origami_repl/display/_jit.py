@@ -327,6 +327,18 @@ def rasterise(X, Y, depth, tri, tri_id, tri_offset_face, face_offset, ids, zbuf,
 
 
 @njit(cache=True, nogil=True)
+def drew_any(ids, row_lo, row_hi):
+    """Whether any pixel shows a face: ids >= 0 somewhere in rasterise's row spans (ids is -1
+    outside them). A span alone is not enough: a sliver triangle's row can span columns whose
+    centres none of it covers (the model one ulp from edge-on, mid-flip)."""
+    for r in range(SIZE):
+        for c in range(row_lo[r], row_hi[r] + 1):
+            if ids[r * SIZE + c] >= 0:
+                return True
+    return False
+
+
+@njit(cache=True, nogil=True)
 def depth_at(ids, zbuf, out):
     """The reference's depth buffer: zbuf where a face is drawn, -inf elsewhere."""
     for i in range(SIZE * SIZE):

@@ -24,12 +24,16 @@ HALF = 0.5 + 1e-6  # screen units: far below a pixel, far above the rounding of 
 def edge_pixels(scene: Scene, positions: np.ndarray, view) -> np.ndarray:
     """bool (256, 256) [Y-1, X-1]: the pixels whose centres lie nearest the screen segments of
     the scene's triangle edges, sampled at least twice a pixel along each."""
-    X, Y, _ = project(positions, view)
+    with np.errstate(over="ignore", invalid="ignore"):  # such ends are left out below
+        X, Y, _ = project(positions, view)
     tri = np.asarray(scene.triangles, dtype=np.int64).reshape(-1, 3)
     ends = np.unique(np.sort(np.concatenate([tri[:, [0, 1]], tri[:, [1, 2]], tri[:, [2, 0]]]), axis=1), axis=0)
     mask = np.zeros((SIZE, SIZE), dtype=bool)
     if ends.size == 0:
         return mask
+    # (an end scaled past the largest float has no place on the screen: its edges are left out)
+    finite = np.isfinite(X[ends[:, 0]] + Y[ends[:, 0]] + X[ends[:, 1]] + Y[ends[:, 1]])
+    ends = ends[finite]
     xa, ya, xb, yb = _clipped(X[ends[:, 0]], Y[ends[:, 0]], X[ends[:, 1]], Y[ends[:, 1]])
     if xa.size == 0:
         return mask

@@ -34,7 +34,8 @@ GIF_COLOURS = 256
 # Pillow hands an image's memory back to the system when the image goes (its block cache holds
 # none by default), so each frame's image was fresh memory faulted in page by page: about 60 us
 # of a 256 x 256 frame's 1.4 ms of PNG encoding. One freed block kept lets the next frame reuse
-# it (at most one block, 16 MB by default, stays).
+# it (at most one block, 16 MB by default, stays). This is Pillow's setting for the whole
+# process, a program importing origami_repl included; one already higher is left as it is.
 if hasattr(Image.core, "get_blocks_max") and Image.core.get_blocks_max() < 1:
     Image.core.set_blocks_max(1)
 

@@ -369,10 +369,10 @@ def draw_frame(scene: Scene, positions, view, palette, outlines: bool):
 
 
 def drew_nothing() -> bool:
-    """Whether the frame this thread drew last covers no pixel: every row's span empty
-    (rasterise's row_hi), the middle row asked first since nearly every frame fills it."""
-    row_hi = _buffers.row_hi
-    return bool(row_hi[SIZE // 2] < 0 and row_hi.max() < 0)
+    """Whether the frame this thread drew last shows no face on any pixel (as the reference
+    asks of its ids; `_jit.drew_any` stops at the first face pixel in the row spans)."""
+    buf = _buffers
+    return not kernels().drew_any(buf.ids, buf.row_lo, buf.row_hi)
 
 
 def draw_packed(scene: Scene, positions: np.ndarray, view, palette, outlines: bool,

@@ -37,6 +37,8 @@ _BYTE_TO_LEVEL = np.full(256, -1, dtype=np.int16)
 _BYTE_TO_LEVEL[LEVEL_TO_BYTE] = np.arange(LEVELS)
 
 _SHIFTS = np.arange(BITS, dtype=np.uint8)
+
+
 class _Scratch(threading.local):
     """Per-thread read-out buffers (FrameStore._rgbx)."""
 

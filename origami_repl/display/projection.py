@@ -27,7 +27,7 @@ MAX_BRIGHTNESS = 7
 # land a hair under it and floor() would drop a level; the nudge is far below any real change.
 BRIGHTNESS_NUDGE = 1e-9
 # Screen units per model unit at most: shading squares the scale (1e150 squared is still a
-# float; the smallest sheet `new` takes, 1e-100, fits the screen at 2.4e102).
+# float; a sheet of 0.001, the smallest `new` makes, fits the screen at 2.4e5).
 MAX_SCALE = 1e150
 # An adjacent-overlap area ratio this small counts as edge-on (0), not as a sign.
 EDGE_ON = 1e-9
@@ -139,7 +139,8 @@ class ProjectedFaces:
 
 def _per_face(scene: Scene, values: np.ndarray) -> np.ndarray:
     """Sum a per-triangle quantity into its faces."""
-    return np.bincount(scene.triangle_face, weights=values, minlength=scene.face_count)
+    # (float even for a scene of no triangles, whose bincount numpy gives as int64)
+    return np.bincount(scene.triangle_face, weights=values, minlength=scene.face_count).astype(float, copy=False)
 
 
 def project_faces(scene: Scene, positions: np.ndarray, view: View) -> ProjectedFaces:

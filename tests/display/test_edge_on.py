@@ -5,6 +5,7 @@ middle frame of every turn-over blank."""
 import numpy as np
 
 from origami_repl.display.edge_on import edge_colour, edge_on_frame, edge_pixels
+from origami_repl.display.framestore import FrameStore
 from origami_repl.display.palette import Palette
 from origami_repl.display.projection import View
 
@@ -97,3 +98,46 @@ def test_no_turn_over_of_a_shipped_session_blinks_to_an_empty_frame():
             assert drawn.sum() >= 50, f"{path.name} step {i + 1} is empty at mid-turn"
             assert drawn.any(axis=0).sum() <= 3  # a line (the sheet on edge), not a face
     assert flips >= 8
+
+
+def test_a_sliver_covering_no_pixel_centre_is_seen_edge_on_by_both_paths():
+    # One ulp from edge-on a triangle still spans rows (rasterise records its columns) while
+    # covering no pixel centre: the frame shows no face, so both paths draw the edge line. A
+    # mid-flip frame seen from view -90 is such a frame (found by review: the kernel path
+    # judged by the spans alone and left it empty).
+    from pathlib import Path
+
+    from origami_repl.display.render import render, render_reference
+    from origami_repl.language.interpreter import Interpreter
+    from origami_repl.timeline import FrameRef, positions_at, scene_for, view_at
+
+    from scenes import make_scene
+
+    scene = make_scene([[0, 1, 2]], [0], [1.0])
+    positions = np.array([[10.5, 11 - 5e-9, 10.5], [4.5, 5.0, 5.5], [0.0, 0.0, 0.0]])
+    view = View(theta_deg=0, pivot=(0.0, 0.0, 0.0), scale=1.0, centre=(0.0, 0.0))
+    assert render(scene, positions, view) == render_reference(scene, positions, view)
+    assert render(scene, positions, view) != FrameStore.blank(Palette().background)
+    doc = Interpreter().load_text("new 200\nview -90\ndiag A C\nflip\n", Path("flip.ori"))
+    for j in range(1, doc.steps[1].frames + 1):
+        ref = FrameRef(1, j)
+        mesh, pos, layer = positions_at(doc, ref)
+        s, v = scene_for(mesh, layer), view_at(doc, ref)
+        assert render(s, pos, v) == render_reference(s, pos, v), f"flip frame {j}"
+
+
+def test_ends_scaled_past_the_largest_float_are_left_out_and_an_empty_scene_draws_nothing():
+    from origami_repl.display.render import render, render_reference
+
+    from scenes import make_scene
+
+    scene, positions = square_one_face()
+    positions = positions.copy()
+    positions[0, 2] = 1e308  # times the scale: infinity
+    view = View(theta_deg=90, pivot=(0.5, 0.5, 0.0), scale=100.0)
+    mask = edge_pixels(scene, positions, view)  # no bare numpy error
+    assert mask.sum() <= 256
+    empty = make_scene(np.zeros((0, 3), dtype=np.int64), [], [])
+    none = np.zeros((3, 0))
+    blank = FrameStore.blank(Palette().background)
+    assert render(empty, none, view_of(0)) == blank and render_reference(empty, none, view_of(0)) == blank
