@@ -66,9 +66,8 @@ def render(scene: Scene, positions: np.ndarray, view: View, palette: Palette = P
         packed = fast.draw_frame(scene, positions, view, palette, outlines)
         if packed is None:
             packed = fast.draw_packed(scene, positions, view, palette, outlines)[0]
-        if fast.drew_nothing():
-            return _seen_edge_on(scene, positions, view, palette, FrameStore._from_packed(*packed))
-        return FrameStore._from_packed(*packed)
+        store = FrameStore._from_packed(*packed)
+        return _seen_edge_on(scene, positions, view, palette, store) if fast.drew_nothing() else store
     return render_reference(scene, positions, view, palette, outlines)
 
 
@@ -84,6 +83,8 @@ def render_reference(scene: Scene, positions: np.ndarray, view: View,
                      palette: Palette = Palette(), outlines: bool = True) -> FrameStore:
     """`render` in numpy alone: the specification the compiled kernels follow."""
     faces, ids, zbuf = _visible_faces(scene, positions, view)
+    if not (ids >= 0).any():
+        return _seen_edge_on(scene, positions, view, palette, FrameStore.blank(palette.background))
     side = np.where(faces.front_facing[:, None], palette.front, palette.back)  # (f, 3)
     # One colour table, indexed per pixel: each face's shade, then its crease shade, then the
     # background and the outline colour. Pixels only ever hold an index into it.
@@ -95,8 +96,6 @@ def render_reference(scene: Scene, positions: np.ndarray, view: View,
     table = np.vstack([shade_array(side, faces.brightness), crease_shades,
                        palette.background, palette.outline])
     background, outline_colour = 2 * count, 2 * count + 1
-    if not (ids >= 0).any():
-        return _seen_edge_on(scene, positions, view, palette, FrameStore.blank(palette.background))
     code = np.where(ids >= 0, ids, background)
     if outlines:
         outline, crease = outline_masks(scene, faces, ids, zbuf)

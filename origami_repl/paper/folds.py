@@ -164,11 +164,6 @@ def _with_layers_over(sheet: Sheet, chosen: np.ndarray, plus: np.ndarray, toward
     return chosen
 
 
-def _buried(sheet: Sheet, chosen: np.ndarray, others: np.ndarray, toward: np.ndarray) -> bool:
-    """Whether a face of `others` lies on a face of `chosen` on the side `toward` (_lying_over)."""
-    return bool(_lying_over(sheet, chosen, others, toward).any())
-
-
 def _touching(sheet: Sheet, crease: Crease) -> np.ndarray:
     """bool (f,): faces with an edge lying on the crease line."""
     on_line = crease.distance(sheet.positions) <= sheet.eps * 10
@@ -223,16 +218,17 @@ def basic_fold(sheet: Sheet, points: Mapping[str, PaperPoint], spec: FoldSpec, f
     sense = 1.0 if spec.sense == VALLEY_SENSE else -1.0
     toward = crease.normal * sense
     carried = ""
-    if spec.flap and _buried(trial.sheet, chosen, plus & ~chosen, toward):
-        # The flap alone would turn up through layers lying over it: it takes them with it, as
-        # a hand turning a flap takes the pages lying on it (a dart's wing with the corner
-        # flaps folded onto it), each with what is joined to it on this side short of the
-        # hinge, until nothing on this side lies over what turns. Each of them meets the still
-        # part of the model only along the crease, so it turns about it with the flap. (Not
-        # all that is joined to the flap beyond its hinge: where the rest of the model lies on
+    if spec.flap:
+        # A flap that would turn up through layers lying over it takes them with it, as a hand
+        # turning a flap takes the pages lying on it (a dart's wing with the corner flaps
+        # folded onto it), each with what is joined to it on this side short of the hinge,
+        # until nothing on this side lies over what turns. Each of them meets the still part
+        # of the model only along the crease, so it turns about it with the flap. (Not all
+        # that is joined to the flap beyond its hinge: where the rest of the model lies on
         # this side too, that is all of it: a wing lifted again takes only its own layers.)
-        alone = chosen.copy()
+        alone = chosen
         chosen = _with_layers_over(trial.sheet, alone, plus, toward, hinge)
+    if spec.flap and (chosen != alone).any():
         if chosen.all():
             where, way, other = ("under", "toward the viewer", "mountain") if sense > 0 else ("on", "away from the viewer", "valley")
             if _with_layers_over(trial.sheet, alone, plus, -toward, hinge).all():  # a letter fold's inner panel
@@ -242,10 +238,9 @@ def basic_fold(sheet: Sheet, points: Mapping[str, PaperPoint], spec: FoldSpec, f
                 message = (f"the flap holding {flap_name} lies {where} the rest of the model: turned {way} it would push "
                            f"all of it along; fold it the other way ({other}), or turn the model over first")
             raise FoldError(message, subject=flap_name)
-        if (chosen != alone).any():
-            on = "over" if sense > 0 else "under"
-            carried = (f"the flap holding {flap_name} takes the layers lying {on} it on this side of the crease "
-                       f"(it cannot pass through them); to leave them, fold it the other way or move them first")
+        on = "over" if sense > 0 else "under"
+        carried = (f"the flap holding {flap_name} takes the layers lying {on} it on this side of the crease "
+                   f"(it cannot pass through them); to leave them, fold it the other way or move them first")
     if not chosen.any():
         raise FoldError(f"the crease {_crease_words(spec)} does not cross the paper", subject=spec.b)
     if chosen.all():

@@ -1,5 +1,5 @@
-"""folds._buried (a flap turning up through layers lying over it, the flap refusal of basic_fold)
-tests only the face pairs that could answer yes. It must answer as the straightforward test does:
+"""folds._lying_over (the layers a flap turning up would pass through, which basic_fold's `flap`
+takes along) tests only the face pairs that could answer yes. It must answer as the straightforward test does:
 every overlapping pair of layers.overlapping_pairs, a chosen face with another face lying above
 it along the turn. Checked on the start and end state of every step of every shipped session,
 for many choices of chosen and other faces, both ways of turning."""
@@ -12,7 +12,7 @@ import numpy as np
 import pytest
 
 from origami_repl.language.interpreter import Interpreter
-from origami_repl.paper.folds import _buried
+from origami_repl.paper.folds import _lying_over
 from origami_repl.paper.geometry import overlapping_polygons
 from origami_repl.paper.layers import overlapping_pairs
 
@@ -41,7 +41,7 @@ def test_buried_answers_as_every_overlapping_pair_does(session):
                 others = ~chosen & (rng.random(n) < 0.8)
                 for toward in (np.array([0.0, 0.0, 1.0]), np.array([0.0, 0.0, -1.0])):
                     want = buried_every_pair(sheet, chosen, others, toward)
-                    assert _buried(sheet, chosen, others, toward) == want, step.text
+                    assert _lying_over(sheet, chosen, others, toward).any() == want, step.text
                     answers.add(want)
     if any(len(s.start.faces) > 8 for s in doc.steps):
         assert answers == {True, False}  # both answers were put to the test
