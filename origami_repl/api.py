@@ -19,7 +19,7 @@ from pathlib import Path
 
 import numpy as np
 
-from .errors import CommandError, OrigamiError, ParseError
+from .errors import CommandError, ParseError, ValueRefusal
 from .language.interpreter import Interpreter
 from .language.messages import format_error
 from .language.reports import check_report
@@ -47,7 +47,7 @@ class Origami:
                 try:
                     self._it.run_line(part)
                 except (ParseError, CommandError) as e:
-                    raise OrigamiError(format_error(part, e), subject=e.subject) from None
+                    raise CommandError(format_error(part, e), cause=e) from None
         return self
 
     @property
@@ -83,7 +83,7 @@ class Origami:
         try:
             return to_image(self.render(step, frame), scale)
         except ValueError as e:  # the scale's own check
-            raise OrigamiError(str(e)) from None
+            raise ValueRefusal(str(e)) from None
 
     def export(self, path: str | Path, fmt: str | None = None, **options) -> list[Path]:
         """Export the animation (png folder, gif, apng, fold, text); see `export` in the README."""
@@ -102,7 +102,4 @@ class Origami:
         return save_session(self.document, Path(path), overwrite=overwrite)
 
     def _ref(self, step, frame):
-        try:
-            return resolve(self.document, step, frame)
-        except IndexError as e:
-            raise OrigamiError(str(e)) from None
+        return resolve(self.document, step, frame)  # StepNotFound names the missing step

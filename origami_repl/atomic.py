@@ -14,12 +14,12 @@ import tempfile
 from pathlib import Path
 from typing import Iterator
 
-from .errors import FileExistsRefusal, OrigamiError
+from .errors import FileExistsRefusal, WriteError
 
 
 def refuse_existing(path: Path, overwrite: bool) -> None:
     if os.path.isdir(path):
-        raise OrigamiError(f"{path} is a folder; name a file to write", subject=str(path))
+        raise WriteError(f"{path} is a folder; name a file to write", subject=str(path))
     if not overwrite and os.path.lexists(path):
         raise FileExistsRefusal(f"{path} already exists; not overwriting it", subject=str(path))
 
@@ -31,7 +31,7 @@ def atomic_path(path, overwrite: bool = False) -> Iterator[Path]:
     refuse_existing(path, overwrite)
     folder = path.parent
     if not folder.is_dir():
-        raise OrigamiError(f"cannot write {path}: folder {folder} does not exist", subject=str(path))
+        raise WriteError(f"cannot write {path}: folder {folder} does not exist", subject=str(path))
     handle, temporary = tempfile.mkstemp(prefix=f".{path.name}.", suffix=".part", dir=folder)
     os.close(handle)
     try:

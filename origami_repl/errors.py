@@ -76,3 +76,44 @@ class CommandError(OrigamiError):
 
 class ExportError(OrigamiError):
     """An export that cannot be written as asked (format, path)."""
+
+
+def _there_are(count: int) -> str:
+    return "there are no steps yet" if count == 0 else ("there is 1 step" if count == 1 else f"there are {count} steps")
+
+
+class StepNotFound(OrigamiError):
+    """A step or frame number that the session does not have (`show 9`, `unfold 4`, `play 7`).
+    Its messages are written here once, for every command and the API that name a step."""
+
+    @classmethod
+    def step(cls, step: int, count: int, *, subject: str | None = None) -> "StepNotFound":
+        return cls(f"step {step} does not exist; {_there_are(count)}", subject=subject or str(step))
+
+    @classmethod
+    def frame(cls, step: int, frames: int, frame: int, *, subject: str | None = None) -> "StepNotFound":
+        return cls(f"step {step} has frames 1..{frames}; there is no frame {frame}", subject=subject)
+
+    @classmethod
+    def only_the_sheet(cls, *, subject: str | None = None) -> "StepNotFound":
+        return cls("there are no steps yet; only the flat sheet can be shown", subject=subject)
+
+
+class HistoryError(OrigamiError):
+    """`undo` or `redo` asked for more commands than there are to take back or bring back."""
+
+
+class NameTakenError(OrigamiError):
+    """A new point given a name that is already in use."""
+
+
+class ReadError(OrigamiError):
+    """A file that cannot be read: missing, a folder, unreadable, too big to be a session."""
+
+
+class WriteError(OrigamiError):
+    """A file that cannot be written: its folder is missing or read-only, the disk is full."""
+
+
+class ValueRefusal(OrigamiError):
+    """A setting's value out of its range or not of its kind (a colour, a scale, a mode)."""

@@ -14,7 +14,7 @@ from .atomic import atomic_write_text
 from .display import export as images
 from .display.preview import preview_text
 from .document import Document
-from .errors import ExportError, LimitError, OrigamiError
+from .errors import ExportError, LimitError
 from .timeline import frame_refs, iter_frames
 
 FORMATS = ("png", "gif", "apng", "fold", "text")
@@ -100,5 +100,5 @@ def export(
         if fmt == "apng":
             return [images.write_apng(frames, path, delay_ms=delays, loop=loop, scale=scale, progress=progress, overwrite=overwrite)]
     except ValueError as e:  # the writers' own argument checks
-        raise OrigamiError(str(e)) from None
+        raise ExportError(str(e)) from None
     raise ExportError(f"unknown export format '{fmt}'; use one of {', '.join(FORMATS)}", subject=fmt)

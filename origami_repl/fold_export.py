@@ -21,7 +21,7 @@ import numpy as np
 
 from .atomic import atomic_path, refuse_existing
 from .document import Document
-from .errors import OrigamiError
+from .errors import ExportError, ValueRefusal
 from .paper.geometry import convex_overlap
 from .paper.layers import plane_groups
 from .paper.motion import INTERP_MODES
@@ -107,7 +107,7 @@ def _locate(sheet: Sheet, pts: np.ndarray) -> np.ndarray:
         score = np.minimum.reduceat(dist, m.face_start, axis=1)
         best = np.argmax(score, axis=1)
         if np.any(score[np.arange(len(best)), best] < -10 * sheet.eps):
-            raise OrigamiError("cannot export: a vertex of the final mesh lies outside an earlier step's paper")
+            raise ExportError("cannot export: a vertex of the final mesh lies outside an earlier step's paper")
         out[lo : lo + block] = best
     return out
 
@@ -319,7 +319,7 @@ def fold_document(doc: Document, interp: str | None = None) -> dict:
     """The FOLD object (a JSON-ready dict) of the whole session; see the module docstring."""
     mode = doc.settings.interp if interp is None else interp
     if mode not in INTERP_MODES:
-        raise OrigamiError(f"unknown interpolation '{mode}'; use {' or '.join(INTERP_MODES)}", subject=str(mode))
+        raise ValueRefusal(f"unknown interpolation '{mode}'; use {' or '.join(INTERP_MODES)}", subject=str(mode))
     final = doc.sheet
     mesh = _mesh(final)
     resolver = _AngleResolver(mesh, final)

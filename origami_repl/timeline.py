@@ -18,6 +18,7 @@ from .display.projection import View, fit_view
 from .display.render import render
 from .display.scene import Scene
 from .document import Document
+from .errors import StepNotFound
 from .paper.motion import Step
 from .paper.sheet import Sheet
 
@@ -65,16 +66,15 @@ def resolve(doc: Document, step: int | None, frame: int | None) -> FrameRef:
     """STEP.FRAME (1-based, as the user types them) -> FrameRef; None means the last."""
     if not doc.steps:
         if step not in (None, 0) or frame not in (None, 1):
-            raise IndexError("there are no steps yet; only the flat sheet can be shown")
+            raise StepNotFound.only_the_sheet()
         return FrameRef(-1, 1)
     i = len(doc.steps) if step is None else step
     if not 1 <= i <= len(doc.steps):
-        n = len(doc.steps)
-        raise IndexError(f"step {i} does not exist; " + ("there is 1 step" if n == 1 else f"there are {n} steps"))
+        raise StepNotFound.step(i, len(doc.steps))
     n = doc.steps[i - 1].frames
     j = n if frame is None else frame
     if not 1 <= j <= n:
-        raise IndexError(f"step {i} has frames 1..{n}; there is no frame {j}")
+        raise StepNotFound.frame(i, n, j)
     return FrameRef(i - 1, j)
 
 

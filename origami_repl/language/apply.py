@@ -10,7 +10,7 @@ from fractions import Fraction
 
 from .. import document as d
 from ..display.palette import parse_colour
-from ..errors import LimitError, OrigamiError
+from ..errors import FoldError, LimitError, NameTakenError, StepNotFound, ValueRefusal
 from ..paper.collapse import collapse, crease_edges_on
 from ..paper.compound import CompoundSpec, Drive, compound_fold
 from ..paper.folds import FoldSpec, basic_fold, turn_over
@@ -95,9 +95,7 @@ def apply(doc: d.Document, cmd: c.Command, line: str) -> d.Document:
         return _with_step(doc, turn_over(doc.sheet, s.frames, text), line)
     if isinstance(cmd, c.Unfold):
         if not 1 <= cmd.step <= len(doc.steps):
-            n = len(doc.steps)
-            there = "there are no steps yet" if n == 0 else ("there is 1 step" if n == 1 else f"there are {n} steps")
-            raise OrigamiError(f"step {cmd.step} does not exist; {there}", subject=str(cmd.step))
+            raise StepNotFound.step(cmd.step, len(doc.steps))
         step = unfold_step(doc.sheet, doc.steps[cmd.step - 1], cmd.step, s.frames, text)
         return _with_step(doc, step, line)
     if isinstance(cmd, c.Compound):
@@ -180,16 +178,16 @@ def _collapse(doc: d.Document, cmd: c.Collapse, text: str):
             if e in angles and abs(angles[e]) < 1e-6:
                 targets[e] = 180.0 if sense == "V" else -180.0
         if not targets:
-            raise OrigamiError("there are no flat creases to collapse; make some first with fold-and-unfold")
+            raise FoldError("there are no flat creases to collapse; make some first with fold-and-unfold")
     for clause in cmd.creases:
         a, b = (lookup(doc.points, n) for n in clause.segment)
         if clause.segment[0] == clause.segment[1]:
-            raise OrigamiError(f"a crease needs two different points", subject=clause.segment[1])
+            raise FoldError("a crease needs two different points", subject=clause.segment[1])
         edges = crease_edges_on(sheet, a.uv, b.uv)
         known = [e for e in edges if e in sheet.creases]
         if not known and clause.sense is None:
             name = "".join(clause.segment)
-            raise OrigamiError(
+            raise FoldError(
                 f"there is no crease along {name}; crease it first (e.g. 'parallel {name} unfold') or give its sense",
                 subject=clause.segment[0],
             )
@@ -203,9 +201,9 @@ def _colour(text: str):
     try:
         return parse_colour(text)
     except ValueError as e:
-        raise OrigamiError(str(e), subject=text) from None
+        raise ValueRefusal(str(e), subject=text) from None
 
 
 def _free_name(doc: d.Document, name: str) -> None:
     if name in doc.points:
-        raise OrigamiError(f"point {name} already exists; choose another name", subject=name)
+        raise NameTakenError(f"point {name} already exists; choose another name", subject=name)

@@ -16,7 +16,8 @@ from typing import Callable
 import numpy as np
 
 from ..document import Document
-from ..errors import CommandError, FileExistsRefusal, OrigamiError, ParseError, SessionFileError
+from ..errors import (CommandError, ExportError, FileExistsRefusal, HistoryError, LimitError, OrigamiError, ParseError,
+                      ReadError, SessionFileError, StepNotFound, UnknownPointError)
 from . import commands as c
 from .apply import FOLD_COMMANDS, MODEL_COMMANDS, apply
 from .messages import suggest_name
@@ -112,7 +113,7 @@ class Interpreter:
                 col, width = where
         if isinstance(e, FileExistsRefusal):
             message += " (add 'force' to replace it)"
-        if type(e).__name__ == "UnknownPointError" and e.subject:
+        if isinstance(e, UnknownPointError) and e.subject:
             message = suggest_name(e.subject, self.document.points)
         if isinstance(e, SessionFileError):
             # The file's own place first (FILE:LINE:COL), the caret under the path typed here.
@@ -140,7 +141,7 @@ class Interpreter:
         if isinstance(cmd, c.Undo):
             n = cmd.times
             if n > len(self.undo_stack):
-                raise OrigamiError("nothing to undo" if not self.undo_stack else f"only {_commands(len(self.undo_stack))} can be undone", subject=str(n))
+                raise HistoryError("nothing to undo" if not self.undo_stack else f"only {_commands(len(self.undo_stack))} can be undone", subject=str(n))
             for _ in range(n):
                 self.redo_stack.append(self.document)
                 self.document = self.undo_stack.pop()
@@ -148,7 +149,7 @@ class Interpreter:
         if isinstance(cmd, c.Redo):
             n = cmd.times
             if n > len(self.redo_stack):
-                raise OrigamiError("nothing to redo" if not self.redo_stack else f"only {_commands(len(self.redo_stack))} can be redone", subject=str(n))
+                raise HistoryError("nothing to redo" if not self.redo_stack else f"only {_commands(len(self.redo_stack))} can be redone", subject=str(n))
             for _ in range(n):
                 self.undo_stack.append(self.document)
                 self.document = self.redo_stack.pop()
@@ -156,13 +157,13 @@ class Interpreter:
         if isinstance(cmd, c.Show):
             try:
                 ref = resolve(doc, cmd.step, cmd.frame)
-            except IndexError as e:
+            except StepNotFound as e:
                 where = next((s.text for s in cmd.spans[1:]), None)  # the STEP[.FRAME] as typed
-                raise OrigamiError(str(e), subject=where) from None
+                raise StepNotFound(e.message, subject=where) from None
             return Outcome(show=ref, command=cmd)
         if isinstance(cmd, c.Play):
             if cmd.step is not None and not 1 <= cmd.step <= len(doc.steps):
-                raise OrigamiError(f"step {cmd.step} does not exist; {_there_are(len(doc.steps))}", subject=str(cmd.step))
+                raise StepNotFound.step(cmd.step, len(doc.steps))
             return Outcome(play=cmd.step or 0, command=cmd)
         if isinstance(cmd, c.Steps):
             return Outcome(text=steps_text(doc), command=cmd)
@@ -183,7 +184,7 @@ class Interpreter:
                                  overwrite=cmd.force, progress=self.progress)
             except KeyboardInterrupt:
                 # Single-file writers remove their temporary file; nothing sits under the name.
-                raise OrigamiError(f"export interrupted: nothing was written to {cmd.path}", subject=cmd.path) from None
+                raise ExportError(f"export interrupted: nothing was written to {cmd.path}", subject=cmd.path) from None
             return Outcome(text=_written_text(written), written=written, command=cmd)
         if isinstance(cmd, c.Creases):
             from ..display.crease_pattern import render_crease_pattern, sheet_crease_edges
@@ -212,13 +213,13 @@ class Interpreter:
         if isinstance(cmd, c.Load):
             path = self._path(cmd.path)
             if not path.is_file():
-                raise OrigamiError(f"cannot read {cmd.path}: no such file", subject=cmd.path)
+                raise ReadError(f"cannot read {cmd.path}: no such file", subject=cmd.path)
             new = self.load_file(path)
             self._commit(new)
             self.session_path = path
             return Outcome(changed=True, text=f"loaded {cmd.path}: {len(new.steps)} steps, {new.frame_count} frames",
                            show=resolve(new, None, None), command=cmd)
-        raise OrigamiError(f"'{cmd.spans[0].text if cmd.spans else type(cmd).__name__}' cannot run here")
+        raise CommandError(f"'{cmd.spans[0].text if cmd.spans else type(cmd).__name__}' cannot run here")
 
     def _path(self, text: str) -> Path:
         p = Path(os.path.expanduser(text))
@@ -245,7 +246,7 @@ class Interpreter:
     def _replayed(self, data: str | bytes, path, base_dir: Path | None) -> "Interpreter":
         """The fresh interpreter that ran a session's text (see load_text)."""
         if self._depth >= MAX_LOAD_DEPTH:
-            raise OrigamiError(f"sessions load each other more than {MAX_LOAD_DEPTH} deep")
+            raise LimitError(f"sessions load each other more than {MAX_LOAD_DEPTH} deep")
         lines = parse_session(data, path)
         sub = Interpreter(base_dir=Path(path).parent if base_dir is None else base_dir, progress=self.progress, frames=self.frames)
         sub._depth = self._depth + 1
@@ -271,11 +272,7 @@ def _read(path) -> bytes:
     try:
         return Path(path).read_bytes()
     except OSError as e:
-        raise OrigamiError(f"cannot read {path}: {e.strerror or e}") from None
-
-
-def _there_are(n: int) -> str:
-    return "there are no steps yet" if n == 0 else ("there is 1 step" if n == 1 else f"there are {n} steps")
+        raise ReadError(f"cannot read {path}: {e.strerror or e}") from None
 
 
 def _written_text(paths: list[Path]) -> str:

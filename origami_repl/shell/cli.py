@@ -17,7 +17,7 @@ from pathlib import Path
 import click
 
 from .. import __version__
-from ..errors import FileExistsRefusal, OrigamiError, ParseError, SessionFileError
+from ..errors import FileExistsRefusal, OrigamiError, ParseError, SessionFileError, StepNotFound
 from ..exporting import FORMATS
 from ..language.registry import DELAY_MAX, FRAMES_MAX, FRAMES_MIN, SCALE_MAX
 
@@ -85,7 +85,36 @@ def _load(session: str | None, **overrides):
         sys.exit(2)
 
 
-@click.group(invoke_without_command=True, context_settings=_CONTEXT)
+class _Bounded(click.Group):
+    """The command group inside the one error boundary (boundary.py): whatever a subcommand
+    raises past its own handling prints as one line, never a traceback."""
+
+    def invoke(self, ctx: click.Context):
+        from .boundary import EXIT_INTERNAL, EXIT_REFUSED, EXIT_WRITE_FAILED, internal_text, log_traceback, os_error_text
+
+        try:
+            return super().invoke(ctx)
+        except (click.exceptions.ClickException, click.exceptions.Exit, click.exceptions.Abort):
+            raise  # click's own: usage errors and exits already say what they mean
+        except OrigamiError as e:
+            _say_error(str(e))
+            ctx.exit(EXIT_REFUSED)
+        except OSError as e:
+            _say_error(f"cannot go on: {os_error_text(e)}")
+            ctx.exit(EXIT_WRITE_FAILED)
+        except Exception as e:
+            _say_error(internal_text(e, log_traceback(e, f"command line: {' '.join(sys.argv[1:])!r}")))
+            ctx.exit(EXIT_INTERNAL)
+
+
+def _say_error(text: str) -> None:
+    try:
+        click.echo(f"origami-repl: {text}", err=True)
+    except OSError:  # stderr gone too: the exit status is all that is left
+        pass
+
+
+@click.group(cls=_Bounded, invoke_without_command=True, context_settings=_CONTEXT)
 @_version
 @click.option("--resume", is_flag=True, help="Continue the most recent autosaved session.")
 @click.pass_context
@@ -185,7 +214,7 @@ def show(session, where, plain):
     doc, _ = _loaded(drawing, session)
     try:
         ref = resolve(doc, step, frame)
-    except IndexError as e:
+    except StepNotFound as e:
         raise click.BadParameter(str(e), param_hint="STEP[.FRAME]") from None
     mode = "plain" if plain or not sys.stdout.isatty() else detect_colour_mode(os.environ)
     columns, rows = shutil.get_terminal_size((80, 24))

@@ -10,8 +10,6 @@ was. Either way the REPL goes on.
 from __future__ import annotations
 
 import contextlib
-import datetime
-import traceback
 from dataclasses import dataclass
 from pathlib import Path
 from typing import Callable, ContextManager, TextIO
@@ -20,6 +18,7 @@ from ..errors import OrigamiError, SessionFileError
 from ..language import Show, format_error
 from ..language.interpreter import Interpreter, Outcome
 from .autosave import Autosave
+from .boundary import internal_text, log_traceback
 from ..display.preview import sample_spacing
 from . import pictures
 
@@ -131,19 +130,7 @@ class Shell:
         i.document, i.undo_stack[:], i.redo_stack[:], i.session_path = before[0], before[1], before[2], before[3]
 
     def _internal(self, line: str, error: Exception) -> None:
-        logged = self._log(line, error)
-        where = f" (traceback in {self.log})" if logged else ""
-        self.warn(f"internal error: {type(error).__name__}: {error}{where}")
-
-    def _log(self, line: str, error: Exception) -> bool:
-        stamp = datetime.datetime.now().isoformat(timespec="seconds")
-        text = "".join(traceback.format_exception(type(error), error, error.__traceback__))
-        try:
-            with open(self.log, "a", encoding="utf-8") as fh:
-                fh.write(f"--- {stamp} line: {line!r}\n{text}\n")
-            return True
-        except OSError:
-            return False
+        self.warn(internal_text(error, log_traceback(error, f"line: {line!r}", self.log)))
 
     def _save(self) -> None:
         try:

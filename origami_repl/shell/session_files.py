@@ -17,7 +17,7 @@ from pathlib import Path
 from typing import Iterator
 
 from ..document import Document
-from ..errors import OrigamiError, SessionFileError
+from ..errors import ReadError, SessionFileError
 from ..language import format_error
 from ..language.interpreter import Interpreter
 from ..language.tokens import lex
@@ -37,7 +37,7 @@ def default_session() -> Iterator[Path]:
         root = Path(__file__).resolve().parents[2] / "sessions"
     resource = root / DEFAULT_SESSION
     if not resource.is_file():
-        raise OrigamiError(f"the default session {DEFAULT_SESSION} is not installed; name a session file")
+        raise ReadError(f"the default session {DEFAULT_SESSION} is not installed; name a session file")
     with importlib.resources.as_file(resource) as path:
         yield path
 
@@ -51,7 +51,7 @@ def load_session(path: Path, name: str | None = None, *, frames: int | None = No
     try:
         data = Path(path).read_bytes()
     except OSError as e:
-        raise OrigamiError(f"cannot read {name}: {e.strerror or e}") from None
+        raise ReadError(f"cannot read {name}: {e.strerror or e}") from None
     # An override reaches every step, also those of sessions this one loads.
     doc = Interpreter(base_dir=Path(path).parent, frames=frames).load_text(data, name)
     if view is not None:
