@@ -1,8 +1,11 @@
 """The command language: tokens, the command table, parsing, printing, completion, sessions.
 
 Everything a person types at the prompt or writes in a session file goes through here. The
-table in registry.py is the single source for parsing, printing, help, completion and dispatch.
+command table (command_table.py, its machinery in registry.py) is the single source for parsing,
+printing, help, completion and dispatch.
 """
+
+from . import command_table as _command_table  # noqa: F401  (registers the language's commands)
 
 from .commands import (
     DEFAULT_ANGLE,

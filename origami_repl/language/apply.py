@@ -1,5 +1,8 @@
 """What each model-changing command does to a document: pure functions, Document -> Document.
 
+Each is named as its command's `effect` in command_table.py; `apply` runs the one a command's
+spec names.
+
 The fold engine raises in the user's words; nothing here prints. A command either returns the
 whole new document or raises, so the document the caller holds is never half changed.
 """
@@ -48,7 +51,8 @@ def _check_limits(doc: d.Document) -> d.Document:
     return doc
 
 
-def _with_step(doc: d.Document, step, line: str) -> d.Document:
+def add_step(doc: d.Document, step, line: str) -> d.Document:
+    """The document with `step` made by `line` appended, within the session's limits."""
     return _check_limits(doc.with_line(line, sheet=step.end, steps=doc.steps + (step,)))
 
 
@@ -60,112 +64,119 @@ def _set(doc: d.Document, line: str, **settings) -> d.Document:
 
 def apply(doc: d.Document, cmd: c.Command, line: str) -> d.Document:
     """The document after `cmd` (typed as `line`); raises OrigamiError and changes nothing."""
-    s = doc.settings
-    text = cmd.to_text()
-    if isinstance(cmd, c.New):
-        size = d.DEFAULT_SIZE if cmd.size is None else float(cmd.size)
-        return d.Document.new(size, s, doc.log.append(line), corners=cmd.corners or ("A", "B", "C", "D"))
-    if isinstance(cmd, c.PointOn):
-        _free_name(doc, cmd.name)
-        p = point_on(doc.sheet, doc.points, cmd.name, cmd.segment[0], cmd.segment[1], Fraction(cmd.t))
-        return doc.with_line(line, points={**doc.points, cmd.name: p})
-    if isinstance(cmd, c.PointMid):
-        _free_name(doc, cmd.name)
-        p = point_mid(doc.sheet, doc.points, cmd.name, *cmd.pair)
-        return doc.with_line(line, points={**doc.points, cmd.name: p})
-    if isinstance(cmd, c.PointCross):
-        _free_name(doc, cmd.name)
-        p = point_cross(doc.sheet, doc.points, cmd.name, *cmd.first, *cmd.second)
-        return doc.with_line(line, points={**doc.points, cmd.name: p})
-    if isinstance(cmd, c.PointBisect):
-        _free_name(doc, cmd.name)
-        p = point_bisect(doc.sheet, doc.points, cmd.name, cmd.first, cmd.vertex, cmd.last, cmd.line)
-        return doc.with_line(line, points={**doc.points, cmd.name: p})
-    if isinstance(cmd, c.PointSquare):
-        _free_name(doc, cmd.name)
-        p = point_square(doc.sheet, doc.points, cmd.name, cmd.to, cmd.through, cmd.line)
-        return doc.with_line(line, points={**doc.points, cmd.name: p})
-    if isinstance(cmd, c.Diag):
-        step = basic_fold(doc.sheet, doc.points, fold_spec("diag", *cmd.pair, cmd.options), s.frames, text)
-        return _with_step(doc, step, line)
-    if isinstance(cmd, c.Parallel):
-        step = basic_fold(doc.sheet, doc.points, fold_spec("parallel", *cmd.segment, cmd.options), s.frames, text)
-        return _with_step(doc, step, line)
-    if isinstance(cmd, c.Flip):
-        return _with_step(doc, turn_over(doc.sheet, s.frames, text), line)
-    if isinstance(cmd, c.Unfold):
-        if not 1 <= cmd.step <= len(doc.steps):
-            raise StepNotFound.step(cmd.step, len(doc.steps))
-        step = unfold_step(doc.sheet, doc.steps[cmd.step - 1], cmd.step, s.frames, text)
-        return _with_step(doc, step, line)
-    if isinstance(cmd, c.Compound):
-        spec = CompoundSpec(
-            drives=tuple(
-                Drive(tuple(dr.points), fold_spec(dr.kind, dr.pair[0], dr.pair[1], dr.options)) for dr in cmd.drives
-            ),
-            solve=tuple(cmd.solve),
-            onto=tuple(cmd.onto) if cmd.onto else (),
-        )
-        return _with_step(doc, compound_fold(doc.sheet, doc.points, spec, s.frames, text), line)
-    if isinstance(cmd, c.Collapse):
-        return _with_step(doc, _collapse(doc, cmd, text), line)
-    if isinstance(cmd, c.Reverse):
-        step = reverse_fold(doc.sheet, doc.points, *cmd.segment, cmd.mode == "inside", s.frames, text)
-        return _with_step(doc, step, line)
-    if isinstance(cmd, c.Squash):
-        return _with_step(doc, squash_fold(doc.sheet, doc.points, *cmd.pair, s.frames, text), line)
-    if isinstance(cmd, c.Petal):
-        return _with_step(doc, petal_fold(doc.sheet, doc.points, cmd.corner, *cmd.segment, s.frames, text), line)
-    if isinstance(cmd, c.Rabbit):
-        step = rabbit_fold(doc.sheet, doc.points, cmd.first, cmd.ear, cmd.last, cmd.toward, s.frames, text)
-        return _with_step(doc, step, line)
-    if isinstance(cmd, c.Frames):
-        return _set(doc, line, frames=cmd.count)
-    if isinstance(cmd, c.View):
-        return _set(doc, line, view=float(cmd.theta))
-    if isinstance(cmd, c.Interp):
-        return _set(doc, line, interp=cmd.mode)
-    if isinstance(cmd, c.Colors):
-        front = _colour(cmd.front)
-        back = _colour(cmd.back)
-        bg = s.background if cmd.background is None else _colour(cmd.background)
-        return _set(doc, line, front=front, back=back, background=bg)
-    if isinstance(cmd, c.Preview):
-        return _set(doc, line, preview=cmd.enabled)
-    if isinstance(cmd, c.Outlines):
-        return _set(doc, line, outlines=cmd.enabled)
-    if isinstance(cmd, c.Fit):
-        return _set(doc, line, fit=cmd.enabled)
-    raise TypeError(f"{type(cmd).__name__} does not change the model")
+    from .registry import spec_of
+
+    effect = spec_of(cmd).effect
+    if effect is None:
+        raise TypeError(f"{type(cmd).__name__} does not change the model")
+    return effect(doc, cmd, line)
 
 
-MODEL_COMMANDS = (
-    c.New,
-    c.PointOn,
-    c.PointMid,
-    c.PointCross,
-    c.PointBisect,
-    c.PointSquare,
-    c.Diag,
-    c.Parallel,
-    c.Flip,
-    c.Unfold,
-    c.Frames,
-    c.View,
-    c.Interp,
-    c.Colors,
-    c.Preview,
-    c.Outlines,
-    c.Fit,
-    c.Compound,
-    c.Collapse,
-    c.Reverse,
-    c.Squash,
-    c.Petal,
-    c.Rabbit,
-)
+# ---- each command's effect, named in its CommandSpec (command_table.py) ----------------------
+def new_sheet(doc: d.Document, cmd: c.New, line: str) -> d.Document:
+    size = d.DEFAULT_SIZE if cmd.size is None else float(cmd.size)
+    return d.Document.new(size, doc.settings, doc.log.append(line), corners=cmd.corners or ("A", "B", "C", "D"))
 
-FOLD_COMMANDS = (c.Diag, c.Parallel, c.Flip, c.Unfold, c.Compound, c.Collapse, c.Reverse, c.Squash, c.Petal, c.Rabbit)
+
+# How each form of `point` places its point (one command, five forms).
+_PLACE = {
+    c.PointOn: lambda doc, cmd: point_on(doc.sheet, doc.points, cmd.name, cmd.segment[0], cmd.segment[1], Fraction(cmd.t)),
+    c.PointMid: lambda doc, cmd: point_mid(doc.sheet, doc.points, cmd.name, *cmd.pair),
+    c.PointCross: lambda doc, cmd: point_cross(doc.sheet, doc.points, cmd.name, *cmd.first, *cmd.second),
+    c.PointBisect: lambda doc, cmd: point_bisect(doc.sheet, doc.points, cmd.name, cmd.first, cmd.vertex, cmd.last, cmd.line),
+    c.PointSquare: lambda doc, cmd: point_square(doc.sheet, doc.points, cmd.name, cmd.to, cmd.through, cmd.line),
+}
+
+
+def new_point(doc: d.Document, cmd, line: str) -> d.Document:
+    _free_name(doc, cmd.name)
+    p = _PLACE[type(cmd)](doc, cmd)
+    return doc.with_line(line, points={**doc.points, cmd.name: p})
+
+
+def diag(doc: d.Document, cmd: c.Diag, line: str) -> d.Document:
+    step = basic_fold(doc.sheet, doc.points, fold_spec("diag", *cmd.pair, cmd.options), doc.settings.frames, cmd.to_text())
+    return add_step(doc, step, line)
+
+
+def parallel(doc: d.Document, cmd: c.Parallel, line: str) -> d.Document:
+    spec = fold_spec("parallel", *cmd.segment, cmd.options)
+    return add_step(doc, basic_fold(doc.sheet, doc.points, spec, doc.settings.frames, cmd.to_text()), line)
+
+
+def flip(doc: d.Document, cmd: c.Flip, line: str) -> d.Document:
+    return add_step(doc, turn_over(doc.sheet, doc.settings.frames, cmd.to_text()), line)
+
+
+def unfold(doc: d.Document, cmd: c.Unfold, line: str) -> d.Document:
+    if not 1 <= cmd.step <= len(doc.steps):
+        raise StepNotFound.step(cmd.step, len(doc.steps))
+    step = unfold_step(doc.sheet, doc.steps[cmd.step - 1], cmd.step, doc.settings.frames, cmd.to_text())
+    return add_step(doc, step, line)
+
+
+def compound(doc: d.Document, cmd: c.Compound, line: str) -> d.Document:
+    spec = CompoundSpec(
+        drives=tuple(
+            Drive(tuple(dr.points), fold_spec(dr.kind, dr.pair[0], dr.pair[1], dr.options)) for dr in cmd.drives
+        ),
+        solve=tuple(cmd.solve),
+        onto=tuple(cmd.onto) if cmd.onto else (),
+    )
+    return add_step(doc, compound_fold(doc.sheet, doc.points, spec, doc.settings.frames, cmd.to_text()), line)
+
+
+def collapse_creases(doc: d.Document, cmd: c.Collapse, line: str) -> d.Document:
+    return add_step(doc, _collapse(doc, cmd, cmd.to_text()), line)
+
+
+def reverse(doc: d.Document, cmd: c.Reverse, line: str) -> d.Document:
+    step = reverse_fold(doc.sheet, doc.points, *cmd.segment, cmd.mode == "inside", doc.settings.frames, cmd.to_text())
+    return add_step(doc, step, line)
+
+
+def squash(doc: d.Document, cmd: c.Squash, line: str) -> d.Document:
+    return add_step(doc, squash_fold(doc.sheet, doc.points, *cmd.pair, doc.settings.frames, cmd.to_text()), line)
+
+
+def petal(doc: d.Document, cmd: c.Petal, line: str) -> d.Document:
+    step = petal_fold(doc.sheet, doc.points, cmd.corner, *cmd.segment, doc.settings.frames, cmd.to_text())
+    return add_step(doc, step, line)
+
+
+def rabbit(doc: d.Document, cmd: c.Rabbit, line: str) -> d.Document:
+    step = rabbit_fold(doc.sheet, doc.points, cmd.first, cmd.ear, cmd.last, cmd.toward, doc.settings.frames, cmd.to_text())
+    return add_step(doc, step, line)
+
+
+def frames(doc: d.Document, cmd: c.Frames, line: str) -> d.Document:
+    return _set(doc, line, frames=cmd.count)
+
+
+def view(doc: d.Document, cmd: c.View, line: str) -> d.Document:
+    return _set(doc, line, view=float(cmd.theta))
+
+
+def interp(doc: d.Document, cmd: c.Interp, line: str) -> d.Document:
+    return _set(doc, line, interp=cmd.mode)
+
+
+def colors(doc: d.Document, cmd: c.Colors, line: str) -> d.Document:
+    front, back = _colour(cmd.front), _colour(cmd.back)
+    background = doc.settings.background if cmd.background is None else _colour(cmd.background)
+    return _set(doc, line, front=front, back=back, background=background)
+
+
+def preview(doc: d.Document, cmd: c.Preview, line: str) -> d.Document:
+    return _set(doc, line, preview=cmd.enabled)
+
+
+def outlines(doc: d.Document, cmd: c.Outlines, line: str) -> d.Document:
+    return _set(doc, line, outlines=cmd.enabled)
+
+
+def fit(doc: d.Document, cmd: c.Fit, line: str) -> d.Document:
+    return _set(doc, line, fit=cmd.enabled)
 
 
 def _collapse(doc: d.Document, cmd: c.Collapse, text: str):

@@ -9,51 +9,23 @@ come back as an Outcome for the shell to show.
 from __future__ import annotations
 
 import os
-from dataclasses import dataclass, field, replace
+from dataclasses import replace
 from pathlib import Path
 from typing import Callable
 
-import numpy as np
 
 from ..document import Document
-from ..errors import (CommandError, ExportError, FileExistsRefusal, HistoryError, LimitError, OrigamiError, ParseError,
-                      ReadError, SessionFileError, StepNotFound, UnknownPointError)
+from ..errors import (CommandError, FileExistsRefusal, LimitError, OrigamiError, ParseError,
+                      ReadError, SessionFileError, UnknownPointError)
 from . import commands as c
-from .apply import FOLD_COMMANDS, MODEL_COMMANDS, apply
 from .messages import suggest_name
+from .outcome import Outcome
 from .parser import parse_with_comment, span_of
-from .reports import check_report, check_text, help_text, points_text, steps_text
+from .registry import spec_of
 from .session_text import parse_session
-from ..timeline import FrameRef, resolve
+from ..timeline import resolve
 
 MAX_LOAD_DEPTH = 8  # a session loading a session loading ... ends here, not in a loop
-
-
-def _commands(n: int) -> str:
-    return f"{n} command{'' if n == 1 else 's'}"
-
-
-@dataclass
-class Outcome:
-    """What a line did, for the shell to show.
-
-    text: a report to print; show: a frame to preview; play: a step (1-based) or 0 for all;
-    changed: the document changed; quit: the person asked to leave; written: files written;
-    note: what a fold did beyond what it was told, said after its picture (a flap taking the
-    layers lying over it).
-    """
-
-    text: str = ""
-    show: FrameRef | None = None
-    play: int | None = None
-    changed: bool = False
-    quit: bool = False
-    written: list[Path] = field(default_factory=list)
-    command: c.Command | None = None
-    # A picture that is not a frame (the crease pattern): called with the preview's sample
-    # spacing in pixels, so thin lines can be drawn wide enough to survive it.
-    picture: Callable[[float], object] | None = None
-    note: str = ""
 
 
 class Interpreter:
@@ -123,105 +95,25 @@ class Interpreter:
                 col, width = path.column, path.width
         return CommandError(message, column=col, width=width, cause=e)
 
-    def _commit(self, new: Document) -> None:
+    def commit(self, new: Document) -> None:
+        """Make `new` the document, the old one the last undo."""
         self.undo_stack.append(self.document)
         self.redo_stack.clear()
         self.document = new
 
     def _execute(self, cmd: c.Command, line: str) -> Outcome:
+        spec = spec_of(cmd)
+        if spec.effect is None:
+            return spec.action(self, cmd, line)
         doc = self.document
-        if isinstance(cmd, MODEL_COMMANDS):
-            new = apply(doc, cmd, line)
-            self._commit(new)
-            ref = resolve(new, None, None)
-            grew = len(new.steps) > len(doc.steps)
-            note = new.steps[-1].info.get("note", "") if grew else ""
-            return Outcome(changed=True, show=ref if isinstance(cmd, FOLD_COMMANDS + (c.New,)) else None, command=cmd,
-                           note=note)
-        if isinstance(cmd, c.Undo):
-            n = cmd.times
-            if n > len(self.undo_stack):
-                raise HistoryError("nothing to undo" if not self.undo_stack else f"only {_commands(len(self.undo_stack))} can be undone", subject=str(n))
-            for _ in range(n):
-                self.redo_stack.append(self.document)
-                self.document = self.undo_stack.pop()
-            return Outcome(changed=True, text=f"undid {n} command{'s' if n > 1 else ''}", show=resolve(self.document, None, None), command=cmd)
-        if isinstance(cmd, c.Redo):
-            n = cmd.times
-            if n > len(self.redo_stack):
-                raise HistoryError("nothing to redo" if not self.redo_stack else f"only {_commands(len(self.redo_stack))} can be redone", subject=str(n))
-            for _ in range(n):
-                self.undo_stack.append(self.document)
-                self.document = self.redo_stack.pop()
-            return Outcome(changed=True, text=f"redid {n} command{'s' if n > 1 else ''}", show=resolve(self.document, None, None), command=cmd)
-        if isinstance(cmd, c.Show):
-            try:
-                ref = resolve(doc, cmd.step, cmd.frame)
-            except StepNotFound as e:
-                where = next((s.text for s in cmd.spans[1:]), None)  # the STEP[.FRAME] as typed
-                raise StepNotFound(e.message, subject=where) from None
-            return Outcome(show=ref, command=cmd)
-        if isinstance(cmd, c.Play):
-            if cmd.step is not None and not 1 <= cmd.step <= len(doc.steps):
-                raise StepNotFound.step(cmd.step, len(doc.steps))
-            return Outcome(play=cmd.step or 0, command=cmd)
-        if isinstance(cmd, c.Steps):
-            return Outcome(text=steps_text(doc), command=cmd)
-        if isinstance(cmd, c.Check):
-            return Outcome(text=check_text(check_report(doc)), command=cmd)
-        if isinstance(cmd, c.Points):
-            return Outcome(text=points_text(doc), command=cmd)
-        if isinstance(cmd, c.Help):
-            return Outcome(text=help_text(cmd.topic), command=cmd)
-        if isinstance(cmd, c.Quit):
-            return Outcome(quit=True, command=cmd)
-        if isinstance(cmd, c.Export):
-            from ..exporting import export
+        new = spec.effect(doc, cmd, line)
+        self.commit(new)
+        grew = len(new.steps) > len(doc.steps)
+        note = new.steps[-1].info.get("note", "") if grew else ""
+        return Outcome(changed=True, show=resolve(new, None, None) if spec.shows else None, command=cmd, note=note)
 
-            path = self._path(cmd.path)
-            try:
-                written = export(doc, path, cmd.format, scale=cmd.scale, delay=cmd.delay, hold=cmd.hold, loop=cmd.loop,
-                                 overwrite=cmd.force, progress=self.progress)
-            except KeyboardInterrupt:
-                # Single-file writers remove their temporary file; nothing sits under the name.
-                raise ExportError(f"export interrupted: nothing was written to {cmd.path}", subject=cmd.path) from None
-            return Outcome(text=_written_text(written), written=written, command=cmd)
-        if isinstance(cmd, c.Creases):
-            from ..display.crease_pattern import render_crease_pattern, sheet_crease_edges
-            from ..display.export import write_png
-
-            sheet = doc.sheet
-            edges = sheet_crease_edges(sheet)
-            if cmd.path is None:
-                n = len(sheet.creases)
-
-                def picture(spacing: float, sheet=sheet, edges=edges, bg=doc.settings.background):
-                    # Terminal cells sample the picture sparsely: lines as wide as the spacing.
-                    return render_crease_pattern(sheet.paper, sheet.size, edges, bg, width=max(1, int(np.ceil(spacing))))
-
-                return Outcome(text=f"crease pattern: {n} crease edge{'s' if n != 1 else ''}", picture=picture, command=cmd)
-            path = self._path(cmd.path)
-            store = render_crease_pattern(sheet.paper, sheet.size, edges, doc.settings.background)
-            write_png(store, path, cmd.scale or 1, overwrite=cmd.force)
-            return Outcome(text=f"wrote {cmd.path}", written=[path], command=cmd)
-        if isinstance(cmd, c.Save):
-            path = self._path(cmd.path)
-            own = self.session_path is not None and path.resolve() == self.session_path.resolve()
-            save_session(doc, path, overwrite=cmd.force or own)
-            self.session_path = path
-            return Outcome(text=f"saved {len(doc.lines)} lines to {cmd.path}", written=[path], command=cmd)
-        if isinstance(cmd, c.Load):
-            path = self._path(cmd.path)
-            if not path.is_file():
-                raise ReadError(f"cannot read {cmd.path}: no such file", subject=cmd.path)
-            new = self.load_file(path)
-            self._commit(new)
-            self.session_path = path
-            return Outcome(changed=True, text=f"loaded {cmd.path}: {len(new.steps)} steps, {new.frame_count} frames",
-                           show=resolve(new, None, None), command=cmd)
-        raise CommandError(f"'{cmd.spans[0].text if cmd.spans else type(cmd).__name__}' cannot run here")
-
-    def _path(self, text: str) -> Path:
+    def path(self, text: str) -> Path:
+        """A path as typed, from this interpreter's folder (~ expanded)."""
         p = Path(os.path.expanduser(text))
         return p if p.is_absolute() else self.base_dir / p
 
@@ -273,14 +165,6 @@ def _read(path) -> bytes:
         return Path(path).read_bytes()
     except OSError as e:
         raise ReadError(f"cannot read {path}: {e.strerror or e}") from None
-
-
-def _written_text(paths: list[Path]) -> str:
-    if not paths:
-        return "nothing written"
-    if len(paths) == 1:
-        return f"wrote {paths[0]}"
-    return f"wrote {len(paths)} files: {paths[0].name} .. {paths[-1].name} in {paths[0].parent}"
 
 
 def save_session(doc: Document, path: Path, overwrite: bool = False) -> Path:

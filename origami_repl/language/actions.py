@@ -1,0 +1,151 @@
+"""What each session command does: undo and redo, reports, pictures, files.
+
+Each function is named as its command's `action` in command_table.py and is called as
+action(interpreter, command, line) -> Outcome. Unlike a fold's effect (apply.py), an action works
+on the session rather than the model: the undo history, the files on disk, what to show. It
+raises an OrigamiError subclass in the person's words and then has changed nothing.
+"""
+
+from __future__ import annotations
+
+from pathlib import Path
+
+import numpy as np
+
+from ..errors import ExportError, HistoryError, ReadError, StepNotFound
+from ..timeline import resolve
+from . import commands as c
+from .outcome import Outcome
+
+
+def _commands(n: int) -> str:
+    return f"{n} command{'' if n == 1 else 's'}"
+
+
+def _written_text(paths: list[Path]) -> str:
+    if not paths:
+        return "nothing written"
+    if len(paths) == 1:
+        return f"wrote {paths[0]}"
+    return f"wrote {len(paths)} files: {paths[0].name} .. {paths[-1].name} in {paths[0].parent}"
+
+
+def undo(it, cmd: c.Undo, line: str) -> Outcome:
+    n = cmd.times
+    if n > len(it.undo_stack):
+        said = "nothing to undo" if not it.undo_stack else f"only {_commands(len(it.undo_stack))} can be undone"
+        raise HistoryError(said, subject=str(n))
+    for _ in range(n):
+        it.redo_stack.append(it.document)
+        it.document = it.undo_stack.pop()
+    return Outcome(changed=True, text=f"undid {_commands(n)}", show=resolve(it.document, None, None), command=cmd)
+
+
+def redo(it, cmd: c.Redo, line: str) -> Outcome:
+    n = cmd.times
+    if n > len(it.redo_stack):
+        said = "nothing to redo" if not it.redo_stack else f"only {_commands(len(it.redo_stack))} can be redone"
+        raise HistoryError(said, subject=str(n))
+    for _ in range(n):
+        it.undo_stack.append(it.document)
+        it.document = it.redo_stack.pop()
+    return Outcome(changed=True, text=f"redid {_commands(n)}", show=resolve(it.document, None, None), command=cmd)
+
+
+def show(it, cmd: c.Show, line: str) -> Outcome:
+    try:
+        ref = resolve(it.document, cmd.step, cmd.frame)
+    except StepNotFound as e:
+        where = next((s.text for s in cmd.spans[1:]), None)  # the STEP[.FRAME] as typed
+        raise StepNotFound(e.message, subject=where) from None
+    return Outcome(show=ref, command=cmd)
+
+
+def play(it, cmd: c.Play, line: str) -> Outcome:
+    if cmd.step is not None and not 1 <= cmd.step <= len(it.document.steps):
+        raise StepNotFound.step(cmd.step, len(it.document.steps))
+    return Outcome(play=cmd.step or 0, command=cmd)
+
+
+def steps(it, cmd: c.Steps, line: str) -> Outcome:
+    from .reports import steps_text
+
+    return Outcome(text=steps_text(it.document), command=cmd)
+
+
+def check(it, cmd: c.Check, line: str) -> Outcome:
+    from .reports import check_report, check_text
+
+    return Outcome(text=check_text(check_report(it.document)), command=cmd)
+
+
+def points(it, cmd: c.Points, line: str) -> Outcome:
+    from .reports import points_text
+
+    return Outcome(text=points_text(it.document), command=cmd)
+
+
+def help_(it, cmd: c.Help, line: str) -> Outcome:
+    from .reports import help_text
+
+    return Outcome(text=help_text(cmd.topic), command=cmd)
+
+
+def quit_(it, cmd: c.Quit, line: str) -> Outcome:
+    return Outcome(quit=True, command=cmd)
+
+
+def export(it, cmd: c.Export, line: str) -> Outcome:
+    from ..exporting import export as write
+
+    path = it.path(cmd.path)
+    try:
+        written = write(it.document, path, cmd.format, scale=cmd.scale, delay=cmd.delay, hold=cmd.hold, loop=cmd.loop,
+                        overwrite=cmd.force, progress=it.progress)
+    except KeyboardInterrupt:
+        # Single-file writers remove their temporary file; nothing sits under the name.
+        raise ExportError(f"export interrupted: nothing was written to {cmd.path}", subject=cmd.path) from None
+    return Outcome(text=_written_text(written), written=written, command=cmd)
+
+
+def creases(it, cmd: c.Creases, line: str) -> Outcome:
+    from ..display.crease_pattern import render_crease_pattern, sheet_crease_edges
+    from ..display.export import write_png
+
+    doc = it.document
+    sheet = doc.sheet
+    edges = sheet_crease_edges(sheet)
+    if cmd.path is None:
+        n = len(sheet.creases)
+
+        def picture(spacing: float, sheet=sheet, edges=edges, bg=doc.settings.background):
+            # Terminal cells sample the picture sparsely: lines as wide as the spacing.
+            return render_crease_pattern(sheet.paper, sheet.size, edges, bg, width=max(1, int(np.ceil(spacing))))
+
+        return Outcome(text=f"crease pattern: {n} crease edge{'s' if n != 1 else ''}", picture=picture, command=cmd)
+    path = it.path(cmd.path)
+    store = render_crease_pattern(sheet.paper, sheet.size, edges, doc.settings.background)
+    write_png(store, path, cmd.scale or 1, overwrite=cmd.force)
+    return Outcome(text=f"wrote {cmd.path}", written=[path], command=cmd)
+
+
+def save(it, cmd: c.Save, line: str) -> Outcome:
+    from .interpreter import save_session
+
+    doc = it.document
+    path = it.path(cmd.path)
+    own = it.session_path is not None and path.resolve() == it.session_path.resolve()
+    save_session(doc, path, overwrite=cmd.force or own)
+    it.session_path = path
+    return Outcome(text=f"saved {len(doc.lines)} lines to {cmd.path}", written=[path], command=cmd)
+
+
+def load(it, cmd: c.Load, line: str) -> Outcome:
+    path = it.path(cmd.path)
+    if not path.is_file():
+        raise ReadError(f"cannot read {cmd.path}: no such file", subject=cmd.path)
+    new = it.load_file(path)
+    it.commit(new)
+    it.session_path = path
+    return Outcome(changed=True, text=f"loaded {cmd.path}: {len(new.steps)} steps, {new.frame_count} frames",
+                   show=resolve(new, None, None), command=cmd)
