@@ -10,7 +10,7 @@ from __future__ import annotations
 from pathlib import Path
 from typing import Callable
 
-from .atomic import atomic_write_text
+from .atomic import atomic_path
 from .display import export as images
 from .display.preview import preview_text
 from .document import Document
@@ -83,17 +83,20 @@ def export(
         return [write_fold(doc, path, overwrite=overwrite)]
     frames = iter_frames(doc)
     if fmt == "text":
-        texts = []
-        for i, store in enumerate(frames, start=1):
-            texts.append(f"# frame {i}\n" + preview_text(store, 64, 32, "plain", background=doc.settings.background))
-            if progress:
-                progress(i, doc.frame_count)
-        return [atomic_write_text(path, "".join(texts), overwrite=overwrite)]
+        # Frame by frame into the temporary file: the text is never all in memory at once.
+        with atomic_path(path, overwrite) as temporary:
+            with open(temporary, "w", encoding="utf-8", newline="\n") as fh:
+                for i, store in enumerate(frames, start=1):
+                    fh.write(f"# frame {i}\n" + preview_text(store, 64, 32, "plain", background=doc.settings.background))
+                    if progress:
+                        progress(i, doc.frame_count)
+        return [path]
     try:
         if fmt == "png":
             if path.exists() and not path.is_dir():
                 raise ExportError(f"{path} is a file; a PNG sequence needs a folder", subject=str(path))
-            return images.write_png_sequence(frames, path, scale=scale, progress=progress, overwrite=overwrite)
+            return images.write_png_sequence(frames, path, scale=scale, progress=progress, overwrite=overwrite,
+                                             count=doc.frame_count)
         delays = key_frame_delays(doc, delay, hold)
         if fmt == "gif":
             return [images.write_gif(frames, path, delay_ms=delays, loop=loop, scale=scale, progress=progress, overwrite=overwrite)]

@@ -5,31 +5,32 @@ os.replace only once complete, so no half-written file ever sits under a final n
 goes wrong (an error, a full disk, Ctrl-C). Existing files are kept unless overwrite=True.
 
 A frame store holds at most 512 colours, each exactly representable in 24 bits, so PNG and APNG
-are exact. GIF gets a palette built from the colours the frames actually use, never dithered or
-approximated; more than 256 distinct colours cannot be a GIF and fail with a LimitError.
+are exact. A GIF frame gets a palette of the colours it actually uses, never dithered or
+approximated; a frame changing more than 256 distinct colours at once cannot be a GIF and fails
+with a LimitError. Animations are written one frame at a time (animation_files.py): memory stays
+flat however many frames there are.
 
 Animations: `delay_ms` per frame (one for all, or one for each frame, as `export ... hold MS`
 gives key frames longer); `loop` is how many times the animation plays, 0 = forever.
 GIF stores delays in hundredths of a second, so its delay is rounded to the nearest 10 ms.
-Pillow merges a frame identical to the one before it into that frame, adding their delays:
-the file has fewer frames but plays exactly the same.
+A frame identical to the one before it is merged into that frame, adding their delays: the file
+has fewer frames but plays exactly the same.
 """
 
 from __future__ import annotations
 
-import os
-from collections.abc import Callable, Iterable, Iterator, Sequence
+from collections.abc import Callable, Iterable, Sequence
 from pathlib import Path
 
 import numpy as np
 from PIL import Image
 
-from origami_repl.display.framestore import LEVEL_TO_BYTE, LEVELS, FrameStore
+from origami_repl.display.animation_files import GifStream, ApngStream
+from origami_repl.display.framestore import LEVELS, FrameStore
 from origami_repl.atomic import atomic_path, refuse_existing
-from origami_repl.errors import LimitError, OrigamiError
+from origami_repl.errors import OrigamiError
 
 MAX_SCALE = 16
-GIF_COLOURS = 256
 
 # Pillow hands an image's memory back to the system when the image goes (its block cache holds
 # none by default), so each frame's image was fresh memory faulted in page by page: about 60 us
@@ -76,16 +77,6 @@ def to_image(store: FrameStore, scale: int = 1) -> Image.Image:
     return Image.frombytes("RGB", (pixels.shape[1], pixels.shape[0]), pixels, "raw", "RGBX")
 
 
-def _frames_list(frames: Iterable[FrameStore]) -> list[FrameStore]:
-    frames = list(frames)
-    if not frames:
-        raise ValueError("no frames to write")
-    for frame in frames:
-        if not isinstance(frame, FrameStore):
-            raise TypeError(f"frames must be FrameStore objects, got {type(frame).__name__}")
-    return frames
-
-
 def _check_timing(delay_ms, loop: int, count: int) -> list[int]:
     """Each frame's delay in milliseconds: `delay_ms` is one for every frame, or one per frame
     (a longer one holds a key frame on screen)."""
@@ -122,23 +113,31 @@ def sequence_names(count: int, prefix: str = "frame") -> list[str]:
 
 def write_png_sequence(frames: Iterable[FrameStore], directory, prefix: str = "frame",
                        scale: int = 1, progress: Progress | None = None, *,
-                       overwrite: bool = False) -> list[Path]:
+                       overwrite: bool = False, count: int | None = None) -> list[Path]:
     """Write frames as numbered PNGs in `directory` (created if missing); returns their paths.
 
-    Every name is checked before anything is written, so a refusal leaves nothing half-done.
-    On Ctrl-C the frame in progress is discarded and ExportInterrupted carries the finished
-    files; any other error propagates as it is, the files written before it complete.
+    `frames` may be a generator drawing them, one at a time, if `count` says how many it gives
+    (the names' width depends on it). Every name is checked before anything is written or
+    drawn, so a refusal leaves nothing half-done. On Ctrl-C the frame in progress is discarded
+    and ExportInterrupted carries the finished files; any other error propagates as it is, the
+    files written before it complete.
     """
-    frames = _frames_list(frames)
+    if count is None:
+        frames = list(frames)
+        count = len(frames)
+    if count < 1:
+        raise ValueError("no frames to write")
     scale = _check_scale(scale)
     folder = Path(directory)
-    paths = [folder / name for name in sequence_names(len(frames), prefix)]
+    paths = [folder / name for name in sequence_names(count, prefix)]
     for path in paths:
         refuse_existing(path, overwrite)
     folder.mkdir(parents=True, exist_ok=True)
     written: list[Path] = []
     try:
         for frame, path in zip(frames, paths):
+            if not isinstance(frame, FrameStore):
+                raise TypeError(f"frames must be FrameStore objects, got {type(frame).__name__}")
             write_png(frame, path, scale, overwrite=overwrite)
             written.append(path)
             _report(progress, len(written), len(paths))
@@ -156,73 +155,60 @@ def _colour_codes(store: FrameStore) -> np.ndarray:
     return levels[..., 0] * LEVELS * LEVELS + levels[..., 1] * LEVELS + levels[..., 2]
 
 
-def _gif_palette(codes: list[np.ndarray]) -> tuple[np.ndarray, np.ndarray]:
-    """The exact palette of all frames: (colours (m,) codes used, lookup code -> index)."""
-    used = np.flatnonzero(np.bincount(np.concatenate([c.ravel() for c in codes]),
-                                      minlength=LEVELS**3))
-    if used.size > GIF_COLOURS:
-        raise LimitError(
-            f"these frames use {used.size} colours and a GIF holds at most {GIF_COLOURS}; "
-            "export PNG or APNG instead"
-        )
-    lookup = np.zeros(LEVELS**3, dtype=np.uint8)
-    lookup[used] = np.arange(used.size)
-    return used, lookup
+def _delays(delay_ms, loop: int, count: int | None):
+    """Each frame's delay: `delay_ms` for every frame, or one for each (then the count)."""
+    if isinstance(delay_ms, (int, np.integer, bool)):
+        _check_timing(delay_ms, loop, 1)
+        return None, int(delay_ms)
+    delays = list(delay_ms)
+    return _check_timing(delays, loop, len(delays) if count is None else count), None
+
+
+def _stream(kind, frames: Iterable[FrameStore], path, delay_ms, loop: int, scale: int,
+            progress: Progress | None, overwrite: bool, count: int | None) -> Path:
+    """Draw, compare and encode the frames one at a time into a GifStream or ApngStream."""
+    scale = _check_scale(scale)
+    if count is None and hasattr(frames, "__len__"):
+        count = len(frames)
+    delays, every = _delays(delay_ms, loop, count)
+    total = len(delays) if delays is not None else (count if count is not None else
+                                                    (len(frames) if hasattr(frames, "__len__") else 0))
+    path = Path(path)
+    with atomic_path(path, overwrite) as temporary:  # an existing file is refused before any work
+        with open(temporary, "wb") as fh:
+            stream = None
+            done = 0
+            for done, frame in enumerate(frames, start=1):
+                if not isinstance(frame, FrameStore):
+                    raise TypeError(f"frames must be FrameStore objects, got {type(frame).__name__}")
+                if delays is not None and done > len(delays):
+                    raise ValueError(f"delay_ms lists {len(delays)} delays for more than {len(delays)} frames")
+                codes = _colour_codes(frame)
+                if stream is None:
+                    stream = kind(fh, (codes.shape[1], codes.shape[0]), scale, loop)
+                stream.add(codes, every if delays is None else delays[done - 1])
+                _report(progress, done, max(total, done))
+            if stream is None:
+                raise ValueError("no frames to write")
+            if delays is not None and done != len(delays):
+                raise ValueError(f"delay_ms lists {len(delays)} delays for {done} frames")
+            stream.close()
+    return path
 
 
 def write_gif(frames: Iterable[FrameStore], path, delay_ms: int | Sequence[int] = 80, loop: int = 0,
               scale: int = 1, progress: Progress | None = None, *,
-              overwrite: bool = False) -> Path:
-    """Write frames as an animated GIF with an exact palette; returns the path written.
-
-    `progress(done, total)` is called as each frame has been converted for the encoder.
+              overwrite: bool = False, count: int | None = None) -> Path:
+    """Write frames as an animated GIF with exact colours, one frame at a time (memory does not
+    grow with their number); returns the path written. `frames` may be any iterable, a
+    generator drawing them included; `count` says how many there are for `progress(done,
+    total)`, called as each frame is encoded, when neither the frames nor delay_ms tell.
     """
-    frames = _frames_list(frames)
-    scale = _check_scale(scale)
-    delays = _check_timing(delay_ms, loop, len(frames))
-    hundredths = [max(1, (d + 5) // 10) for d in delays]  # nearest hundredth, halves rounded up
-    codes = [_colour_codes(frame) for frame in frames]
-    used, lookup = _gif_palette(codes)
-    rgb = np.stack([LEVEL_TO_BYTE[(used >> 6) & 7], LEVEL_TO_BYTE[(used >> 3) & 7],
-                    LEVEL_TO_BYTE[used & 7]], axis=1)
-    flat_palette = rgb.astype(np.uint8).ravel().tolist()
-    images = []
-    for done, code in enumerate(codes, start=1):
-        pixels = _scaled(lookup[code], scale)
-        image = Image.frombytes("P", (pixels.shape[1], pixels.shape[0]), pixels.tobytes())
-        image.putpalette(flat_palette)
-        images.append(image)
-        _report(progress, done, len(codes))
-    # optimize=False: write the palette exactly as built here rather than let Pillow remap it.
-    options = {"save_all": True, "append_images": images[1:], "duration": [h * 10 for h in hundredths],
-               "optimize": False}
-    # GIF's loop count is extra plays after the first; no count at all means play once.
-    if loop == 0:
-        options["loop"] = 0
-    elif loop > 1:
-        options["loop"] = loop - 1
-    path = Path(path)
-    with atomic_path(path, overwrite) as temporary:
-        images[0].save(temporary, format="GIF", **options)
-    return path
+    return _stream(GifStream, frames, path, delay_ms, loop, scale, progress, overwrite, count)
 
 
 def write_apng(frames: Iterable[FrameStore], path, delay_ms: int | Sequence[int] = 80, loop: int = 0,
                scale: int = 1, progress: Progress | None = None, *,
-               overwrite: bool = False) -> Path:
-    """Write frames as an animated PNG (exact colours) via Pillow; returns the path written.
-
-    `progress(done, total)` is called as each frame has been converted for the encoder.
-    """
-    frames = _frames_list(frames)
-    scale = _check_scale(scale)
-    delays = _check_timing(delay_ms, loop, len(frames))
-    images = []
-    for done, frame in enumerate(frames, start=1):
-        images.append(to_image(frame, scale))
-        _report(progress, done, len(frames))
-    path = Path(path)
-    with atomic_path(path, overwrite) as temporary:
-        images[0].save(temporary, format="PNG", save_all=True, append_images=images[1:],
-                       duration=delays, loop=loop, default_image=False)
-    return path
+               overwrite: bool = False, count: int | None = None) -> Path:
+    """Write frames as an animated PNG (exact colours), one frame at a time; as write_gif."""
+    return _stream(ApngStream, frames, path, delay_ms, loop, scale, progress, overwrite, count)

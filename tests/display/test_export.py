@@ -1,3 +1,4 @@
+import io
 """Exports of the frame store (paper section 5's 512-colour display) read back with Pillow."""
 
 import os
@@ -136,12 +137,34 @@ def fail_midway(exception):
     return save
 
 
+class _FailingFile(io.FileIO):
+    """A file that takes the first writes and fails on the third, as a disk filling up would."""
+
+    def __init__(self, path, mode, exception):
+        super().__init__(path, mode.replace("b", ""))
+        self.exception, self.writes = exception, 0
+
+    def write(self, data):
+        self.writes += 1
+        if self.writes == 3:
+            raise self.exception
+        return super().write(data)
+
+
+def fail_writes_midway(monkeypatch, exception):
+    """Every way the writers write fails partway: Pillow's own saving (single PNGs) and the
+    files the animation writers stream their frames into."""
+    monkeypatch.setattr(Image.Image, "save", fail_midway(exception))
+    monkeypatch.setattr("origami_repl.display.export.open",
+                        lambda path, mode="r", *a, **k: _FailingFile(path, mode, exception), raising=False)
+
+
 @pytest.mark.parametrize("exception", [OSError("disk full"), KeyboardInterrupt()])
 @pytest.mark.parametrize("writer", ["png", "gif", "apng"])
 def test_a_failed_write_leaves_no_file_and_no_temporary(tmp_path, monkeypatch, writer,
                                                         exception):
     """Atomic writes: nothing under the final name, no temporary left, the error re-raised."""
-    monkeypatch.setattr(Image.Image, "save", fail_midway(exception))
+    fail_writes_midway(monkeypatch, exception)
     frames = folding_frames(2)
     target = tmp_path / f"out.{writer}"
     with pytest.raises(type(exception)):
@@ -158,7 +181,7 @@ def test_a_failed_overwrite_keeps_the_old_file(tmp_path, monkeypatch):
     """With overwrite=True the old file stays whole until the new one is complete."""
     path = tmp_path / "anim.gif"
     path.write_bytes(b"the old animation")
-    monkeypatch.setattr(Image.Image, "save", fail_midway(OSError("disk full")))
+    fail_writes_midway(monkeypatch, OSError("disk full"))
     with pytest.raises(OSError):
         write_gif(folding_frames(2), path, overwrite=True)
     assert path.read_bytes() == b"the old animation"
@@ -324,3 +347,35 @@ def test_animation_arguments_are_checked(tmp_path):
         write_gif(folding_frames(2), tmp_path / "a.gif", loop=-1)
     assert os.listdir(tmp_path) == []
     assert export.MAX_SCALE == 16
+
+
+@pytest.mark.parametrize("writer, suffix", [(write_gif, "gif"), (write_apng, "png")])
+def test_animations_are_written_one_frame_at_a_time(tmp_path, writer, suffix):
+    """Memory does not grow with the frame count (issue 18): drawn frames are let go as soon as
+    they are encoded, so at most the frame last written and the one waiting are held."""
+    import gc
+    import weakref
+
+    class Tracked(FrameStore):  # FrameStore has slots; this one can be watched with a weakref
+        pass
+
+    a, b = folding_frames(2)
+    alive = [0]
+    most = 0
+
+    def gone():
+        alive[0] -= 1
+
+    def frames():
+        nonlocal most
+        for i in range(40):
+            store = Tracked(np.array((a if i % 3 else b).planes))  # a fresh copy each time
+            alive[0] += 1
+            weakref.finalize(store, gone)
+            gc.collect()
+            most = max(most, alive[0])
+            yield store
+
+    pixels, durations, _ = read_frames(writer(frames(), tmp_path / f"a.{suffix}", delay_ms=20, count=40))
+    assert most <= 2
+    assert sum(durations) == 40 * 20 and len(pixels) == 27  # b, a a, b, a a, ...: 14 b + 13 runs of a
