@@ -43,14 +43,25 @@ class ParseError(OrigamiError):
         self.width = max(1, width)
 
 
+class UnknownCommandError(ParseError):
+    """A line whose first word is no command. `close` is the command it is probably a typo of
+    (None when none is near): a file whose first line is such a line is likely no session."""
+
+    def __init__(self, message: str, *, column: int, width: int = 1, subject: str | None = None,
+                 close: str | None = None):
+        super().__init__(message, column=column, width=width, subject=subject)
+        self.close = close
+
+
 class SessionFileError(OrigamiError):
     """An error at a line of a session file: FILE:LINE:COL: message."""
 
-    def __init__(self, message: str, *, path: str, line: int, column: int):
+    def __init__(self, message: str, *, path: str, line: int, column: int, text: str | None = None):
         super().__init__(message)
         self.path = path
         self.line = line
         self.column = column
+        self.text = text  # the line as written, for a picture with a caret; None: not to be shown
 
     def __str__(self) -> str:
         return f"{self.path}:{self.line}:{self.column}: {self.message}"

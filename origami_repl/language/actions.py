@@ -12,7 +12,7 @@ from pathlib import Path
 
 import numpy as np
 
-from ..errors import ExportError, HistoryError, ReadError, StepNotFound
+from ..errors import ExportError, HistoryError, StepNotFound
 from ..timeline import resolve
 from . import commands as c
 from .outcome import Outcome
@@ -142,9 +142,7 @@ def save(it, cmd: c.Save, line: str) -> Outcome:
 
 def load(it, cmd: c.Load, line: str) -> Outcome:
     path = it.path(cmd.path)
-    if not path.is_file():
-        raise ReadError(f"cannot read {cmd.path}: no such file", subject=cmd.path)
-    new = it.load_file(path)
+    new = it.load_file(path)  # a missing file, a folder, a device or a pipe: refused by name
     it.commit(new)
     it.session_path = path
     return Outcome(changed=True, text=f"loaded {cmd.path}: {len(new.steps)} steps, {new.frame_count} frames",

@@ -401,7 +401,7 @@ SPECS: tuple[CommandSpec, ...] = (
         "show 3.5",
         c.Show,
         (Optional(StepFrame("step", "frame", doc="a step, or a frame of a step (whole numbers from 1)")),),
-        action=actions.show,
+        action=actions.show, replayed="skip",
     ),
     CommandSpec(
         "play",
@@ -410,20 +410,20 @@ SPECS: tuple[CommandSpec, ...] = (
         "play 3",
         c.Play,
         (Optional(Integer("step", "STEP", noun="the step number", lo=1, doc="the step to play")),),
-        action=actions.play,
+        action=actions.play, replayed="skip",
     ),
-    CommandSpec("steps", "List the steps so far.", "Lists every step with its number.\nExample: steps", "steps", c.Steps, action=actions.steps),
+    CommandSpec("steps", "List the steps so far.", "Lists every step with its number.\nExample: steps", "steps", c.Steps, action=actions.steps, replayed="skip"),
     CommandSpec(
         "check",
         "Check the model for problems.",
         "Checks the model as it is now and reports anything wrong.\nExample: check",
         "check",
         c.Check,
-        action=actions.check,
+        action=actions.check, replayed="skip",
     ),
     CommandSpec(
         "points", "List the named points.", "Lists every named point.\nExample: points", "points", c.Points,
-        action=actions.points,
+        action=actions.points, replayed="skip",
     ),
     CommandSpec(
         "export",
@@ -459,7 +459,7 @@ SPECS: tuple[CommandSpec, ...] = (
                 noun="export option",
             ),
         ),
-        action=actions.export,
+        action=actions.export, replayed="skip",
     ),
     CommandSpec(
         "creases",
@@ -480,7 +480,7 @@ SPECS: tuple[CommandSpec, ...] = (
                 noun="creases option",
             ),
         ),
-        action=actions.creases,
+        action=actions.creases, replayed="skip",
     ),
     CommandSpec(
         "save",
@@ -490,7 +490,7 @@ SPECS: tuple[CommandSpec, ...] = (
         "save crane.ori",
         c.Save,
         (Path("path", doc="the session file"), Options(Flag("force", "force", doc="overwrite an existing file"), noun="save option")),
-        action=actions.save,
+        action=actions.save, replayed="skip",
     ),
     CommandSpec(
         "load",
@@ -526,9 +526,9 @@ SPECS: tuple[CommandSpec, ...] = (
         "help diag",
         c.Help,
         (Optional(Topic("topic", doc="a command name")),),
-        action=actions.help_,
+        action=actions.help_, replayed="skip",
     ),
-    CommandSpec("quit", "Leave origami-repl.", "Leaves the program.\nExample: quit", "quit", c.Quit, aliases=("exit",), action=actions.quit_),
+    CommandSpec("quit", "Leave origami-repl.", "Leaves the program.\nExample: quit", "quit", c.Quit, aliases=("exit",), action=actions.quit_, replayed="stop"),
 )
 
 for _spec in SPECS:

@@ -15,17 +15,34 @@ from typing import Callable
 
 
 from ..document import Document
-from ..errors import (CommandError, FileExistsRefusal, LimitError, OrigamiError, ParseError,
-                      ReadError, SessionFileError, UnknownPointError)
+from ..errors import (CommandError, FileExistsRefusal, LimitError, OrigamiError, ParseError, SessionFileError,
+                      UnknownPointError)
 from . import commands as c
 from .messages import suggest_name
 from .outcome import Outcome
 from .parser import parse_with_comment, span_of
 from .registry import spec_of
-from .session_text import parse_session
+from .session_text import parse_session, read_session_file
 from ..timeline import resolve
 
 MAX_LOAD_DEPTH = 8  # a session loading a session loading ... ends here, not in a loop
+# Commands one replay runs at most, those of every session it loads included: as many as one
+# session can hold lines, so any single session replays, while a file of 20,000 `load crane.ori`
+# lines (a million folds) or sessions loading each other ten times over stop at once.
+MAX_REPLAY_COMMANDS = 20000
+
+
+class _Budget:
+    """The commands left to one replay, shared by every session it loads."""
+
+    def __init__(self, total: int = MAX_REPLAY_COMMANDS):
+        self.left = total
+
+    def spend(self) -> None:
+        if self.left <= 0:
+            raise LimitError(f"a replay runs at most {MAX_REPLAY_COMMANDS:,} commands, those of the sessions "
+                             "it loads included")
+        self.left -= 1
 
 
 class Interpreter:
@@ -49,6 +66,7 @@ class Interpreter:
         self.redo_stack: list[Document] = []
         self.session_path: Path | None = None
         self._depth = 0
+        self._budget: _Budget | None = None  # set while a session replays
 
     # ---- one line -----------------------------------------------------------------------------
     def run_line(self, line: str) -> Outcome:
@@ -120,13 +138,13 @@ class Interpreter:
     # ---- whole sessions -----------------------------------------------------------------------
     def load_file(self, path: Path, base_dir: Path | None = None) -> Document:
         """The document a session file builds, from a fresh sheet. Raises SessionFileError."""
-        return self.load_text(_read(path), path, base_dir)
+        return self.load_text(read_session_file(path), path, base_dir)
 
     def resume_file(self, path: Path, base_dir: Path | None = None) -> Document:
         """Continue a session file as if its lines had been typed here: its document becomes
         this interpreter's, and `undo` steps back through its commands one by one (as after
         typing them; `load` undoes as one command). Raises SessionFileError, changing nothing."""
-        sub = self._replayed(_read(path), path, base_dir)
+        sub = self._replayed(read_session_file(path), path, base_dir)
         self.document, self.undo_stack, self.redo_stack = sub.document, sub.undo_stack, []
         return self.document
 
@@ -142,29 +160,24 @@ class Interpreter:
         lines = parse_session(data, path)
         sub = Interpreter(base_dir=Path(path).parent if base_dir is None else base_dir, progress=self.progress, frames=self.frames)
         sub._depth = self._depth + 1
+        sub._budget = self._budget or _Budget()
         for sl in lines:
-            if sl.command is None:
+            replayed = spec_of(sl.command).replayed if sl.command is not None else "skip"
+            if replayed == "skip":
+                # Comments, views of the model and writes: a session file is data and writes
+                # nothing when it is replayed (exports are asked for at the prompt or with
+                # replay --out); the line is kept as written.
                 sub.document = sub.document.with_line(sl.text)
                 continue
-            if isinstance(sl.command, (c.Show, c.Play, c.Steps, c.Check, c.Points, c.Help, c.Export, c.Save, c.Creases)):
-                # Views of the model, and writes: a session file is data and writes nothing when
-                # it is replayed (exports are asked for at the prompt or with replay --out).
-                sub.document = sub.document.with_line(sl.text)
-                continue
-            if isinstance(sl.command, c.Quit):
+            if replayed == "stop":
                 break
             try:
+                sub._budget.spend()
                 sub.execute(sl.command, sl.text)
-            except (CommandError, ParseError) as e:
-                raise SessionFileError(e.message, path=str(path), line=sl.number, column=e.column) from None
+            except (CommandError, ParseError, LimitError) as e:
+                raise SessionFileError(e.message, path=str(path), line=sl.number, column=getattr(e, "column", 1),
+                                       text=sl.text) from None
         return sub
-
-
-def _read(path) -> bytes:
-    try:
-        return Path(path).read_bytes()
-    except OSError as e:
-        raise ReadError(f"cannot read {path}: {e.strerror or e}") from None
 
 
 def save_session(doc: Document, path: Path, overwrite: bool = False) -> Path:

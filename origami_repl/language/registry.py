@@ -13,9 +13,9 @@ from dataclasses import dataclass, field
 from fractions import Fraction
 from typing import Callable
 
-from ..errors import ParseError
+from ..errors import UnknownCommandError
 from .grammar import Element, Seq
-from .messages import did_you_mean, quote
+from .messages import closest, quote
 from .tokens import Span
 
 FRAMES_MIN, FRAMES_MAX = 2, 10000
@@ -50,10 +50,15 @@ class CommandSpec:
     effect: Callable | None = field(default=None, compare=False)
     action: Callable | None = field(default=None, compare=False)
     shows: bool = False
+    # What a session file replaying it does: "run" it, "skip" it (views of the model and writes,
+    # which a replayed file must not do; the line stays in the session) or "stop" there (quit).
+    replayed: str = "run"
 
     def __post_init__(self):
         if (self.effect is None) == (self.action is None):
             raise TypeError(f"command '{self.name}' needs exactly one of effect= or action=")
+        if self.replayed not in ("run", "skip", "stop"):
+            raise ValueError(f"command '{self.name}': replayed must be run, skip or stop")
 
     @property
     def grammar(self) -> Seq:
@@ -153,11 +158,10 @@ def spec_of(command) -> CommandSpec:
         raise TypeError(f"{cls.__name__} is not a command of the language") from None
 
 
-def unknown_command(tok: Span) -> ParseError:
+def unknown_command(tok: Span) -> UnknownCommandError:
     """"unknown command 'daig'; did you mean 'diag'?" at the token."""
-    hint = did_you_mean(tok.text, _BY_WORD)
-    if not hint:
-        hint = "; type 'help' for the list of commands"
-    return ParseError(
-        f"unknown command {quote(tok.text)}{hint}", column=tok.column, width=tok.width, subject=tok.text
+    close = closest(tok.text, _BY_WORD)
+    hint = f"; did you mean '{close}'?" if close else "; type 'help' for the list of commands"
+    return UnknownCommandError(
+        f"unknown command {quote(tok.text)}{hint}", column=tok.column, width=tok.width, subject=tok.text, close=close
     )

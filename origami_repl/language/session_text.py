@@ -8,17 +8,22 @@ spacing as they were), so load then save changes nothing.
 from __future__ import annotations
 
 import os
+import stat
 from dataclasses import dataclass
 
-from ..errors import ParseError, SessionFileError
+from ..errors import ParseError, ReadError, SessionFileError, UnknownCommandError
 from .commands import Command
 from .parser import parse_with_comment, to_text
 from .tokens import MAX_LINE_LENGTH
 
 # A session is typed by a person; 20000 lines is far beyond any model and bounds replay time.
 MAX_SESSION_LINES = 20000
+# The most bytes a session can hold: every line at its longest, each character four UTF-8 bytes,
+# a line break (CR LF) after each, and a byte-order mark. Reading stops one byte past it.
+MAX_SESSION_BYTES = MAX_SESSION_LINES * (4 * MAX_LINE_LENGTH + 2) + 3
 
-__all__ = ["MAX_LINE_LENGTH", "MAX_SESSION_LINES", "SessionLine", "parse_session", "render_session"]
+__all__ = ["MAX_LINE_LENGTH", "MAX_SESSION_BYTES", "MAX_SESSION_LINES", "SessionLine", "parse_session",
+           "read_session_file", "render_session"]
 
 _BOM = "\ufeff"
 
@@ -40,6 +45,37 @@ class SessionLine:
         if comment is not None:
             text += f"  # {comment}" if comment else "  #"
         return cls(number, text, command, comment)
+
+
+def read_session_file(path, name: str | None = None) -> bytes:
+    """The bytes of a session file, read only from a regular file and only up to the most a
+    session can hold. A folder, a device, a pipe or a socket is refused at once, saying which it
+    is, without reading from it (a FIFO would block, /dev/zero never end); so is a file too
+    large to be a session. `name` is how messages name the file (default: the path)."""
+    name = os.fspath(path) if name is None else name
+    try:
+        mode = os.stat(path).st_mode
+    except FileNotFoundError:
+        raise ReadError(f"cannot read {name}: no such file", subject=name) from None
+    except OSError as e:
+        raise ReadError(f"cannot read {name}: {e.strerror or e}", subject=name) from None
+    if stat.S_ISDIR(mode):
+        raise ReadError(f"{name} is a folder; name a session file", subject=name)
+    if not stat.S_ISREG(mode):
+        kind = "a pipe" if stat.S_ISFIFO(mode) else "a socket" if stat.S_ISSOCK(mode) else "a device"
+        raise ReadError(f"{name} is {kind}, not a file; name a session file", subject=name)
+    try:
+        # O_NONBLOCK: should the name have become a pipe since the check, opening it cannot hang.
+        fd = os.open(path, os.O_RDONLY | getattr(os, "O_NONBLOCK", 0))
+        with os.fdopen(fd, "rb") as fh:
+            if not stat.S_ISREG(os.fstat(fh.fileno()).st_mode):
+                raise ReadError(f"{name} is not a regular file; name a session file", subject=name)
+            data = fh.read(MAX_SESSION_BYTES + 1)
+    except OSError as e:
+        raise ReadError(f"cannot read {name}: {e.strerror or e}", subject=name) from None
+    if len(data) > MAX_SESSION_BYTES:
+        raise ReadError(f"{name} is larger than a session can be ({MAX_SESSION_BYTES:,} bytes at most)", subject=name)
+    return data
 
 
 def parse_session(data: str | bytes, path) -> list[SessionLine]:
@@ -72,8 +108,15 @@ def parse_session(data: str | bytes, path) -> list[SessionLine]:
             raise _nul(path, number, nul + 1)
         try:
             command, comment = parse_with_comment(text)
+        except UnknownCommandError as e:
+            if not any(line.command for line in lines) and e.close is None:
+                # Its first line is no command, nor a typo of one: not a session at all. Say so
+                # without quoting it (`load /etc/passwd` must not show what the file holds).
+                raise SessionFileError("this is not a session file: its first line is no command of the language",
+                                       path=path, line=number, column=1) from None
+            raise SessionFileError(e.message, path=path, line=number, column=e.column, text=text) from e
         except ParseError as e:
-            raise SessionFileError(e.message, path=path, line=number, column=e.column) from e
+            raise SessionFileError(e.message, path=path, line=number, column=e.column, text=text) from e
         lines.append(SessionLine(number, text, command, comment))
     return lines
 

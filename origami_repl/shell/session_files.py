@@ -20,6 +20,7 @@ from ..document import Document
 from ..errors import ReadError, SessionFileError
 from ..language import format_error
 from ..language.interpreter import Interpreter
+from ..language.session_text import read_session_file
 from ..language.tokens import lex
 
 DEFAULT_SESSION = "preliminary_base.ori"
@@ -48,10 +49,7 @@ def load_session(path: Path, name: str | None = None, *, frames: int | None = No
     frames/view/fit override the session's own settings (fit as the `fit` command sets it:
     True, False or "follow"). Raises SessionFileError or OrigamiError."""
     name = str(path) if name is None else name
-    try:
-        data = Path(path).read_bytes()
-    except OSError as e:
-        raise ReadError(f"cannot read {name}: {e.strerror or e}") from None
+    data = read_session_file(path, name)
     # An override reaches every step, also those of sessions this one loads.
     doc = Interpreter(base_dir=Path(path).parent, frames=frames).load_text(data, name)
     if view is not None:
@@ -71,19 +69,13 @@ class _At:
         return self.message
 
 
-def refusal_text(error: SessionFileError, path: Path | None) -> str:
-    """'FILE:LINE:COL: message', then the line and a caret under the word (if it can be read)."""
+def refusal_text(error: SessionFileError, path: Path | None = None) -> str:
+    """'FILE:LINE:COL: message', then the line and a caret under the word, when the error
+    carries its line (it does not for a file that is no session: nothing of it is shown)."""
     head = str(error)
-    try:
-        raw = Path(path).read_bytes() if path is not None else None
-    except OSError:
-        raw = None
-    if raw is None:
+    if error.text is None:
         return head
-    lines = raw.decode("utf-8", errors="replace").lstrip("\ufeff").split("\n")
-    if not 1 <= error.line <= len(lines):
-        return head
-    text = lines[error.line - 1].rstrip("\r")
+    text = error.text
     width = 1
     for tok in lex(text, lenient=True).tokens:
         if tok.column == error.column:
