@@ -10,6 +10,7 @@ from __future__ import annotations
 
 import contextlib
 import os
+import stat
 import tempfile
 from pathlib import Path
 from typing import Iterator
@@ -17,11 +18,38 @@ from typing import Iterator
 from .errors import FileExistsRefusal, WriteError
 
 
+# A file name may be 255 bytes on the common file systems; the temporary name adds a dot, a
+# dot and 8 random characters and ".part" to the part of the final name it keeps.
+_NAME_BYTES = 255
+_TEMPORARY_EXTRA = len("..") + 8 + len(".part")
+
+
 def refuse_existing(path: Path, overwrite: bool) -> None:
+    """Refuse to write where a folder is, or where anything is unless overwrite; even then only
+    a regular file is replaced: never a device (a --force aimed at /dev/null), a pipe, a socket."""
+    if str(path) == "":
+        raise WriteError("no file name given; name a file to write", subject="")
     if os.path.isdir(path):
         raise WriteError(f"{path} is a folder; name a file to write", subject=str(path))
-    if not overwrite and os.path.lexists(path):
+    if not os.path.lexists(path):
+        return
+    if not overwrite:
         raise FileExistsRefusal(f"{path} already exists; not overwriting it", subject=str(path))
+    try:
+        mode = os.stat(path).st_mode  # what a link points at: replacing the link is replacing that
+    except OSError:
+        return  # a dangling link: the link itself is replaced
+    if not stat.S_ISREG(mode):
+        raise WriteError(f"{path} is not a regular file (a device, a pipe or a socket); "
+                         "force replaces files only", subject=str(path))
+
+
+def _temporary_prefix(name: str) -> str:
+    """'.NAME.' for the temporary file, NAME shortened so that the whole temporary name fits
+    where the final name does (a legal 250-byte name must be writable too)."""
+    room = _NAME_BYTES - _TEMPORARY_EXTRA
+    kept = name.encode("utf-8", "surrogateescape")[:room].decode("utf-8", "ignore")
+    return f".{kept}."
 
 
 @contextlib.contextmanager
@@ -32,7 +60,7 @@ def atomic_path(path, overwrite: bool = False) -> Iterator[Path]:
     folder = path.parent
     if not folder.is_dir():
         raise WriteError(f"cannot write {path}: folder {folder} does not exist", subject=str(path))
-    handle, temporary = tempfile.mkstemp(prefix=f".{path.name}.", suffix=".part", dir=folder)
+    handle, temporary = tempfile.mkstemp(prefix=_temporary_prefix(path.name), suffix=".part", dir=folder)
     os.close(handle)
     try:
         yield Path(temporary)

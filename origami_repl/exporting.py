@@ -86,10 +86,7 @@ def export(
         # Frame by frame into the temporary file: the text is never all in memory at once.
         with atomic_path(path, overwrite) as temporary:
             with open(temporary, "w", encoding="utf-8", newline="\n") as fh:
-                for i, store in enumerate(frames, start=1):
-                    fh.write(f"# frame {i}\n" + preview_text(store, 64, 32, "plain", background=doc.settings.background))
-                    if progress:
-                        progress(i, doc.frame_count)
+                _write_text(doc, fh, progress)
         return [path]
     try:
         if fmt == "png":
@@ -105,3 +102,27 @@ def export(
     except ValueError as e:  # the writers' own argument checks
         raise ExportError(str(e)) from None
     raise ExportError(f"unknown export format '{fmt}'; use one of {', '.join(FORMATS)}", subject=fmt)
+
+
+STREAM_FORMATS = ("text", "fold")
+
+
+def _write_text(doc: Document, stream, progress=None) -> None:
+    """Every frame as plain characters, a '# frame N' line before each, drawn one at a time."""
+    for i, store in enumerate(iter_frames(doc), start=1):
+        stream.write(f"# frame {i}\n" + preview_text(store, 64, 32, "plain", background=doc.settings.background))
+        if progress:
+            progress(i, doc.frame_count)
+
+
+def export_to_stream(doc: Document, fmt: str, stream) -> None:
+    """The text or FOLD export written to an open text stream (`replay --out -`: stdout)."""
+    if fmt == "text":
+        _write_text(doc, stream)
+    elif fmt == "fold":
+        from .fold_export import dump_fold, fold_document
+
+        dump_fold(fold_document(doc), stream)
+    else:
+        raise ExportError(f"only {' and '.join(STREAM_FORMATS)} exports can go to standard output, not {fmt}",
+                          subject=fmt)

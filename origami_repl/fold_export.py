@@ -434,12 +434,17 @@ def write_fold(doc: Document, path, *, overwrite: bool = False) -> Path:
     data = fold_document(doc)
     with atomic_path(path, overwrite) as tmp:
         with open(tmp, "w", encoding="utf-8", newline="\n") as fh:
-            # allow_nan=False: NaN is not JSON; a bug producing one must fail, not write a bad file.
-            json.dump(data, fh, allow_nan=False, separators=(",", ":"))
-            fh.write("\n")
+            dump_fold(data, fh)
             fh.flush()
             os.fsync(fh.fileno())
     return path
 
 
-__all__ = ["fold_document", "write_fold"]
+def dump_fold(data: dict, stream) -> None:
+    """A FOLD document as compact JSON and a line break, to a text stream (a file, stdout)."""
+    # allow_nan=False: NaN is not JSON; a bug producing one must fail, not write a bad file.
+    json.dump(data, stream, allow_nan=False, separators=(",", ":"))
+    stream.write("\n")
+
+
+__all__ = ["dump_fold", "fold_document", "write_fold"]

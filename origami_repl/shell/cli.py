@@ -68,6 +68,23 @@ def _loaded(drawing, session: str | None, **overrides):
     return loaded
 
 
+def _export_failed(error: OrigamiError):
+    hint = " (--force overwrites)" if isinstance(error, FileExistsRefusal) else ""
+    click.echo(f"origami-repl: {error}{hint}", err=True)
+    sys.exit(1)
+
+
+class _Degrees(click.FloatRange):
+    """An angle in degrees within a range, and a number: nan and inf are refused here, when the
+    command line is read, not later (a NaN compares with no bound, so FloatRange lets it in)."""
+
+    def convert(self, value, param, ctx):
+        number = super().convert(value, param, ctx)
+        if number != number or number in (float("inf"), float("-inf")):
+            self.fail(f"{value!r} is not a number of degrees", param, ctx)
+        return number
+
+
 def _load(session: str | None, **overrides):
     """(document, the session file's path) or exit 2 with the refusal on stderr."""
     from .session_files import default_session, load_session
@@ -134,7 +151,7 @@ def main(ctx: click.Context, resume: bool) -> None:
 @click.argument("session", required=False, type=click.Path(exists=True, dir_okay=False))
 @click.option("--out", "-o", type=click.Path(), help="File (or folder, for png) to write; default SESSION's name + .gif here.")
 @click.option("--format", "fmt", type=click.Choice(FORMATS), help="Export format (default: from --out, else gif).")
-@click.option("--view", type=click.FloatRange(-180, 180), metavar="THETA", help="View angle in degrees, overriding the session's.")
+@click.option("--view", type=_Degrees(-180, 180), metavar="THETA", help="View angle in degrees, overriding the session's.")
 @click.option("--frames", type=click.IntRange(FRAMES_MIN, FRAMES_MAX), metavar="N", help="Frames per step, overriding the session's.")
 @click.option("--fit", type=click.Choice(("on", "off", "follow")),
               help="Framing, overriding the session's: on fits the whole animation, follow lets the camera follow each step.")
@@ -147,13 +164,32 @@ def replay(session, out, fmt, view, frames, fit, scale, delay, hold, force):
     """Replay SESSION (default: a bundled example) and export its animation."""
     from ..exporting import export
 
-    fold_only = fmt == "fold" or (fmt is None and out is not None and Path(out).suffix.lower() == ".fold")
-    drawing = _note_first_compile(draws=not fold_only)
-    doc, path = _loaded(drawing, session, frames=frames, view=view, fit=_FIT.get(fit))
+    from ..atomic import refuse_existing
+    from ..exporting import STREAM_FORMATS, export_to_stream, format_for
+    from .session_files import DEFAULT_SESSION
+
+    if out == "":
+        raise click.BadParameter("needs a file name (or - for standard output)", param_hint="--out")
+    if out == "-":
+        if fmt not in STREAM_FORMATS:
+            raise click.BadParameter("- writes to standard output with --format text or --format fold only",
+                                     param_hint="--out")
+        doc, _ = _loaded(_note_first_compile(draws=fmt != "fold"), session, frames=frames, view=view, fit=_FIT.get(fit))
+        export_to_stream(doc, fmt, click.get_text_stream("stdout"))
+        return
     if out is None:
-        out = Path(path.stem + _SUFFIX[fmt or "gif"])
-        fmt = fmt or "gif"
+        stem = Path(session).stem if session is not None else Path(DEFAULT_SESSION).stem
+        out, fmt = stem + _SUFFIX[fmt or "gif"], fmt or "gif"
     out = Path(out)
+    try:
+        # Before any work: an output that cannot be written is refused before the session folds.
+        fmt = format_for(out, fmt)
+        if fmt != "png":
+            refuse_existing(out, force)
+    except OrigamiError as e:
+        _export_failed(e)
+    drawing = _note_first_compile(draws=fmt != "fold")
+    doc, path = _loaded(drawing, session, frames=frames, view=view, fit=_FIT.get(fit))
     try:
         if fmt == "fold":
             written = export(doc, out, fmt, overwrite=force)
@@ -165,9 +201,7 @@ def replay(session, out, fmt, view, frames, fit, scale, delay, hold, force):
                 written = export(doc, out, fmt, scale=scale, delay=delay, hold=hold, overwrite=force,
                                  progress=progress)
     except OrigamiError as e:
-        hint = " (--force overwrites)" if isinstance(e, FileExistsRefusal) else ""
-        click.echo(f"origami-repl: {e}{hint}", err=True)
-        sys.exit(1)
+        _export_failed(e)
     frames_text = f"{doc.frame_count} frame{'' if doc.frame_count == 1 else 's'}"
     if len(written) == 1:
         click.echo(f"wrote {written[0]} ({frames_text})")
