@@ -175,7 +175,7 @@ def replay(session, out, fmt, view, frames, fit, scale, delay, hold, force):
             raise click.BadParameter("- writes to standard output with --format text or --format fold only",
                                      param_hint="--out")
         doc, _ = _loaded(_note_first_compile(draws=fmt != "fold"), session, frames=frames, view=view, fit=_FIT.get(fit))
-        export_to_stream(doc, fmt, click.get_text_stream("stdout"))
+        export_to_stream(doc, fmt, sys.stdout)
         return
     if out is None:
         stem = Path(session).stem if session is not None else Path(DEFAULT_SESSION).stem
