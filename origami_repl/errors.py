@@ -128,3 +128,7 @@ class WriteError(OrigamiError):
 
 class ValueRefusal(OrigamiError):
     """A setting's value out of its range or not of its kind (a colour, a scale, a mode)."""
+
+
+class ArgumentError(OrigamiError):
+    """An argument of the Python API of the wrong kind (a number where a line of text goes)."""

@@ -4,7 +4,7 @@ import numpy as np
 import pytest
 
 from origami_repl import Origami
-from origami_repl.errors import OrigamiError
+from origami_repl.errors import ArgumentError, OrigamiError
 
 
 def test_script_with_a_loop_folds_like_typing():
@@ -42,3 +42,39 @@ def test_image_and_export(tmp_path):
 def test_bad_scale_is_an_origami_error():
     with pytest.raises(OrigamiError, match="scale must be a whole number 1..16"):
         Origami().image(scale=17)
+
+
+# ---- arguments of the wrong kind, and all or nothing (issue 18) -------------------------------
+@pytest.mark.parametrize("call", [
+    lambda o: o.run(None),
+    lambda o: o.run(b"diag A C"),
+    lambda o: o.point(None),
+    lambda o: o.export(None),
+    lambda o: o.save(None),
+    lambda o: o.positions(step="1"),
+    lambda o: Origami.from_session(None),
+    lambda o: Origami(base_dir=123),
+], ids=["run-None", "run-bytes", "point-None", "export-None", "save-None", "step-text", "from_session-None",
+        "base_dir-int"])
+def test_an_argument_of_the_wrong_kind_is_an_origami_error_in_words(call):
+    with pytest.raises(ArgumentError, match=" must be | takes | is text "):
+        call(Origami())
+
+
+def test_overwrite_must_be_true_or_false(tmp_path):
+    target = tmp_path / "s.ori"
+    target.write_text("# mine\n")
+    with pytest.raises(ArgumentError, match="overwrite must be True or False, not 'no'"):
+        Origami().run("flip").save(target, overwrite="no")
+    assert target.read_text() == "# mine\n"
+
+
+def test_run_of_several_lines_applies_all_or_none():
+    o = Origami().run("diag A C")
+    before = o.positions()
+    with pytest.raises(OrigamiError, match="unknown point 'Q'"):
+        o.run("diag B D\nflip\ndiag A Q")
+    assert o.steps == 1 and o.document.lines == ("diag A C",)
+    assert (o.positions() == before).all()
+    o.run("undo")  # the history is as it was too: one undo leaves the flat sheet
+    assert o.steps == 0
