@@ -20,6 +20,7 @@ from .state import log_path, state_dir
 EXIT_REFUSED = 2
 EXIT_WRITE_FAILED = 1
 EXIT_INTERNAL = 2
+EXIT_INTERRUPTED = 130  # as a shell reports a command ended by Ctrl-C (128 + SIGINT)
 
 
 def os_error_text(error: OSError) -> str:

@@ -8,10 +8,13 @@ batch commands start fast.
 
 from __future__ import annotations
 
+import contextlib
 import json
 import os
 import shutil
+import signal
 import sys
+import threading
 from pathlib import Path
 
 import click
@@ -69,9 +72,12 @@ def _loaded(drawing, session: str | None, **overrides):
 
 
 def _export_failed(error: OrigamiError):
+    from ..display.export import ExportInterrupted
+    from .boundary import EXIT_INTERRUPTED, EXIT_WRITE_FAILED
+
     hint = " (--force overwrites)" if isinstance(error, FileExistsRefusal) else ""
     click.echo(f"origami-repl: {error}{hint}", err=True)
-    sys.exit(1)
+    sys.exit(EXIT_INTERRUPTED if isinstance(error, ExportInterrupted) else EXIT_WRITE_FAILED)
 
 
 class _Degrees(click.FloatRange):
@@ -107,12 +113,17 @@ class _Bounded(click.Group):
     raises past its own handling prints as one line, never a traceback."""
 
     def invoke(self, ctx: click.Context):
-        from .boundary import EXIT_INTERNAL, EXIT_REFUSED, EXIT_WRITE_FAILED, internal_text, log_traceback, os_error_text
+        from .boundary import (EXIT_INTERNAL, EXIT_INTERRUPTED, EXIT_REFUSED, EXIT_WRITE_FAILED, internal_text,
+                               log_traceback, os_error_text)
 
         try:
-            return super().invoke(ctx)
+            with _signals_interrupt():
+                return super().invoke(ctx)
         except (click.exceptions.ClickException, click.exceptions.Exit, click.exceptions.Abort):
             raise  # click's own: usage errors and exits already say what they mean
+        except KeyboardInterrupt:
+            _say_error("interrupted")
+            ctx.exit(EXIT_INTERRUPTED)
         except OrigamiError as e:
             _say_error(str(e))
             ctx.exit(EXIT_REFUSED)
@@ -122,6 +133,29 @@ class _Bounded(click.Group):
         except Exception as e:
             _say_error(internal_text(e, log_traceback(e, f"command line: {' '.join(sys.argv[1:])!r}")))
             ctx.exit(EXIT_INTERNAL)
+
+
+@contextlib.contextmanager
+def _signals_interrupt():
+    """SIGTERM and SIGHUP (a closed terminal, `kill`) end a command as Ctrl-C does: the export
+    in progress removes its temporary file and says what was written, instead of dying with a
+    .part file left and nothing said."""
+    if threading.current_thread() is not threading.main_thread():
+        yield
+        return
+
+    def interrupt(signum, frame):
+        raise KeyboardInterrupt
+
+    kept = {}
+    for name in ("SIGTERM", "SIGHUP"):
+        if hasattr(signal, name):
+            kept[name] = signal.signal(getattr(signal, name), interrupt)
+    try:
+        yield
+    finally:
+        for name, handler in kept.items():
+            signal.signal(getattr(signal, name), handler)
 
 
 def _say_error(text: str) -> None:
@@ -166,6 +200,7 @@ def replay(session, out, fmt, view, frames, fit, scale, delay, hold, force):
 
     from ..atomic import refuse_existing
     from ..exporting import STREAM_FORMATS, export_to_stream, format_for
+    from .boundary import EXIT_INTERRUPTED
     from .session_files import DEFAULT_SESSION
 
     if out == "":
@@ -200,6 +235,9 @@ def replay(session, out, fmt, view, frames, fit, scale, delay, hold, force):
 
                 written = export(doc, out, fmt, scale=scale, delay=delay, hold=hold, overwrite=force,
                                  progress=progress)
+    except KeyboardInterrupt:  # Ctrl-C, SIGTERM, SIGHUP: the temporary file is gone already
+        _say_error(f"interrupted: nothing was written to {out}")
+        sys.exit(EXIT_INTERRUPTED)
     except OrigamiError as e:
         _export_failed(e)
     frames_text = f"{doc.frame_count} frame{'' if doc.frame_count == 1 else 's'}"
