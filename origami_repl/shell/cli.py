@@ -167,17 +167,23 @@ def _say_error(text: str) -> None:
 
 @click.group(cls=_Bounded, invoke_without_command=True, context_settings=_CONTEXT)
 @_version
-@click.option("--resume", is_flag=True, help="Continue the most recent autosaved session.")
+@click.option("--resume", is_flag=False, flag_value="", default=None, metavar="[NAME]",
+              help="Continue an autosaved session: the one a crash interrupted, else the newest, or the one NAMEd.")
+@click.option("--autosaves", "list_autosaves", is_flag=True, help="List the autosaved sessions and leave.")
 @click.pass_context
-def main(ctx: click.Context, resume: bool) -> None:
+def main(ctx: click.Context, resume: str | None, list_autosaves: bool) -> None:
     """Type origami folds at a prompt and watch them animate.
 
     Without a command, starts the REPL (type `help` there). The commands below replay saved
     sessions for scripts."""
     if ctx.invoked_subcommand is None:
-        from .repl import run_repl
+        from .repl import autosaves_text, run_repl
+        from .state import sessions_dir, state_dir
 
-        ctx.exit(run_repl(resume=resume))
+        if list_autosaves:
+            click.echo(autosaves_text(sessions_dir(state_dir())))
+            return
+        ctx.exit(run_repl(resume=False if resume is None else (resume or True)))
 
 
 @main.command(context_settings=_CONTEXT)

@@ -13,6 +13,8 @@ import os
 import shutil
 import sys
 from collections.abc import Mapping
+from datetime import datetime
+from pathlib import Path
 from typing import TextIO
 
 from .. import __version__
@@ -21,7 +23,7 @@ from ..document import Document
 from ..errors import OrigamiError
 from ..language.interpreter import Interpreter
 from . import pictures
-from .autosave import Autosave, autosaves, newest
+from .autosave import SUFFIX, Autosave, NoAutosave, SessionHeld, states, to_resume
 from .runner import Shell
 from .state import history_path, log_path, sessions_dir, state_dir
 from .suggest import name_order
@@ -44,28 +46,57 @@ def welcome(doc: Document) -> str:
     return f"origami-repl {__version__}: type a fold such as `diag A C`; `help` lists the commands.\n{describe(doc)}"
 
 
-def _resume(interp: Interpreter, folder, notes: list) -> Autosave:
-    """Load the newest autosave into `interp`; it stays the file this run autosaves to.
-    What happened is appended to `notes` as (text, is_warning)."""
-    path = newest(folder)
-    if path is None:
-        notes.append(("nothing to resume yet; starting with a fresh sheet", False))
+def _resume(interp: Interpreter, folder, notes: list, name: str | None = None) -> Autosave:
+    """Load an autosave into `interp` (the one named, else the one a crash interrupted, else the
+    newest); it stays the file this run autosaves to, held by this run alone. What happened is
+    appended to `notes` as (text, is_warning)."""
+    if name:
+        path = Path(folder) / (name if name.endswith(SUFFIX) else name + SUFFIX)
+        if not path.is_file():
+            known = ", ".join(s.path.name for s in states(folder)) or "none yet"
+            notes.append((f"no autosaved session {path.name}; the autosaves are: {known}\nstarting with a fresh sheet", True))
+            return Autosave(folder)
+    else:
+        path, found = to_resume(folder)
+        if path is None:
+            held = [s.path.name for s in found if s.running]
+            text = ("nothing to resume yet" if not held else
+                    f"{', '.join(held)} {'is' if len(held) == 1 else 'are'} open in another origami-repl")
+            notes.append((f"{text}; starting with a fresh sheet", False))
+            return Autosave(folder)
+    autosave = Autosave(folder, path=path)
+    try:
+        autosave.claim()
+    except SessionHeld:
+        notes.append((f"{path.name} is open in another origami-repl; starting with a fresh sheet", True))
         return Autosave(folder)
     try:
         # Paths typed at the prompt were relative to where the REPL runs, not to the autosave.
         # Resumed as if typed again: `undo` steps back through what was typed before the break.
         doc = interp.resume_file(path, base_dir=interp.base_dir)
     except OrigamiError as e:
+        autosave.close(ended=False)
         notes.append((f"cannot resume {path.name}: {e}\nstarting with a fresh sheet; {path.name} is left as it was", True))
         return Autosave(folder)
     notes.append((f"resumed {path.name}: {len(doc.lines)} lines, {len(doc.steps)} steps, {doc.frame_count} frames", False))
-    return Autosave(folder, path=path, lines=doc.lines)
+    autosave.holds(doc.lines)
+    return autosave
+
+
+def autosaves_text(folder) -> str:
+    """The autosaved sessions, newest first, with what is known of each (`--autosaves`)."""
+    found = states(folder)
+    if not found:
+        return "no autosaved sessions yet"
+    rows = [f"{s.path.stem:<20} {datetime.fromtimestamp(s.path.stat().st_mtime):%Y-%m-%d %H:%M}  {s.word}"
+            for s in found if s.path.exists()]
+    return "\n".join(["autosaved sessions, newest first (origami-repl --resume NAME continues one):", *rows])
 
 
 def _resume_hint(folder) -> str | None:
-    files = autosaves(folder)
-    if files:
-        return f"your last session is autosaved as {files[0].name}; `origami-repl --resume` continues it"
+    path, _ = to_resume(folder)
+    if path is not None:
+        return f"your last session is autosaved as {path.name}; `origami-repl --resume` continues it"
     return None
 
 
@@ -90,10 +121,11 @@ def _no_echo(stream):
         termios.tcsetattr(fd, termios.TCSANOW, old)
 
 
-def run_repl(resume: bool = False, *, input=None, output=None, stdout: TextIO | None = None,
+def run_repl(resume: bool | str = False, *, input=None, output=None, stdout: TextIO | None = None,
              environ: Mapping[str, str] | None = None, fps: float = pictures.FPS,
              interpreter: Interpreter | None = None, warm_up: bool | None = None) -> int:
-    """Run the REPL until Ctrl-D or `quit`; returns the exit status.
+    """Run the REPL until Ctrl-D or `quit`; returns the exit status. `resume`: continue an
+    autosave (True: the one a crash interrupted, else the newest; a name: that one).
 
     input/output: prompt_toolkit Input and Output (default: the terminal); stdout: where results
     and pictures are written (default sys.stdout); environ: for the state folder and colours.
@@ -112,15 +144,27 @@ def run_repl(resume: bool = False, *, input=None, output=None, stdout: TextIO | 
     interp = Interpreter() if interpreter is None else interpreter
     interactive = input is not None or output is not None or sys.stdin.isatty()
 
-    shell = Shell(interp, out, autosave=Autosave(folder), log=log_path(state),
+    # A piped or scripted run autosaves nothing (its input is a file already) unless it resumes.
+    shell = Shell(interp, out, autosave=Autosave(folder) if interactive else NoAutosave(), log=log_path(state),
                   size=lambda: tuple(shutil.get_terminal_size((80, 24))), mode=mode, fps=fps)
     notes: list[tuple[str, bool]] = []
     if interp.progress is None:
         interp.progress = shell.progress
     if resume:
-        shell.autosave = _resume(interp, folder, notes)
+        shell.autosave = _resume(interp, folder, notes, resume if isinstance(resume, str) else None)
     elif interactive and (hint := _resume_hint(folder)):
         notes.append((hint, False))
+    status = None
+    try:
+        status = _run(shell, interp, notes, interactive, state, input, output, warm_up)
+        return status
+    finally:
+        # A run left on purpose says so in its lock file; a crash leaves it without (resume).
+        shell.autosave.close(ended=status is not None)
+
+
+def _run(shell: Shell, interp: Interpreter, notes: list, interactive: bool, state, input, output, warm_up):
+    """The prompt loop (or the script's lines); the exit status once the person has left."""
 
     def tell_notes():
         for text, is_warning in notes:

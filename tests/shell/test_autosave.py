@@ -22,7 +22,7 @@ def test_named_by_start_time_and_rewritten_whole(tmp_path):
     a.write(["diag A C", "flip"])
     assert path.read_text() == "diag A C\nflip\n"
     assert a.write(["diag A C", "flip"]) is None  # unchanged: not written again
-    assert [p.name for p in tmp_path.iterdir()] == ["20261214-071500.ori"]  # no temporary left
+    assert sorted(p.name for p in tmp_path.iterdir()) == ["20261214-071500.ori", "20261214-071500.ori.lock"]  # no temporary left
 
 
 def test_two_runs_started_in_the_same_second_do_not_share_a_file(tmp_path):
