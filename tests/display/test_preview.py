@@ -1,8 +1,10 @@
-"""Terminal previews read out of the frame store (paper section 5: the 256 x 256 display)."""
+"""Terminal previews read out of the frame store (paper section 5: the 256 x 256 display).
 
-import os
+The stored plain preview (tests/display/data/creased_square_plain.txt) is only compared here;
+regenerate it on purpose with `python -m tests.regen_goldens --only creased_square_plain`.
+"""
+
 import re
-from pathlib import Path
 
 import numpy as np
 import pytest
@@ -10,16 +12,9 @@ import pytest
 from origami_repl.display.framestore import FrameStore
 from origami_repl.display.palette import Palette
 from origami_repl.display.preview import RAMP, detect_colour_mode, preview_text
-from origami_repl.display.render import render
-from scenes import square_two_faces, view_of
+from goldens import check_text, creased_square, creased_square_plain
 
-DATA = Path(__file__).parent / "data"
 ESCAPE = re.compile(r"\x1b\[[0-9;]*m")
-
-
-def creased_square() -> FrameStore:
-    scene, positions = square_two_faces(creased=True)
-    return render(scene, positions, view_of(30))
 
 
 def visible_lines(text: str) -> list[str]:
@@ -84,14 +79,12 @@ def test_plain_shows_brightness_and_background():
                         background=(2, 5, 1)) == "    \n    \n"
 
 
-def test_plain_text_of_a_creased_square_matches_the_stored_text():
-    """A known scene's plain preview, kept under tests/display/data (ORIGAMI_REGEN=1 rewrites)."""
-    text = preview_text(creased_square(), 64, 32, "plain")
-    golden = DATA / "creased_square_plain.txt"
-    if os.environ.get("ORIGAMI_REGEN") == "1":
-        golden.parent.mkdir(exist_ok=True)
-        golden.write_text(text, encoding="utf-8")
-    assert text == golden.read_text(encoding="utf-8")
+def test_plain_text_of_a_creased_square_matches_the_stored_text(tmp_path):
+    """A known scene's plain preview at 64 x 32, kept under tests/display/data."""
+    text = creased_square_plain()
+    check_text("creased_square_plain", text, tmp_path / "golden-diff")
+    lines = text.splitlines()
+    assert len(lines) == 32 and set(text) - {" ", "\n"}  # the square shows, not only background
 
 
 def test_preview_refuses_bad_mode_and_tiny_terminal():
