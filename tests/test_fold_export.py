@@ -1,11 +1,15 @@
 """FOLD export: the crease pattern as key frame, one folded form per animation frame, read back
-by hand and by the npm packages `fold` and `rabbit-ear` (skipped without node, npm or network)."""
+by hand and by the npm packages `fold` and `rabbit-ear` at the versions of tests/npm's lockfile
+(skipped without node, npm or a network that reaches the npm registry; any other install failure
+fails)."""
 
 import json
 import os
+import re
 import shutil
 import subprocess
 import textwrap
+from pathlib import Path
 
 import numpy as np
 import pytest
@@ -454,25 +458,75 @@ NODE_CHECK = textwrap.dedent(
 )
 
 
+NPM = Path(__file__).resolve().parent / "npm"  # package.json and package-lock.json: exact versions
+# npm's codes for a registry it cannot reach (DNS, refused, reset, timed out, no route).
+NETWORK_CODES = {"ENOTFOUND", "EAI_AGAIN", "ECONNREFUSED", "ECONNRESET", "ETIMEDOUT", "ESOCKETTIMEDOUT",
+                 "ENETUNREACH", "ENETDOWN", "EHOSTUNREACH", "EHOSTDOWN"}
+
+
+def npm_failure(stderr: str) -> str | None:
+    """The network error code npm reports in `stderr`, or None if it failed for another reason."""
+    codes = set(re.findall(r"^npm (?:error|ERR!) (?:code|errno) (E[A-Z_]+)", stderr, re.M))
+    codes |= set(re.findall(r"reason: (?:getaddrinfo |connect |read |)(E[A-Z_]+)", stderr))
+    found = sorted(codes & NETWORK_CODES)
+    return found[0] if found else None
+
+
+def install_npm_packages(npm: str, where: Path) -> None:
+    """`npm ci` of tests/npm's lockfile into `where`; skips when the registry cannot be reached,
+    fails for anything else (a bad lockfile, a package gone from the registry, ...)."""
+    for name in ("package.json", "package-lock.json"):
+        shutil.copy(NPM / name, where / name)
+    command = [npm, "ci", "--no-audit", "--no-fund", "--prefer-offline", "--fetch-retries=1",
+               "--fetch-timeout=30000"]
+    try:
+        done = subprocess.run(command, cwd=where, capture_output=True, text=True, timeout=600)
+    except subprocess.TimeoutExpired:
+        pytest.fail("npm ci of tests/npm/package-lock.json took over 600 s, with npm's own fetch timeout at 30 s")
+    if done.returncode != 0:
+        code = npm_failure(done.stderr)
+        if code is not None:
+            pytest.skip(f"npm could not reach its registry ({code}) to install fold and rabbit-ear")
+        pytest.fail(f"npm ci of tests/npm/package-lock.json failed:\n{done.stderr.strip()[:1500]}")
+
+
 @pytest.fixture(scope="session")
 def npm_modules(tmp_path_factory):
-    """A folder with `fold` and `rabbit-ear` installed (once per test session), or a skip."""
+    """A folder with `fold` and `rabbit-ear` installed at tests/npm's versions (once per test
+    session), or a skip that says what is missing."""
     node, npm = shutil.which("node"), shutil.which("npm")
     if not node or not npm:
-        pytest.skip("node and npm are needed to read the file back with the fold and rabbit-ear packages")
+        missing = " and ".join(n for n, p in (("node", node), ("npm", npm)) if not p)
+        pytest.skip(f"{missing} not found: needed to read the file back with the fold and rabbit-ear packages")
     where = tmp_path_factory.mktemp("npm")
-    try:
-        done = subprocess.run(
-            [npm, "install", "--no-audit", "--no-fund", "fold", "rabbit-ear"],
-            cwd=where, capture_output=True, text=True, timeout=180,
-        )
-    except subprocess.TimeoutExpired:
-        pytest.skip("npm install of fold and rabbit-ear took over 180 s (no network?)")
-    if done.returncode != 0:
-        pytest.skip(f"npm install of fold and rabbit-ear failed (no network?): {done.stderr.strip()[-300:]}")
+    install_npm_packages(npm, where)
     script = where / "check.js"
     script.write_text(NODE_CHECK, encoding="utf-8")
     return node, where, script
+
+
+def test_the_npm_packages_are_pinned_exactly():
+    """Each package the check reads FOLD files with is at one version, the lockfile's."""
+    wanted = json.loads((NPM / "package.json").read_text(encoding="utf-8"))["dependencies"]
+    locked = json.loads((NPM / "package-lock.json").read_text(encoding="utf-8"))["packages"]
+    assert set(wanted) == {"fold", "rabbit-ear"}
+    for name, version in wanted.items():
+        assert re.fullmatch(r"\d+\.\d+\.\d+", version), (name, version)
+        assert locked[f"node_modules/{name}"]["version"] == version
+    assert all(p.get("integrity", "").startswith("sha512-") for k, p in locked.items() if k)
+
+
+@pytest.mark.parametrize("stderr, code", [
+    ("npm error code ECONNREFUSED\nnpm error syscall connect\n", "ECONNREFUSED"),
+    ("npm ERR! code ENOTFOUND\nnpm ERR! errno ENOTFOUND\n", "ENOTFOUND"),
+    ("npm error code EAI_AGAIN\n", "EAI_AGAIN"),
+    ("npm error network request to https://registry.npmjs.org/fold failed, reason: connect ETIMEDOUT 1.2.3.4:443", "ETIMEDOUT"),
+    ("npm error code E404\nnpm error 404 Not Found - GET https://registry.npmjs.org/fold - Not found\n", None),
+    ("npm error code EUSAGE\nnpm error `npm ci` can only install with an existing package-lock.json\n", None),
+    ("npm error code EINTEGRITY\n", None),
+])
+def test_only_an_unreachable_registry_skips_the_npm_check(stderr, code):
+    assert npm_failure(stderr) == code
 
 
 @pytest.mark.parametrize("make, root", [(diag_ac, 1), (two_folds, 3)])
