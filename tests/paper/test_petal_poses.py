@@ -10,7 +10,8 @@ import numpy as np
 import pytest
 
 from origami_repl.language.interpreter import Interpreter
-from origami_repl.paper import traditional
+from kernels import compiled_or_skip
+from origami_repl.paper import traditional, track_jit
 from origami_repl.paper.geometry import rotation_matrices, unit
 
 ROOT = Path(__file__).resolve().parents[2]
@@ -82,29 +83,46 @@ def test_key_poses_are_the_one_degree_walks(name, monkeypatch):
 
 @pytest.mark.parametrize("name", ["bird_base.ori", "crane.ori"])
 def test_the_walks_branch_choices_are_the_numpy_loops(name, monkeypatch):
-    # traditional._track (compiled where numba is, track_jit) picks each step's root as the
-    # plain np.linalg.norm loop does, on the sessions' walks and where both roots are as near.
+    # traditional._track runs the compiled track_jit kernel where it is on; it must pick each
+    # step's root as the plain np.linalg.norm loop (_track_numpy) does, on the sessions' walks
+    # and where both roots are as near. With the kernel off _track is _track_numpy: skip, saying why.
+    compiled_or_skip(track_jit)
     calls = []
     track = traditional._track
+    kernel_calls = []
+    kernel = track_jit.compiled
 
     def recording(start, roots):
         out = track(start, roots)
         calls.append((start, roots, out))
         return out
 
+    def counted():
+        kernel_calls.append(1)
+        return kernel()
+
     monkeypatch.setattr(traditional, "_track", recording)
+    monkeypatch.setattr(track_jit, "compiled", counted)
     Interpreter(base_dir=ROOT / "sessions").load_file(ROOT / "sessions" / name)
-    assert calls
+    assert calls and len(kernel_calls) >= len(calls)  # every walk went through the kernel
     rng = np.random.default_rng(5)
     start = rng.standard_normal(3)
     both = rng.standard_normal((40, 2, 3))
-    both[::3, 1] = both[::3, 0]  # ties: the first root, as the loop takes it
+    both[::3, 1] = both[::3, 0]  # one place: the next step starts from it whichever is taken
+    # ... and the step after it two places exactly as near (dyadic offsets from an integer
+    # point): the first root, as the loop takes it.
+    both[::3] = np.round(both[::3] * 4)
+    d = rng.integers(-8, 9, (len(both[1::3]), 3)) / 8.0
+    both[1::3, 0], both[1::3, 1] = both[0::3][: len(d)][:, 0] + d, both[0::3][: len(d)][:, 0] - d
     calls.append((start, both, track(start, both)))
+    picked_second = 0
     for start, roots, got in calls:
         want = traditional._track_numpy(start, roots)
         assert len(got) == len(want) == len(roots) + 1
         for g, w in zip(got, want):
             np.testing.assert_array_equal(g, w)
+        picked_second += sum(np.array_equal(g, r[1]) and not np.array_equal(r[0], r[1]) for g, r in zip(got[1:], roots))
+    assert picked_second > 0  # the walks do take the second root somewhere: a choice was tested
 
 
 def test_the_keys_stacked_fits_are_the_lone_fits_bit_for_bit():
