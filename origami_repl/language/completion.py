@@ -20,17 +20,25 @@ _NOTHING = Expectation("any")
 def expected_at(line_text: str, cursor_column: int | None = None) -> Expectation:
     """What may be typed at the cursor of a (possibly half-typed or invalid) line. The cursor
     is the number of characters before it, as prompt_toolkit's cursor_position_col (default:
-    end of line); text after it is ignored. Never raises: anything odd gives kind 'any'."""
+    end of line); text after it is ignored. A line that cannot be read (not a string, a cursor
+    that is not a number, a ParseError of the lexer or grammar) gives kind 'any'; any other
+    error is a bug of the grammar and is raised, not hidden."""
     try:
         return _expected_at(line_text, cursor_column)
-    except Exception:  # a completer must never take the prompt down with it
+    except ParseError:  # the grammar's own word for a line it cannot read
         return _NOTHING
 
 
 def _expected_at(line_text: str, cursor_column: int | None) -> Expectation:
     if not isinstance(line_text, str):
         return _NOTHING
-    n = len(line_text) if cursor_column is None else max(0, min(int(cursor_column), len(line_text)))
+    if cursor_column is None:
+        n = len(line_text)
+    else:
+        try:
+            n = max(0, min(int(cursor_column), len(line_text)))
+        except (TypeError, ValueError, OverflowError):  # not a number, nan, infinite
+            return _NOTHING
     before = line_text[:n]
     if len(before) > MAX_LINE_LENGTH:
         return _NOTHING

@@ -130,9 +130,51 @@ def test_only_text_before_the_cursor_counts(line, cursor, kind, prefix):
     assert (e.kind, e.prefix) == (kind, prefix)
 
 
-@pytest.mark.parametrize("junk", [None, 5, b"diag ", "x" * 5000, "diag " * 400])
-def test_never_raises_on_junk(junk):
-    assert isinstance(expected_at(junk), Expectation)
+@pytest.mark.parametrize("junk", [None, 5, b"diag ", "x" * 5000, "diag " * 400, "diag A # note",
+                                  "frobnicate A ", "diag A C 90 90 90 "])
+def test_junk_offers_anything_and_no_choices(junk):
+    e = expected_at(junk)
+    assert (e.kind, e.choices, e.prefix, e.can_end) == ("any", (), "", False)
+    assert e.command == ("diag" if junk == "diag A C 90 90 90 " else None)
+
+
+@pytest.mark.parametrize("line, kind, choices, prefix", [
+    ('diag A "unterminated', "point", (), '"unterminated'),
+    ('export "my file', "path", (), '"my file'),
+])
+def test_odd_but_readable_lines_still_get_their_expectation(line, kind, choices, prefix):
+    e = expected_at(line)
+    assert (e.kind, e.prefix) == (kind, prefix)
+    assert e.choices[: len(choices)] == choices
+
+
+@pytest.mark.parametrize("cursor, kind, prefix", [
+    (2.0, "command", "di"), ("3", "command", "dia"), ("x", "any", ""), (float("nan"), "any", ""),
+    (float("inf"), "any", ""), (object(), "any", ""),
+])
+def test_a_cursor_that_is_not_an_int(cursor, kind, prefix):
+    e = expected_at("diag A C mountain", cursor)
+    assert (e.kind, e.prefix) == (kind, prefix)
+
+
+def test_only_a_parse_error_falls_back_other_errors_surface(monkeypatch):
+    """A grammar that cannot read the line gives 'any'; a bug in it is raised, not hidden."""
+    from origami_repl.errors import ParseError
+    from origami_repl.language import completion
+
+    def unreadable(*args, **kwargs):
+        raise ParseError("no", column=1)
+
+    monkeypatch.setattr(completion, "lex", unreadable)
+    e = expected_at("diag A ")
+    assert (e.kind, e.choices) == ("any", ())
+
+    def broken(*args, **kwargs):
+        raise KeyError("a bug in the grammar")
+
+    monkeypatch.setattr(completion, "lex", broken)
+    with pytest.raises(KeyError, match="a bug in the grammar"):
+        expected_at("diag A ")
 
 
 # What a completer offers before each token of a valid line must include that token.
