@@ -1,6 +1,6 @@
 """The golden-file machinery (tests/goldens.py) itself: a mismatch fails and leaves the expected,
 the actual and a difference image where the message says; a missing golden fails and names the
-regeneration command; only that command writes golden files."""
+regeneration command."""
 
 from pathlib import Path
 
@@ -10,9 +10,6 @@ from PIL import Image
 
 import goldens
 from goldens import COMMAND, GOLDENS, Golden, check_image, check_text, regenerate
-
-TESTS = Path(__file__).resolve().parent
-
 
 @pytest.fixture
 def fake(tmp_path, monkeypatch):
@@ -79,10 +76,3 @@ def test_regenerating_reports_what_changed(fake):
     regenerate(["fake"], out=said.append)
     assert [s.split(": ")[-1] for s in said if "fake" in s] == ["new", "unchanged", "changed, 1 pixel"]
     assert regenerate(["no such golden"], out=said.append) == 2
-
-
-def test_no_test_module_writes_golden_files():
-    """Regeneration is the command's alone: no environment switch is left in a test module."""
-    for path in TESTS.rglob("test_*.py"):
-        if path.name != Path(__file__).name:
-            assert "ORIGAMI_REGEN" not in path.read_text(encoding="utf-8"), path

@@ -1,5 +1,6 @@
 """Reliability: no input crashes the interpreter or half-changes the model, every limit has a
-message, interrupted and bad files leave nothing behind (run longer with HYPOTHESIS_PROFILE=long)."""
+message, interrupted and bad files leave nothing behind (run this module's property tests longer with
+HYPOTHESIS_PROFILE=long)."""
 
 import os
 from pathlib import Path
@@ -15,9 +16,11 @@ from origami_repl.display import export as images
 from origami_repl.errors import CommandError, OrigamiError, ParseError
 from origami_repl.language.interpreter import Interpreter
 
-settings.register_profile("ci", max_examples=60, deadline=None, derandomize=True, suppress_health_check=[HealthCheck.too_slow])
-settings.register_profile("long", max_examples=3000, deadline=None, suppress_health_check=[HealthCheck.too_slow])
-settings.load_profile(os.environ.get("HYPOTHESIS_PROFILE", "ci"))
+# This module's property tests only (no global profile: other modules' tests keep their own
+# settings whichever tests run). 60 derandomized examples each; HYPOTHESIS_PROFILE=long: 3000 random.
+LONG = os.environ.get("HYPOTHESIS_PROFILE") == "long"
+RELIABILITY = settings(max_examples=3000 if LONG else 60, deadline=None, derandomize=not LONG,
+                       suppress_health_check=[HealthCheck.too_slow])
 
 ROOT = Path(__file__).resolve().parent.parent
 SETUP = ("point E mid A B", "point F mid D C", "parallel EF")
@@ -58,6 +61,7 @@ text_lines = st.text(max_size=120)
 weird_numbers = st.sampled_from(["nan", "NaN", "inf", "-inf", "1e308", "1e-320", "99999999999999999999", "-0", "1/0", "0/0", "1e999"])
 
 
+@RELIABILITY
 @given(st.lists(st.one_of(text_lines, st.sampled_from(VALID)), max_size=6))
 def test_arbitrary_text_works_or_fails_cleanly(lines):
     it = _fresh()
@@ -67,6 +71,7 @@ def test_arbitrary_text_works_or_fails_cleanly(lines):
         _run_and_judge(it, line)
 
 
+@RELIABILITY
 @given(st.sampled_from(VALID), st.data())
 def test_near_miss_commands(line, data):
     tokens = line.split()
@@ -86,6 +91,7 @@ def test_near_miss_commands(line, data):
     _run_and_judge(_fresh(), mutated)
 
 
+@RELIABILITY
 @given(st.lists(st.sampled_from(["diag A C", "diag B D flap", "parallel EF mountain", "flip", "diag A B 90", "unfold 1"]), min_size=1, max_size=5))
 def test_undo_and_redo_return_exactly_the_previous_and_next_states(lines):
     it = _fresh()

@@ -59,6 +59,7 @@ def test_very_long_lines(line):
     check(line)
 
 
+@settings(max_examples=300, deadline=None)
 @given(st.sampled_from(["diag", "parallel", "export", "colors", "point E on", "help"]), st.text(max_size=30))
 def test_commands_followed_by_anything(head, tail):
     check(f"{head} {tail}")

@@ -159,7 +159,7 @@ def test_each_command_round_trips(name):
     check()
 
 
-@given(st.sampled_from(["0.5", "1/2", "5e-1", "0.50", "+.5"]))
+@pytest.mark.parametrize("text", ["0.5", "1/2", "5e-1", "0.50", "+.5"])
 def test_numbers_print_as_typed(text):
     cmd = parse_line(f"new {text}")
     assert isinstance(cmd.size, TypedNumber)
