@@ -4,7 +4,6 @@ Ctrl-D, and kill -9 losing nothing."""
 import os
 import signal
 import sys
-import time
 
 import pytest
 
@@ -25,7 +24,8 @@ def spawn(state):
         env.update(ORIGAMI_REPL_STATE=str(state), TERM="xterm-256color")
         child = pexpect.spawn(sys.executable, ["-m", "origami_repl", *args], env=env, encoding="utf-8",
                               # Ctrl-C may cut a half-block character in two mid-play.
-                              codec_errors="replace", dimensions=(40, 100), timeout=20)
+                              codec_errors="replace", dimensions=(40, 100),
+                              timeout=120)  # a guard against a hang, not a measure of speed
         children.append(child)
         child.expect_exact(PROMPT)
         return child
@@ -35,15 +35,6 @@ def spawn(state):
         if child.isalive():
             child.kill(signal.SIGKILL)
         child.close(force=True)
-
-
-def wait_for(predicate, timeout=20.0):
-    end = time.monotonic() + timeout
-    while time.monotonic() < end:
-        if predicate():
-            return True
-        time.sleep(0.05)
-    return False
 
 
 def test_fold_shows_a_colour_preview_and_ctrl_d_leaves(spawn):
@@ -69,17 +60,20 @@ def test_tab_completes_a_command(spawn):
 
 
 def test_ctrl_c_stops_play_and_the_prompt_comes_back(spawn):
+    """Ctrl-C mid-play stops it at the frame it reached. The play cannot end first whatever the
+    machine's load: each frame's colour picture is kilobytes, so once the test stops reading
+    the terminal, the REPL's next writes block (the pty's buffer is full) until Ctrl-C."""
     child = spawn()
-    child.sendline("preview off")
-    child.expect_exact(PROMPT)
     child.sendline("frames 400")
     child.expect_exact(PROMPT)
     child.sendline("diag A C")
     child.expect_exact(PROMPT)
     child.sendline("play")
-    child.expect(r"step 1 frame \d+/400")  # a loaded machine may skip frames to keep time
+    child.expect_exact("step 1 frame 1/400: diag A C")  # playing; from here on nothing is read
     child.sendintr()
-    child.expect(r"stopped at step 1 frame \d+/400")
+    child.expect(r"stopped at step 1 frame (\d+)/400")
+    stopped = int(child.match.group(1))
+    assert 1 <= stopped < 400 and "played 400 frames" not in child.before
     child.expect_exact(PROMPT)
     child.sendline("steps")
     child.expect_exact("1 steps, 400 frames")
@@ -90,13 +84,13 @@ def test_kill_9_loses_nothing(spawn, state):
     child.sendline("diag A C")
     child.expect_exact("frame 9/9")
     child.sendline("flip")
-    child.expect_exact("step 2 frame 9/9: flip")
+    child.expect_exact("step 2 frame 9/9: flip")  # a command's picture is shown after its autosave
 
     def saved():
         files = autosaves(state / "sessions")
         return files and files[0].read_text() == "diag A C\nflip\n"
 
-    assert wait_for(saved)
+    assert saved()
     os.kill(child.pid, signal.SIGKILL)
     child.expect(pexpect.EOF)
     assert saved()

@@ -97,25 +97,42 @@ def test_the_flat_sheet_draws_with_no_fold_kernel(monkeypatch):
     assert asked, "the spies saw no fold kernel asked for"
 
 
+def _hung():
+    """A process that never ends by itself: it waits for a line on a pipe nobody writes to.
+    (A watchdog closes the pipe after 5 minutes, so that a finish() that waits forever lets the
+    process exit 0, and the test fails on that exit code, instead of hanging.)"""
+    import subprocess
+    import sys
+
+    child = subprocess.Popen([sys.executable, "-c", "import sys; sys.stdin.readline()"], stdin=subprocess.PIPE)
+    watchdog = threading.Timer(300, child.stdin.close)
+    watchdog.daemon = True
+    watchdog.start()
+    return child, watchdog
+
+
 def test_the_second_process_is_waited_for_and_a_hung_one_ended():
     import subprocess
     import sys
-    import time
 
     warm_up.finish(None)  # nothing started: nothing to wait for
-    quick = subprocess.Popen([sys.executable, "-c", "pass"])
+    quick = subprocess.Popen([sys.executable, "-c", "import sys; sys.exit(7)"])
     warm_up.finish(quick)
-    assert quick.returncode == 0
-    hung = subprocess.Popen([sys.executable, "-c", "import time; time.sleep(60)"])
-    start = time.monotonic()
+    assert quick.returncode == 7  # waited for: it ended by itself
+    hung, watchdog = _hung()
     warm_up.finish(hung, timeout=0.5)
-    assert hung.returncode is not None and time.monotonic() - start < 10
+    watchdog.cancel()
+    assert hung.returncode is not None and hung.returncode < 0  # ended by a signal, not by itself
     # a refused session: the process is ended, not waited for
     warm_up.stop(None)
-    refused = subprocess.Popen([sys.executable, "-c", "import time; time.sleep(60)"])
-    start = time.monotonic()
+    refused, watchdog = _hung()
     warm_up.stop(refused)
-    assert refused.returncode is not None and time.monotonic() - start < 10
+    watchdog.cancel()
+    assert refused.returncode is not None and refused.returncode < 0
+    done = subprocess.Popen([sys.executable, "-c", "pass"])
+    done.wait()
+    warm_up.stop(done)  # already ended: left as it ended
+    assert done.returncode == 0
 
 
 def test_the_second_process_imports_this_package_not_the_working_folder_s(tmp_path, monkeypatch):
