@@ -26,14 +26,28 @@ fold_ops = st.tuples(
 )
 
 
-@settings(max_examples=60, deadline=None, suppress_health_check=[HealthCheck.too_slow])
-@given(
-    st.sampled_from([1.0, 37.5, 200.0, 1e4]),
-    st.lists(point_defs, min_size=2, max_size=4),
-    st.lists(fold_ops, min_size=1, max_size=4),
-    st.lists(st.booleans(), min_size=4, max_size=4),
-)
-def test_random_fold_sequences_keep_the_paper_unstretched(size, defs, ops, unfolds):
+def test_random_fold_sequences_keep_the_paper_unstretched():
+    """Random sequences of folds; those the engine refuses (OrigamiError) are passed over, so
+    the test also asks that enough of the sequences really fold (not only flip): a fold engine
+    that refused every fold would otherwise pass."""
+    folds = []
+
+    @settings(max_examples=60, deadline=None, suppress_health_check=[HealthCheck.too_slow])
+    @given(
+        st.sampled_from([1.0, 37.5, 200.0, 1e4]),
+        st.lists(point_defs, min_size=2, max_size=4),
+        st.lists(fold_ops, min_size=1, max_size=4),
+        st.lists(st.booleans(), min_size=4, max_size=4),
+    )
+    def check(size, defs, ops, unfolds):
+        folds.append(_fold_sequence(size, defs, ops, unfolds))
+
+    check()
+    assert sum(n > 0 for n in folds) >= 5, f"only {sum(n > 0 for n in folds)} of {len(folds)} sequences folded"
+
+
+def _fold_sequence(size, defs, ops, unfolds) -> int:
+    """Fold `ops` from a fresh square, checking every step; the number of folds (not flips) made."""
     sheet = new_square(size)
     pts = dict(corner_points(size))
     for k, (a, b, eighths) in enumerate(defs):
@@ -41,6 +55,7 @@ def test_random_fold_sequences_keep_the_paper_unstretched(size, defs, ops, unfol
             pts[f"P{k}"] = point_on(sheet, pts, f"P{k}", a, b, eighths / 8)
     names = sorted(pts)
     paper_before = {n: (p.u, p.v) for n, p in pts.items()}
+    folded = 0
     for (kind, i, j, sense, angle, mover, flap), unfold in zip(ops, unfolds):
         try:
             if kind == "flip":
@@ -54,6 +69,7 @@ def test_random_fold_sequences_keep_the_paper_unstretched(size, defs, ops, unfol
                 step = basic_fold(sheet, pts, spec, 5)
         except OrigamiError:
             continue
+        folded += kind != "flip"
         frames = step.all_frames()
         assert np.isfinite(frames).all()
         assert report(step.start, frames).max_rel_err <= 1e-9
@@ -69,3 +85,4 @@ def test_random_fold_sequences_keep_the_paper_unstretched(size, defs, ops, unfol
         for f in fs:
             ids, w = anchor(sheet, p.uv, f)
             assert np.allclose(sheet.positions[:, ids] @ w, where, atol=1e-7)
+    return folded
