@@ -7,6 +7,8 @@ must their planes, levels and 24-bit images. No timing here: speed is bench/'s b
 
 from __future__ import annotations
 
+import importlib.util
+import os
 from pathlib import Path
 
 import numpy as np
@@ -19,7 +21,16 @@ from origami_repl.display.projection import View
 from origami_repl.display.render import render, render_ids, render_ids_reference, render_reference
 from origami_repl.display.scene import Scene
 
-pytestmark = pytest.mark.skipif(fast.kernels() is None, reason="numba is not installed")
+def _why_off() -> str:
+    flag = os.environ.get("ORIGAMI_NO_JIT", "")
+    if flag not in ("", "0"):
+        return f"ORIGAMI_NO_JIT={flag} is set: the compiled drawing kernels are off"
+    if importlib.util.find_spec("numba") is None:
+        return "numba is not installed: the compiled drawing kernels are off"
+    return "origami_repl.display._jit does not import: the compiled drawing kernels are off"
+
+
+pytestmark = pytest.mark.skipif(fast.kernels() is None, reason=_why_off())
 
 SESSIONS = sorted((Path(__file__).resolve().parents[2] / "sessions").glob("*.ori"))
 
