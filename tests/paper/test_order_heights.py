@@ -7,11 +7,14 @@ from pathlib import Path
 import numpy as np
 import pytest
 
+from kernels import compiled_or_skip
 from origami_repl.language.interpreter import Interpreter
 from origami_repl.paper import collapse, compound, heights_jit, keyed, layers
 
 ROOT = Path(__file__).resolve().parents[2]
-SESSIONS = sorted((ROOT / "sessions").glob("*.ori"))
+# Sessions of basic folds only never call order_from_approach: nothing to compare there.
+BASIC_ONLY = {"dart", "fig4_parallel", "fig5_diagonal", "kite_base"}
+SESSIONS = [p for p in sorted((ROOT / "sessions").glob("*.ori")) if p.stem not in BASIC_ONLY]
 
 
 def one_by_one(asks, frames, approach, gn):
@@ -28,8 +31,8 @@ def stacked_ask_by_ask(asks, frames, approach, gn):
     return np.einsum("nij,nj->ni", corners, w) @ gn
 
 
-@pytest.mark.parametrize("session", SESSIONS, ids=[p.stem for p in SESSIONS])
-def test_layers_from_heights_at_once_are_those_from_each_height(session, monkeypatch):
+def recorded_calls(session, monkeypatch):
+    """(sheet, end, approach, layers) of every order_from_approach call the session makes."""
     calls = []
     real = layers.order_from_approach
 
@@ -41,6 +44,14 @@ def test_layers_from_heights_at_once_are_those_from_each_height(session, monkeyp
     for module in (collapse, compound, keyed):
         monkeypatch.setattr(module, "order_from_approach", recording)
     Interpreter(base_dir=session.parent).load_file(session)
+    assert calls, f"{session.name} makes no named fold or collapse (add it to BASIC_ONLY)"
+    return calls
+
+
+@pytest.mark.parametrize("session", SESSIONS, ids=[p.stem for p in SESSIONS])
+def test_layers_from_heights_at_once_are_those_from_each_height(session, monkeypatch):
+    real = layers.order_from_approach
+    calls = recorded_calls(session, monkeypatch)
     at_once = layers._heights
     for sheet, end, approach, _ in calls:  # the heights themselves, at each face's centre
         normals = layers.face_normals(sheet.faces, end, sheet.cycles)
@@ -62,32 +73,40 @@ def test_layers_from_heights_at_once_are_those_from_each_height(session, monkeyp
             # asked twice, as order_from_approach asks it once per pair it is in).
             twice = asks + asks[::-1]
             assert np.array_equal(at_once(twice, frames, approach, gn), stacked_ask_by_ask(twice, frames, approach, gn))
-    # The compiled heights (heights_jit, where numba is) agree with each height alone.
-    kernel = heights_jit.compiled()
-    if kernel is not None:
-        for sheet, end, approach, _ in calls:
-            normals = layers.face_normals(sheet.faces, end, sheet.cycles)
-            for members, gn in layers.plane_groups(sheet, end, normals):
-                flat = layers.in_plane(sheet, end, members, gn)
-                ms = [int(f) for f in members]
-                polys = [flat[f] for f in ms]
-                frames = {f: layers._affine_frame(sheet, f, flat[f]) for f in ms}
-                local = [(i, j) for i in range(len(ms)) for j in range(len(ms)) if i != j]
-                if not local:
-                    continue
-                shared = [(ms[i], ms[j], flat[ms[j]].mean(axis=0)) for i, j in local]
-                verts = np.zeros((len(polys), max(len(p) for p in polys), 2))
-                for i, p in enumerate(polys):
-                    verts[i, : len(p)] = p
-                counts = np.array([len(p) for p in polys], dtype=np.int64)
-                ii, jj = np.array(local).T
-                hf, hg = layers._pair_heights(kernel, sheet, ms, verts, counts, ii, jj,
-                                              np.array([c for _, _, c in shared]), approach, gn)
-                want = one_by_one([(h, c) for f, g, c in shared for h in (f, g)], frames, approach, gn)
-                assert np.abs(np.stack([hf, hg], axis=1).ravel() - want).max() <= 1e-12 * sheet.size
     # The layers from each height alone, by numpy (each pair decided in order_from_approach's
     # loop, not on arrays), are the ones every call gave.
     monkeypatch.setattr(heights_jit, "compiled", lambda: None)
     monkeypatch.setattr(layers, "_heights", one_by_one)
     for sheet, end, approach, got in calls:
         assert np.array_equal(real(sheet, end, approach), got)
+
+
+@pytest.mark.parametrize("session", SESSIONS, ids=[p.stem for p in SESSIONS])
+def test_compiled_heights_are_each_height_alone(session, monkeypatch):
+    """The compiled heights (heights_jit) against each height by numpy, on every call; skipped,
+    saying why, where the kernel is off (order_from_approach then takes numpy's alone)."""
+    kernel = compiled_or_skip(heights_jit)
+    calls = recorded_calls(session, monkeypatch)
+    compared = 0
+    for sheet, end, approach, _ in calls:
+        normals = layers.face_normals(sheet.faces, end, sheet.cycles)
+        for members, gn in layers.plane_groups(sheet, end, normals):
+            flat = layers.in_plane(sheet, end, members, gn)
+            ms = [int(f) for f in members]
+            polys = [flat[f] for f in ms]
+            frames = {f: layers._affine_frame(sheet, f, flat[f]) for f in ms}
+            local = [(i, j) for i in range(len(ms)) for j in range(len(ms)) if i != j]
+            if not local:
+                continue
+            shared = [(ms[i], ms[j], flat[ms[j]].mean(axis=0)) for i, j in local]
+            verts = np.zeros((len(polys), max(len(p) for p in polys), 2))
+            for i, p in enumerate(polys):
+                verts[i, : len(p)] = p
+            counts = np.array([len(p) for p in polys], dtype=np.int64)
+            ii, jj = np.array(local).T
+            hf, hg = layers._pair_heights(kernel, sheet, ms, verts, counts, ii, jj,
+                                          np.array([c for _, _, c in shared]), approach, gn)
+            want = one_by_one([(h, c) for f, g, c in shared for h in (f, g)], frames, approach, gn)
+            assert np.abs(np.stack([hf, hg], axis=1).ravel() - want).max() <= 1e-12 * sheet.size
+            compared += len(local)
+    assert compared > 0
