@@ -3,9 +3,11 @@ it folds and draws the default session in a document of its own, never touches t
 model, never reports its own failures, and is off where nothing is compiled; a first replay's
 second process draws a flat sheet (drawing kernels only) and is waited for."""
 
+import os
 import threading
 
 import numpy as np
+import pytest
 
 from origami_repl.language.interpreter import Interpreter
 from origami_repl.shell import first_run, repl, warm_up
@@ -13,7 +15,13 @@ from origami_repl.timeline import FrameRef, render_ref
 
 from conftest import drive, typed
 
+# With ORIGAMI_NO_JIT set there is nothing to compile and no thread (the test of that is below).
+needs_the_thread = pytest.mark.skipif(
+    os.environ.get("ORIGAMI_NO_JIT", "") not in ("", "0"),
+    reason="ORIGAMI_NO_JIT is set: warm_up.start() starts no thread to test")
 
+
+@needs_the_thread
 def test_the_thread_draws_and_ends_without_a_word(monkeypatch):
     drawn = []
     real = warm_up._fold_and_draw
@@ -24,17 +32,22 @@ def test_the_thread_draws_and_ends_without_a_word(monkeypatch):
     assert not thread.is_alive() and drawn == [None]
 
 
+@needs_the_thread
 def test_a_failure_in_the_background_is_not_reported(monkeypatch):
     reported = []
     monkeypatch.setattr(threading, "excepthook", lambda args: reported.append(args))
 
+    ran = []
+
     def broken():
+        ran.append(True)
         raise RuntimeError("numba could not compile")
 
     monkeypatch.setattr(warm_up, "_fold_and_draw", broken)
     thread = warm_up.start()
-    thread.join(10)
-    assert reported == []
+    thread.join(120)  # a guard against a hang: the thread raises at once
+    assert ran == [True] and not thread.is_alive()  # it failed, and then ...
+    assert reported == []  # ... said nothing
 
 
 def test_nothing_is_started_without_the_kernels(monkeypatch):
@@ -42,6 +55,7 @@ def test_nothing_is_started_without_the_kernels(monkeypatch):
     assert warm_up.start() is None
 
 
+@needs_the_thread
 def test_the_user_model_is_untouched_and_draws_the_same(environ, monkeypatch):
     monkeypatch.setattr(first_run, "kernels_uncompiled", lambda package=None: False)
     started = []
