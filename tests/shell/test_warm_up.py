@@ -3,9 +3,11 @@ it folds and draws the default session in a document of its own, never touches t
 model, never reports its own failures, and is off where nothing is compiled; a first replay's
 second process draws a flat sheet (drawing kernels only) and is waited for."""
 
+import os
 import threading
 
 import numpy as np
+import pytest
 
 from origami_repl.language.interpreter import Interpreter
 from origami_repl.shell import first_run, repl, warm_up
@@ -13,7 +15,13 @@ from origami_repl.timeline import FrameRef, render_ref
 
 from conftest import drive, typed
 
+# With ORIGAMI_NO_JIT set there is nothing to compile and no thread (the test of that is below).
+needs_the_thread = pytest.mark.skipif(
+    os.environ.get("ORIGAMI_NO_JIT", "") not in ("", "0"),
+    reason="ORIGAMI_NO_JIT is set: warm_up.start() starts no thread to test")
 
+
+@needs_the_thread
 def test_the_thread_draws_and_ends_without_a_word(monkeypatch):
     drawn = []
     real = warm_up._fold_and_draw
@@ -24,17 +32,22 @@ def test_the_thread_draws_and_ends_without_a_word(monkeypatch):
     assert not thread.is_alive() and drawn == [None]
 
 
+@needs_the_thread
 def test_a_failure_in_the_background_is_not_reported(monkeypatch):
     reported = []
     monkeypatch.setattr(threading, "excepthook", lambda args: reported.append(args))
 
+    ran = []
+
     def broken():
+        ran.append(True)
         raise RuntimeError("numba could not compile")
 
     monkeypatch.setattr(warm_up, "_fold_and_draw", broken)
     thread = warm_up.start()
-    thread.join(10)
-    assert reported == []
+    thread.join(120)  # a guard against a hang: the thread raises at once
+    assert ran == [True] and not thread.is_alive()  # it failed, and then ...
+    assert reported == []  # ... said nothing
 
 
 def test_nothing_is_started_without_the_kernels(monkeypatch):
@@ -42,6 +55,7 @@ def test_nothing_is_started_without_the_kernels(monkeypatch):
     assert warm_up.start() is None
 
 
+@needs_the_thread
 def test_the_user_model_is_untouched_and_draws_the_same(environ, monkeypatch):
     monkeypatch.setattr(first_run, "kernels_uncompiled", lambda package=None: False)
     started = []
@@ -97,25 +111,42 @@ def test_the_flat_sheet_draws_with_no_fold_kernel(monkeypatch):
     assert asked, "the spies saw no fold kernel asked for"
 
 
+def _hung():
+    """A process that never ends by itself: it waits for a line on a pipe nobody writes to.
+    (A watchdog closes the pipe after 5 minutes, so that a finish() that waits forever lets the
+    process exit 0, and the test fails on that exit code, instead of hanging.)"""
+    import subprocess
+    import sys
+
+    child = subprocess.Popen([sys.executable, "-c", "import sys; sys.stdin.readline()"], stdin=subprocess.PIPE)
+    watchdog = threading.Timer(300, child.stdin.close)
+    watchdog.daemon = True
+    watchdog.start()
+    return child, watchdog
+
+
 def test_the_second_process_is_waited_for_and_a_hung_one_ended():
     import subprocess
     import sys
-    import time
 
     warm_up.finish(None)  # nothing started: nothing to wait for
-    quick = subprocess.Popen([sys.executable, "-c", "pass"])
+    quick = subprocess.Popen([sys.executable, "-c", "import sys; sys.exit(7)"])
     warm_up.finish(quick)
-    assert quick.returncode == 0
-    hung = subprocess.Popen([sys.executable, "-c", "import time; time.sleep(60)"])
-    start = time.monotonic()
+    assert quick.returncode == 7  # waited for: it ended by itself
+    hung, watchdog = _hung()
     warm_up.finish(hung, timeout=0.5)
-    assert hung.returncode is not None and time.monotonic() - start < 10
+    watchdog.cancel()
+    assert hung.returncode is not None and hung.returncode < 0  # ended by a signal, not by itself
     # a refused session: the process is ended, not waited for
     warm_up.stop(None)
-    refused = subprocess.Popen([sys.executable, "-c", "import time; time.sleep(60)"])
-    start = time.monotonic()
+    refused, watchdog = _hung()
     warm_up.stop(refused)
-    assert refused.returncode is not None and time.monotonic() - start < 10
+    watchdog.cancel()
+    assert refused.returncode is not None and refused.returncode < 0
+    done = subprocess.Popen([sys.executable, "-c", "pass"])
+    done.wait()
+    warm_up.stop(done)  # already ended: left as it ended
+    assert done.returncode == 0
 
 
 def test_the_second_process_imports_this_package_not_the_working_folder_s(tmp_path, monkeypatch):
