@@ -2,11 +2,12 @@
 
 Every kernel repeats, operation for operation, the numpy reference it stands for (projection.py,
 raster.py, outline.py, framestore.py): the same IEEE operations on the same operands in the same
-order, no fast-math and no fused multiply-add, so results are bit-for-bit those of the reference,
-not merely close. Where numpy's own order of a reduction is an implementation detail (the dot
-products of `np.einsum`, the sums of `np.linalg.norm`), that step stays in numpy and its result
-is passed in. The reference stays the specification; tests/display/test_fast_render.py checks
-the two against each other.
+order, no fast-math (so no fused multiply-add contraction), so results are bit-for-bit those of
+the reference, not merely close. The reference writes its arithmetic out elementwise in a fixed
+order (no BLAS matmul, no einsum, no np.linalg.norm or hypot, whose order or rounding is a
+library's choice), so the two agree by construction on any CPU and any BLAS; the raster's and
+the outlines' decisions are integer arithmetic on snapped coordinates. The reference stays the
+specification; tests/display/test_fast_render.py checks the two against each other.
 
 This module imports numba; `origami_repl.display.fast` decides whether it is used at all.
 Compiled code is cached next to this file (cache=True), so only the first run on a machine pays
@@ -25,9 +26,17 @@ from llvmlite import ir
 
 SIZE = 256
 
-INSIDE_EPS = 1e-9
-DEGENERATE_AREA2 = 1e-12
-SPAN_EPS = 1e-9
+# projection.py's and raster.py's constants (not imported: this module is imported on its own
+# by fast.kernels; tests/display/test_exact_raster.py checks they agree)
+SUBPIXEL = 256
+GUARD = 2.0 ** 21
+DEPTH_BITS = 16
+DEPTH_SCALE = 2.0 ** DEPTH_BITS
+SLOPE_LIMIT = 2.0 ** 19
+DEPTH_LIMIT = 2.0 ** 29
+RANK_BITS = 16
+MAX_BRIGHTNESS = 7
+EMPTY = np.iinfo(np.int64).min  # raster.EMPTY: the depth key of a pixel no face covers
 ON_EDGE = 1.0
 PAD = 8  # work buffers' length beyond the 65536 pixels (see rasterise)
 
@@ -55,17 +64,6 @@ def _set_bit_positions():
 
 
 _POSITIONS = _set_bit_positions()
-
-
-@intrinsic
-def _fma(typingctx, a, b, c):
-    """a * b + c rounded once (LLVM's fma: the CPU's fused multiply-add, else libm's fma)."""
-    sig = types.float64(types.float64, types.float64, types.float64)
-
-    def codegen(context, builder, signature, args):
-        return builder.fma(*args)
-
-    return sig, codegen
 
 
 @intrinsic
@@ -118,41 +116,68 @@ def _differ8(typingctx, ids, a, b):
     return sig, codegen
 
 
-@njit(cache=True, nogil=True)
-def view_space(positions, rotation, pivot, out):
-    """out (3, n) = rotation @ (positions - pivot[:, None]), projection.view_space's numbers:
-    the differences as numpy takes them, each product as this numpy's matmul computes it
-    (OpenBLAS here: each element an FMA chain over k = 0, 1, 2, the first term a plain
-    product), which `fast` checks against numpy's own matmul before using this (`matmul`).
+@njit(cache=True, nogil=True, inline="always")
+def _snap(v):
+    """projection.snap of one coordinate: clamped to +-GUARD (NaN to -GUARD), then
+    floor(v SUBPIXEL + 0.5) as int64."""
+    v = v if v >= -GUARD else -GUARD
+    v = GUARD if v > GUARD else v
+    return np.int64(np.floor(v * SUBPIXEL + 0.5))
 
-    Why not call numpy's matmul: OpenBLAS's dgemm, 1.5 us alone, evicted enough of the
-    renderer's buffers to cost the kernels after it ~12 us a frame (32 triangles 132 -> 148).
+
+@njit(cache=True, nogil=True, inline="always")
+def _quantise(v, limit):
+    """projection._quantise: v clamped to +-limit (NaN to 0), in units of 2^-DEPTH_BITS,
+    rounded to an int64."""
+    v = v if v >= -limit else (-limit if v < -limit else 0.0)
+    v = limit if v > limit else v
+    return np.int64(np.floor(v * DEPTH_SCALE + 0.5))
+
+
+@njit(cache=True, nogil=True)
+def project(positions, view, tri, tri_face, face_count, face_area, face_vstart, face_verts,
+            rank_pos, rank_neg, p, X, Y, xi, yi, fc, normals, side, brightness, plane, rank):
+    """projection.project_faces and the layer ranks of render._visible_faces, the same
+    expressions in the same order (no FMA contraction without fastmath: the same bits).
+
+    view (18,): R_x(theta) row-major (9), the pivot (3), scale, centre X, centre Y,
+    BRIGHTNESS_NUDGE, COPLANAR, FACE_EDGE_ON (fast._packed_view). Out: p (3, n) view space;
+    X, Y (n,) the snapped screen coordinates as floats, xi, yi (n,) as int64; fc, normals
+    (f, 3); side, brightness (f,) int64; plane (f, 3) int64; rank (f,) int64.
     """
     n = positions.shape[1]
+    scale = view[12]
+    cx = view[13]
+    cy = view[14]
+    nudge = view[15]
+    edge_on = view[17]
+    depth = np.empty(n)
+    Xf = np.empty(n)
+    Yf = np.empty(n)
     for v in range(n):
-        d0 = positions[0, v] - pivot[0]
-        d1 = positions[1, v] - pivot[1]
-        d2 = positions[2, v] - pivot[2]
-        for i in range(3):
-            out[i, v] = _fma(rotation[i, 2], d2, _fma(rotation[i, 1], d1, rotation[i, 0] * d0))
-
-
-@njit(cache=True, nogil=True)
-def face_cross(p, scale, cx, cy, tri, tri_face, face_count, X, Y, depth, out):
-    """Screen X, Y, depth per vertex and the per-face sum of triangle cross products (f, 3).
-
-    Reference: projection.project_faces (X = scale p'x + cX ...; np.cross; np.bincount, which
-    adds a face's triangles in triangle order onto 0.0).
-    """
-    n = p.shape[1]
-    for v in range(n):
-        X[v] = scale * p[0, v] + cx
-        Y[v] = scale * p[1, v] + cy
-        depth[v] = scale * p[2, v]
-    for f in range(face_count):
-        out[f, 0] = 0.0
-        out[f, 1] = 0.0
-        out[f, 2] = 0.0
+        d0 = positions[0, v] - view[9]
+        d1 = positions[1, v] - view[10]
+        d2 = positions[2, v] - view[11]
+        p0 = view[0] * d0 + view[1] * d1 + view[2] * d2
+        p1 = view[3] * d0 + view[4] * d1 + view[5] * d2
+        p2 = view[6] * d0 + view[7] * d1 + view[8] * d2
+        p[0, v] = p0
+        p[1, v] = p1
+        p[2, v] = p2
+        xv = scale * p0 + cx
+        yv = scale * p1 + cy
+        Xf[v] = xv
+        Yf[v] = yv
+        depth[v] = scale * p2
+        xi[v] = _snap(xv)
+        yi[v] = _snap(yv)
+        X[v] = xi[v] / float(SUBPIXEL)
+        Y[v] = yi[v] / float(SUBPIXEL)
+    f = face_count
+    for g in range(f):
+        fc[g, 0] = 0.0
+        fc[g, 1] = 0.0
+        fc[g, 2] = 0.0
     for t in range(tri.shape[0]):
         a, b, c = tri[t, 0], tri[t, 1], tri[t, 2]
         u0 = p[0, b] - p[0, a]
@@ -161,140 +186,151 @@ def face_cross(p, scale, cx, cy, tri, tri_face, face_count, X, Y, depth, out):
         v0 = p[0, c] - p[0, a]
         v1 = p[1, c] - p[1, a]
         v2 = p[2, c] - p[2, a]
-        f = tri_face[t]
-        out[f, 0] += u1 * v2 - u2 * v1
-        out[f, 1] += u2 * v0 - u0 * v2
-        out[f, 2] += u0 * v1 - u1 * v0
+        g = tri_face[t]
+        fc[g, 0] += u1 * v2 - u2 * v1
+        fc[g, 1] += u2 * v0 - u0 * v2
+        fc[g, 2] += u0 * v1 - u1 * v0
+    for g in range(f):
+        fx = fc[g, 0]
+        fy = fc[g, 1]
+        fz = fc[g, 2]
+        length = math.sqrt(fx * fx + fy * fy + fz * fz)
+        for i in range(3):
+            normals[g, i] = fc[g, i] / length if length > 0 else 0.0
+        nz = normals[g, 2]
+        s = 1 if nz > edge_on else (-1 if nz < -edge_on else 0)
+        side[g] = s
+        area = face_area[g]
+        ratio = (0.5 * abs(fz)) / area if area > 0 else 0.0
+        level = 8 * ratio + nudge
+        level = level if level >= 0.0 else 0.0
+        level = float(MAX_BRIGHTNESS) if level > MAX_BRIGHTNESS else level
+        brightness[g] = np.int64(np.floor(level))
+        if s != 0:
+            A = -fx / fz
+            B = -fy / fz
+            w = face_verts[face_vstart[g]]
+            C = (depth[w] - A * Xf[w]) - B * Yf[w]
+        else:
+            A = 0.0
+            B = 0.0
+            C = 0.0
+        plane[g, 0] = _quantise(A, SLOPE_LIMIT)
+        plane[g, 1] = _quantise(B, SLOPE_LIMIT)
+        plane[g, 2] = _quantise(C, DEPTH_LIMIT)
+        rank[g] = rank_pos[g] if s > 0 else rank_neg[g]
 
 
-@njit(cache=True, nogil=True)
-def _clip_int(v, low, high):
-    """np.clip(v, low, high).astype(int64) for a finite or infinite float v."""
-    if v < low:
-        v = low
-    elif v > high:
-        v = high
-    return np.int64(v)
+@njit(cache=True, nogil=True, inline="always")
+def _floor_div_near(num, m):
+    """floor(num / m) for m > 0 exactly when it lies within -3..SIZE + 3, else some value
+    beyond that end (the caller clips): a float estimate, within 1e-13 of num / m there, put
+    right by one exact integer test each way (no integer division: those do not vectorise)."""
+    q = float(num) / float(m)
+    q = q if q >= -3.0 else -3.0
+    q = SIZE + 3.0 if q > SIZE + 3.0 else q
+    k = np.int64(np.floor(q))
+    k = k + 1 if m * (k + 1) <= num else k
+    k = k - 1 if m * k > num else k
+    return k
 
 
 @njit(cache=True, nogil=True, error_model="numpy")
-def rasterise(X, Y, depth, tri, tri_id, tri_offset_face, face_offset, ids, zbuf, row_lo,
-              row_hi):
-    """Z-buffer the triangles into flat ids (int32) and zbuf (float64), in place.
+def rasterise(xi, yi, tri, tri_face, side, plane, rank, ids, zbuf, row_lo, row_hi):
+    """Z-buffer the triangles into flat ids (int32) and zbuf (int64 depth keys), in place.
 
-    Reference: raster.rasterise and raster._samples. tri_offset_face[t] indexes face_offset
-    (the layer tie-break of the triangle's face). Nearest sample wins; on an exact tie of depth
-    the larger id, as the reference's two np.maximum.at passes decide.
+    Reference: raster.rasterise and raster.row_spans (the same integers: the edge functions at
+    pixel centres with the top-left rule, each row's span exactly, the key (A X + B Y + C)
+    2^16 + layer rank). Triangles of edge-on faces (side 0) and of zero snapped area are left
+    out. The largest key wins; on equal keys the larger id, as the reference's two
+    np.maximum.at passes decide.
 
-    Per triangle, first every row's span (the columns between its edges' crossings), then the
-    spans' samples. The spans are worked out as the reference does, all three edges on every
-    row of the triangle (the same tt, at, order and slack), without a branch, so LLVM does four
-    rows at once (the divisions four to an instruction): rows are taken in whole chunks of
-    four, the rows past the triangle's last written into scratch and never read.
-    (error_model="numpy": a horizontal edge divides by zero to +-inf or NaN, which the
-    reference's test rejects as it rejects its NaN; Python's error model would branch there.)
-
-    ids and zbuf hold the 65536 pixels and at least PAD more (which the kernels never read):
-    each row's span is walked in whole chunks of four samples, the lanes beyond the span
-    writing back what they read, so there is no scalar remainder loop and no branch on a
-    span's length modulo 4 (short spans are most spans of a finely triangulated scene).
-    zbuf is only meaningful where ids >= 0 (it is never cleared); `depth_at` reads it as -inf
-    elsewhere, as the reference's buffer holds it. The inner loop has no branches, so it is
-    vectorised; it computes every sample exactly as the reference does.
+    Per triangle, first every row's span (one exact floor per edge and row, `_floor_div_near`,
+    no branch, so LLVM does several rows at once), then the spans' samples, each span walked in
+    whole chunks of four samples, the lanes beyond the span writing back what they read (ids
+    and zbuf hold the 65536 pixels and at least PAD more, never read), so there is no scalar
+    remainder loop. zbuf is only meaningful where ids >= 0 (it is never cleared); `depth_at`
+    reads it as EMPTY elsewhere, as the reference's buffer holds it.
 
     row_lo, row_hi (256,) int64: on entry the columns (0-based, inclusive) of each row the
     previous frame may have drawn in (ids is -1 everywhere else), which are cleared; on return
     the same for this frame, so later passes skip what no triangle reached. An empty row has
     lo > hi.
     """
-    # each row's first and last column (1-based) of the triangle at hand, indexed by row
-    # 1..256, and up to three rows more of a last chunk of four (two arrays: as the two rows
-    # of one, LLVM no longer vectorised the spans' loop, 57 -> 82 us at 128 triangles)
     span_lo = np.empty(SIZE + 8, dtype=np.int64)
     span_hi = np.empty(SIZE + 8, dtype=np.int64)
+    S = np.int64(SUBPIXEL)
     for r in range(SIZE):
         for i in range(np.uint64(r * SIZE + row_lo[r]), np.uint64(r * SIZE + row_hi[r] + 1)):
             ids[i] = -1
         row_lo[r] = SIZE
         row_hi[r] = -1
     for t in range(tri.shape[0]):
-        off = face_offset[tri_offset_face[t]]
-        v0, v1, v2 = tri[t, 0], tri[t, 1], tri[t, 2]
-        x0, x1, x2 = X[v0], X[v1], X[v2]
-        y0, y1, y2 = Y[v0], Y[v1], Y[v2]
-        z0 = depth[v0] + off
-        z1 = depth[v1] + off
-        z2 = depth[v2] + off
-        ex1 = x1 - x0
-        ey1 = y1 - y0
-        ex2 = x2 - x0
-        ey2 = y2 - y0
-        area2 = ex1 * ey2 - ex2 * ey1
-        if not abs(area2) > DEGENERATE_AREA2:
+        g = tri_face[t]
+        if side[g] == 0:
             continue
+        v0, v1, v2 = tri[t, 0], tri[t, 1], tri[t, 2]
+        x0, x1, x2 = xi[v0], xi[v1], xi[v2]
+        y0, y1, y2 = yi[v0], yi[v1], yi[v2]
+        area2 = (x1 - x0) * (y2 - y0) - (x2 - x0) * (y1 - y0)
+        if area2 == 0:
+            continue
+        if area2 < 0:  # counter-clockwise
+            x1, x2 = x2, x1
+            y1, y2 = y2, y1
         ymin = min(y0, min(y1, y2))
         ymax = max(y0, max(y1, y2))
-        row0 = _clip_int(np.ceil(ymin), 1.0, SIZE + 1.0)
-        row1 = _clip_int(np.floor(ymax), 0.0, float(SIZE))
+        row0 = -((-ymin) >> np.int64(8))  # ceil(ymin / 256): SUBPIXEL is 2^8
+        row1 = ymax >> np.int64(8)
+        row0 = max(row0, np.int64(1))
+        row1 = min(row1, np.int64(SIZE))
         if row0 > row1:
             continue
-        k0 = x0
-        k1 = y0
-        k2 = ey2 / area2
-        k3 = -ex2 / area2
-        k4 = -ey1 / area2
-        k5 = ex1 / area2
-        k6 = z0
-        k7 = z1 - z0
-        k8 = z2 - z0
-        sid = np.int32(tri_id[t])
-        xmin = min(x0, min(x1, x2))
-        xmax = max(x0, max(x1, x2))
-        absmax = max(abs(x0), max(abs(x1), abs(x2)))
-        slack = SPAN_EPS * (1 + absmax)
-        # the edges a -> b as the reference rolls them: 0 -> 1, 1 -> 2, 2 -> 0
-        dy0 = y1 - y0
-        dy1 = y2 - y1
-        dy2 = y0 - y2
+        # the edges a -> b: 0 -> 1, 1 -> 2, 2 -> 0; per edge c(Y) = c0 + k Y, the bound's
+        # numerator sign * c + u and divisor m (see raster.row_spans)
         dx0 = x1 - x0
+        dy0 = y1 - y0
         dx1 = x2 - x1
+        dy1 = y2 - y1
         dx2 = x0 - x2
-        for r in range(row0, row0 + ((row1 - row0 + 4) & ~np.int64(3))):
-            row = float(r)
-            t0 = (row - y0) / dy0
-            t1 = (row - y1) / dy1
-            t2 = (row - y2) / dy2
-            at0 = x0 + t0 * dx0
-            at1 = x1 + t1 * dx1
-            at2 = x2 + t2 * dx2
-            in0 = (t0 >= 0) & (t0 <= 1)
-            in1 = (t1 >= 0) & (t1 <= 1)
-            in2 = (t2 >= 0) & (t2 <= 1)
-            # the crossings' min and max, taken in edge order (a NaN crossing, of an infinite
-            # coordinate, is passed over)
-            lo = np.inf
-            hi = -np.inf
-            lo = at0 if in0 & (at0 < lo) else lo
-            hi = at0 if in0 & (at0 > hi) else hi
-            lo = at1 if in1 & (at1 < lo) else lo
-            hi = at1 if in1 & (at1 > hi) else hi
-            lo = at2 if in2 & (at2 < lo) else lo
-            hi = at2 if in2 & (at2 > hi) else hi
-            left = lo - slack
-            right = hi + slack
-            # rounding can leave a row through a tip crossing no edge: the box then
-            boxed = not ((np.abs(left) < np.inf) & (np.abs(right) < np.inf))
-            left = xmin if boxed else left
-            right = xmax if boxed else right
-            # _clip_int as selects (finite values here): np.clip(.., 1, 257), (.., 0, 256)
-            cl = np.ceil(left)
-            cl = 1.0 if cl < 1.0 else cl
-            cl = SIZE + 1.0 if cl > SIZE + 1.0 else cl
-            cr = np.floor(right)
-            cr = 0.0 if cr < 0.0 else cr
-            cr = float(SIZE) if cr > SIZE else cr
-            span_lo[r] = np.int64(cl)
-            span_hi[r] = np.int64(cr)
+        dy2 = y0 - y2
+        t0 = np.int64((dy0 < 0) | ((dy0 == 0) & (dx0 < 0)))
+        t1 = np.int64((dy1 < 0) | ((dy1 == 0) & (dx1 < 0)))
+        t2 = np.int64((dy2 < 0) | ((dy2 == 0) & (dx2 < 0)))
+        c00 = dy0 * x0 - dx0 * y0
+        c01 = dy1 * x1 - dx1 * y1
+        c02 = dy2 * x2 - dx2 * y2
+        k0 = S * dx0
+        k1 = S * dx1
+        k2 = S * dx2
+        m0 = S * abs(dy0) if dy0 != 0 else S
+        m1 = S * abs(dy1) if dy1 != 0 else S
+        m2 = S * abs(dy2) if dy2 != 0 else S
+        for r in range(row0, row1 + 1):
+            lo = np.int64(1)
+            hi = np.int64(SIZE)
+            c = c00 + k0 * r
+            q = _floor_div_near(c + t0 - 1 if dy0 > 0 else -c - t0, m0)
+            hi = min(hi, q) if dy0 > 0 else hi
+            lo = max(lo, q + 1) if dy0 < 0 else lo
+            lo = SIZE + 1 if (dy0 == 0) & (c + t0 <= 0) else lo
+            c = c01 + k1 * r
+            q = _floor_div_near(c + t1 - 1 if dy1 > 0 else -c - t1, m1)
+            hi = min(hi, q) if dy1 > 0 else hi
+            lo = max(lo, q + 1) if dy1 < 0 else lo
+            lo = SIZE + 1 if (dy1 == 0) & (c + t1 <= 0) else lo
+            c = c02 + k2 * r
+            q = _floor_div_near(c + t2 - 1 if dy2 > 0 else -c - t2, m2)
+            hi = min(hi, q) if dy2 > 0 else hi
+            lo = max(lo, q + 1) if dy2 < 0 else lo
+            lo = SIZE + 1 if (dy2 == 0) & (c + t2 <= 0) else lo
+            span_lo[r] = min(max(lo, np.int64(1)), np.int64(SIZE + 1))
+            span_hi[r] = min(max(hi, np.int64(0)), np.int64(SIZE))
+        ak = plane[g, 0] << np.int64(RANK_BITS)
+        bp = plane[g, 1]
+        cp = plane[g, 2]
+        rk = rank[g]
+        sid = np.int32(g)
         for r in range(row0, row1 + 1):
             col0 = span_lo[r]
             col1 = span_hi[r]
@@ -304,25 +340,19 @@ def rasterise(X, Y, depth, tri, tri_id, tri_offset_face, face_offset, ids, zbuf,
                 row_lo[r - 1] = col0 - 1
             if col1 - 1 > row_hi[r - 1]:
                 row_hi[r - 1] = col1 - 1
-            dyr = float(r) - k1
-            k3d = k3 * dyr  # the same product for every sample of the row
-            k5d = k5 * dyr
+            rowkey = ((bp * r + cp) << np.int64(RANK_BITS)) + rk
             base = np.uint64((r - 1) * SIZE - 1)
             # whole chunks of four: lanes past col1 (at most three, into the padding or the
             # next row) keep their pixel as it is
             stop = col0 + ((col1 - col0 + 4) & ~np.int64(3))
             for c in range(col0, stop):
-                dx = c - k0
-                b1 = k2 * dx + k3d
-                b2 = k4 * dx + k5d
-                d = k6 + b1 * k7 + b2 * k8
+                key = rowkey + ak * c
                 pix = base + np.uint64(c)
                 ic = ids[pix]
                 zr = zbuf[pix]  # read whatever it holds: a select, not a masked load
-                zc = zr if ic >= 0 else -np.inf
-                take = ((c <= col1) & (b1 >= -INSIDE_EPS) & (b2 >= -INSIDE_EPS)
-                        & (b1 + b2 <= 1 + INSIDE_EPS) & ((d > zc) | ((d == zc) & (sid > ic))))
-                zbuf[pix] = d if take else zr
+                zc = zr if ic >= 0 else EMPTY
+                take = (c <= col1) & ((key > zc) | ((key == zc) & (sid > ic)))
+                zbuf[pix] = key if take else zr
                 ids[pix] = sid if take else ic
 
 
@@ -340,24 +370,15 @@ def drew_any(ids, row_lo, row_hi):
 
 @njit(cache=True, nogil=True)
 def depth_at(ids, zbuf, out):
-    """The reference's depth buffer: zbuf where a face is drawn, -inf elsewhere."""
+    """The reference's depth-key buffer: zbuf where a face is drawn, EMPTY elsewhere."""
     for i in range(SIZE * SIZE):
-        out[i] = zbuf[i] if ids[i] >= 0 else -np.inf
+        out[i] = zbuf[i] if ids[i] >= 0 else EMPTY
 
 
 @njit(cache=True, nogil=True, inline="always")
 def _within_one(qx, qy):
-    """hypot(qx, qy) <= 1.0, as the reference decides it (np.hypot is C's hypot).
-
-    The square sum decides unless it lies within 1e-9 of 1, where its rounding (a few 1e-16)
-    could matter; there hypot itself decides. So the answer is hypot's, only cheaper.
-    """
-    s = qx * qx + qy * qy
-    if s < 1.0 - 1e-9:
-        return True
-    if s > 1.0 + 1e-9:
-        return False
-    return math.hypot(qx, qy) <= ON_EDGE
+    """qx^2 + qy^2 <= ON_EDGE^2, as outline._segment_distance2 decides it (no hypot)."""
+    return qx * qx + qy * qy <= ON_EDGE * ON_EDGE
 
 
 @njit(cache=True, nogil=True)
@@ -393,11 +414,13 @@ def _pair_start(slot_key, slot_start, bits, want):
 
 @njit(cache=True, nogil=True, inline="always")
 def _flat_edge(start, want, mid_x, mid_y, keys, key_edge, coplanar, edge_v, edge_creased, X, Y):
-    """0: not on a flat edge of the pair; 1: on one (hidden); 3: on one that is creased.
+    """OUTLINE: not on a flat edge of the pair; HIDDEN: on one; CREASE_LINE, CREASE_RISING or
+    CREASE_LEVEL (`_crease_class`): on one that is creased.
 
-    Reference: outline._flat_edges and outline._segment_distance.
+    Reference: outline._flat_edges and outline._segment_distance2.
     """
-    result = 0
+    hidden = False
+    crease = 0
     i = start
     while i < keys.shape[0] and keys[i] == want:
         e = key_edge[i]
@@ -416,18 +439,24 @@ def _flat_edge(start, want, mid_x, mid_y, keys, key_edge, coplanar, edge_v, edge
             t = 1.0
         if _within_one(mid_x - (ax + t * vx), mid_y - (ay + t * vy)):
             if edge_creased[e]:
-                result |= CREASE_RISING if _rising(vx, vy) else CREASE_LINE
+                crease = _crease_class(vx, vy)
             else:
-                result |= HIDDEN
-    return result
+                hidden = True
+    if crease != 0:
+        return crease
+    return HIDDEN if hidden else OUTLINE
 
 
 @njit(cache=True, nogil=True, inline="always")
-def _rising(vx, vy):
-    """Whether an edge of screen direction (vx, vy) rises taken left to right (a vertical one
-    counts): its crease line then goes on the left pixel of a left-right pair. Reference:
-    outline._flat_edges."""
-    return vx * vy > 0 or vx == 0
+def _crease_class(vx, vy):
+    """The class of a crease line on an edge of snapped screen direction (vx, vy), by the side
+    it goes on (outline.crease_side): CREASE_RISING (p of a lower-upper pair, q of a left-right
+    one), CREASE_LEVEL (p of both), CREASE_LINE (q of both)."""
+    if vx * vy > 0:
+        return CREASE_RISING
+    if vy == 0 and vx != 0:
+        return CREASE_LEVEL
+    return CREASE_LINE
 
 
 @njit(cache=True, nogil=True, inline="always")
@@ -442,6 +471,7 @@ def _band_class(band, band_value, k, mid_x, mid_y):
 
 # Per-pair classes of `classify_pairs`: what every boundary between two faces is, this frame.
 OUTLINE, HIDDEN, CREASE_LINE, TEST_EACH = 0, 1, 3, 4
+CREASE_LEVEL = 6  # a crease line on a horizontal edge (bit 2 a crease line, as CREASE_LINE's)
 CREASE_RISING = 7  # a crease line on an edge rising left to right (bit 4 on CREASE_LINE)
 # BAND + k: a pair decided by band record k (see classify_pairs), one of BANDS at most a frame
 BAND = 8
@@ -452,6 +482,13 @@ _MARKS_OF = np.zeros(256, dtype=np.uint8)
 _MARKS_OF[OUTLINE] = 1
 _MARKS_OF[CREASE_LINE] = 2
 _MARKS_OF[CREASE_RISING] = 2
+_MARKS_OF[CREASE_LEVEL] = 2
+# whether a crease line of each class goes on pixel p: [class] of a left-right pair (half 0),
+# [256 + class] of a lower-upper pair (half 1) (outline.crease_side)
+_ON_P = np.zeros(512, dtype=np.uint8)
+_ON_P[CREASE_LEVEL] = 1
+_ON_P[256 + CREASE_RISING] = 1
+_ON_P[256 + CREASE_LEVEL] = 1
 # A BAND pair's one edge UV is at least this long (squared, screen units), so the rounding of a
 # boundary's projection onto it stays far below the half pixel of slack (see classify_pairs).
 BAND_MIN_LENGTH2 = 1e-2
@@ -481,9 +518,8 @@ def classify_pairs(classes, face_count, keys, key_edge, coplanar, edge_a, edge_b
     Why a whole pair can be decided at once: let the pair share exactly one edge UV, coplanar,
     face a lie (all its vertices, within PAIR_TOL) on one side of line UV and b on the other,
     and every vertex of both project onto UV within [U, V] (within PAIR_TOL). A pixel showing
-    a has its centre in one of a's triangles (up to the raster's INSIDE_EPS, under 1e-9 of the
-    triangle's size, so under 0.01 pixel while coordinates stay below PAIR_COORD_LIMIT), so
-    in the band over UV on a's side; likewise q for b on the other side. The centres p, q of a
+    a has its centre in one of a's triangles (exactly: the raster's coverage is an integer test
+    on the same snapped coordinates these X, Y are), so in the band over UV on a's side; likewise q for b on the other side. The centres p, q of a
     boundary are 1 apart, so the segment pq crosses line UV inside the band, within 0.5 of its
     midpoint: the midpoint is within 0.5 + 0.02 of segment UV, and the reference's test
     (distance <= ON_EDGE = 1) holds for every such boundary.
@@ -563,7 +599,7 @@ def classify_pairs(classes, face_count, keys, key_edge, coplanar, edge_a, edge_b
                     if not edge_creased[e]:
                         flat_value = HIDDEN
                     else:
-                        flat_value = CREASE_RISING if _rising(vx, vy) else CREASE_LINE
+                        flat_value = _crease_class(vx, vy)
                     if within:
                         value = flat_value
                     elif length2 >= BAND_MIN_LENGTH2 and bands < BANDS:
@@ -645,8 +681,8 @@ def outlines(ids, zbuf, face_count, slot_key, slot_start, bits, keys, key_edge, 
                     p = np.uint64(base + c)
                     q = p + np.uint64(step)
                     ip, iq = ids[p], ids[q]
-                    zp = zbuf[p] if ip >= 0 else -np.inf
-                    zq = zbuf[q] if iq >= 0 else -np.inf
+                    zp = zbuf[p] if ip >= 0 else EMPTY
+                    zq = zbuf[q] if iq >= 0 else EMPTY
                     mark = p if (zp > zq or (zp == zq and ip > iq)) else q
                     found = OUTLINE
                     if ip >= 0 and iq >= 0:
@@ -666,7 +702,7 @@ def outlines(ids, zbuf, face_count, slot_key, slot_start, bits, keys, key_edge, 
                         line[mark] |= 1
                     elif found & 2:
                         # in one plane the line keeps to the left of its edge (outline_masks)
-                        line[p if half == 0 and found == CREASE_RISING else q] |= 2
+                        line[p if _ON_P[found + 256 * half] else q] |= 2
 
 
 @njit(cache=True, nogil=True)
@@ -714,6 +750,7 @@ def outline_compose(ids, zbuf, face_count, dense, classes, keys, key_edge, copla
     rares = np.empty(2 * SIZE, dtype=np.uint16)  # ... where in pos the BAND, TEST_EACH ones
     positions = _POSITIONS
     marks_of = _MARKS_OF
+    on_p_of = _ON_P
     glist = np.empty(SIZE // 8, dtype=np.uint64)  # the groups of a row not of one face
     f1 = np.uint64(f + 1)
     groups = SIZE // 8
@@ -769,12 +806,12 @@ def outline_compose(ids, zbuf, face_count, dense, classes, keys, key_edge, copla
             lq = lq0 + h * lq_step
             ip = np.int64(ids[p])
             iq = np.int64(ids[q])
-            # both depths read whatever they hold, then the background's -inf
+            # both depth keys read whatever they hold, then the background's EMPTY
             # selected: no branches
             zp = zbuf[p]
             zq = zbuf[q]
-            zp = zp if ip >= 0 else -np.inf
-            zq = zq if iq >= 0 else -np.inf
+            zp = zp if ip >= 0 else EMPTY
+            zq = zq if iq >= 0 else EMPTY
             nearer = np.uint64((zp > zq) | ((zp == zq) & (ip > iq)))  # p carries it
             # one byte per ordered pair, the background included: OUTLINE unless
             # the pair has an edge (see classify_pairs)
@@ -788,8 +825,8 @@ def outline_compose(ids, zbuf, face_count, dense, classes, keys, key_edge, copla
             bits = np.uint64(marks_of[found])
             crease = bits >> np.uint64(1)
             # a crease line in one plane keeps to the left of its edge (outline_masks):
-            # pixel p of a left-right pair on a rising edge, else q
-            rising = np.uint64(found == CREASE_RISING) & (h ^ np.uint64(1))
+            # on the side outline.crease_side says (a table by class and half)
+            rising = np.uint64(on_p_of[np.uint64(found) + h * np.uint64(256)])
             on_p = (crease & rising) | ((crease ^ np.uint64(1)) & nearer)
             lines[lq + cu - on_p * (lq - cur)] |= np.uint8(bits)
         for k in range(rare):
@@ -816,7 +853,7 @@ def outline_compose(ids, zbuf, face_count, dense, classes, keys, key_edge, copla
                 want = min(ip, iq) * np.int64(f) + max(ip, iq)
                 found = _flat_edge(start, want, mid_x, mid_y, keys, key_edge, coplanar,
                                    edge_v, edge_creased, X, Y)
-            crease_mark = cur + cu if half0 & (found == CREASE_RISING) else lq + cu
+            crease_mark = cur + cu if on_p_of[found + (0 if half0 else 256)] else lq + cu
             mark = crease_mark if found & 2 else mark
             lines[mark] |= np.uint8(found == OUTLINE) | np.uint8(found & 2)
         # row r's marks are final: compose it
@@ -1172,51 +1209,22 @@ def pack_indexed(table, index, low, high):
 
 
 @njit(cache=True, nogil=True)
-def face_quantities(face_cross, length, half_scale2, scale2, face_area, face_layer, layer_eps,
-                    nudge, normals, brightness, offset, front):
-    """The rest of projection.project_faces and render._visible_faces, per face.
-
-    normals = face_cross / length (0 where length is 0); signed area = half_scale2 * cross z;
-    brightness = clip(int(floor(8 * (|area| / scale2) / S1 + nudge)), 0, 7) (0 where S1 is 0);
-    offset = layer_eps * layer * n_z; front = signed area > 0. Returns False when some
-    brightness left the range where a float turns into an int the same way everywhere: the
-    caller then takes numpy's answer for the frame.
-    """
-    ok = True
-    for f in range(face_cross.shape[0]):
-        L = length[f]
-        for i in range(3):
-            normals[f, i] = face_cross[f, i] / L if L > 0 else 0.0
-        signed = half_scale2 * face_cross[f, 2]
-        area = face_area[f]
-        ratio = (abs(signed) / scale2) / area if area > 0 else 0.0
-        level = np.floor(8 * ratio + nudge)
-        if level >= 0.0 and level < 1e15:
-            b = np.int64(level)
-            brightness[f] = 7 if b > 7 else b
-        else:
-            brightness[f] = 0
-            ok = False
-        offset[f] = layer_eps * face_layer[f] * normals[f, 2]
-        front[f] = signed > 0
-    return ok
-
-
-@njit(cache=True, nogil=True)
-def draw(X, Y, depth, tri, tri_face, face_offset, face_count, slot_key, slot_start, bits, dense,
-         classes, keys,
-         key_edge, coplanar, edge_a, edge_b, edge_v, edge_creased, face_vstart, face_verts, table, with_outlines, ids, zbuf, line, low,
-         high, row_lo, row_hi):
+def draw(xi, yi, X, Y, tri, tri_face, side, plane, rank, face_count, slot_key, slot_start, bits,
+         dense, classes, keys, key_edge, coplanar, edge_a, edge_b, edge_v, edge_creased,
+         face_vstart, face_verts, table, with_outlines, ids, zbuf, line, low, high, row_lo,
+         row_hi):
     """One frame into the planes: rasterise, outline, look up colours, pack.
 
-    ids (65536 + PAD,) int32, zbuf (65536 + PAD,) float64 and line (65536,) uint8 are work
-    buffers kept from frame to frame with row_lo, row_hi (256,) int64 (see rasterise: ids must
-    be -1 outside the spans they give); low (8192,) uint64 and high (8192,) uint8 receive the
-    planes. With outlines, scenes of up to fast.DENSE_FACES faces go through `outline_compose`
-    (classes: their face-pair classes, kept per thread, see classify_pairs), larger ones through
-    `outlines` (the face pairs' hash) and `compose`.
+    xi, yi (n,) int64 the snapped screen coordinates, X, Y the same as floats (what the
+    outline tests read); side, plane, rank per face (`project`). ids (65536 + PAD,) int32,
+    zbuf (65536 + PAD,) int64 and line (65536,) uint8 are work buffers kept from frame to
+    frame with row_lo, row_hi (256,) int64 (see rasterise: ids must be -1 outside the spans
+    they give); low (8192,) uint64 and high (8192,) uint8 receive the planes. With outlines,
+    scenes of up to fast.DENSE_FACES faces go through `outline_compose` (classes: their
+    face-pair classes, kept per thread, see classify_pairs), larger ones through `outlines`
+    (the face pairs' hash) and `compose`.
     """
-    rasterise(X, Y, depth, tri, tri_face, tri_face, face_offset, ids, zbuf, row_lo, row_hi)
+    rasterise(xi, yi, tri, tri_face, side, plane, rank, ids, zbuf, row_lo, row_hi)
     if with_outlines and bits == 0:
         outline_compose(ids, zbuf, face_count, dense, classes, keys, key_edge, coplanar, edge_a,
                         edge_b, edge_v, edge_creased, face_vstart, face_verts, X, Y, table, low,
@@ -1230,78 +1238,21 @@ def draw(X, Y, depth, tri, tri_face, face_offset, face_count, slot_key, slot_sta
 
 
 @njit(cache=True, nogil=True)
-def frame(p, scale, cx, cy, half_scale2, scale2, tri, tri_face, face_count, face_area,
-          face_layer, layer_eps, nudge, coplanar_limit, edge_a, edge_b, slot_key, slot_start, bits,
-          dense, classes, keys, key_edge, edge_v,
-          edge_creased, face_vstart, face_verts, colours, with_outlines, ids, zbuf, line, low, high, row_lo, row_hi):
-    """One whole frame from view-space positions p (3, n): everything `fast.draw_packed` did
-    around `draw` (face_cross, the norms, face_quantities, the coplanarity dot products,
-    colour_table), then `draw`, in one call.
-
-    The two reductions numpy does in its own order are done here in the order numpy does them
-    for these shapes, which `fast` checks against numpy itself before using this kernel
-    (`reduction_orders`): np.linalg.norm(a, axis=1) of (f, 3) as sqrt((a0 a0 + a1 a1) + a2 a2),
-    np.einsum("ij,ij->i", a, b) of (k, 3) as (a0 b0 + a2 b2) + a1 b1.
-    half_scale2, scale2: 0.5 * scale**2 and scale**2 as Python computes them.
-    colours (5, 3) int64: front, back, background, outline, crease (-1s: none).
-    Returns 0 when the frame is drawn; 1 when some brightness left the range where the kernel
-    and numpy agree on turning it into an int, 2 when p is not all finite: nothing is drawn
-    then, and the caller takes the numpy-assisted path.
-    """
-    n = p.shape[1]
-    for i in range(3):
-        for v in range(n):
-            if not np.isfinite(p[i, v]):
-                return 2
-    f = face_count
-    # the per-vertex and per-face floats in one allocation (each costs ~50-80 ns)
-    work = np.empty(3 * n + 8 * f)
-    X = work[0:n]
-    Y = work[n:2 * n]
-    depth = work[2 * n:3 * n]
-    fc = work[3 * n:3 * n + 3 * f].reshape((f, 3))
-    length = work[3 * n + 3 * f:3 * n + 4 * f]
-    normals = work[3 * n + 4 * f:3 * n + 7 * f].reshape((f, 3))
-    offset = work[3 * n + 7 * f:3 * n + 8 * f]
-    face_cross(p, scale, cx, cy, tri, tri_face, f, X, Y, depth, fc)
-    for i in range(f):
-        length[i] = math.sqrt((fc[i, 0] * fc[i, 0] + fc[i, 1] * fc[i, 1]) + fc[i, 2] * fc[i, 2])
-    brightness = np.empty(f, dtype=np.int64)
-    front = np.empty(f, dtype=np.bool_)
-    if not face_quantities(fc, length, half_scale2, scale2, face_area, face_layer,
-                           layer_eps, nudge, normals, brightness, offset, front):
-        return 1
-    k = edge_a.shape[0]
-    coplanar = np.zeros(k, dtype=np.bool_)
-    if with_outlines:
-        for e in range(k):
-            a = edge_a[e]
-            b = edge_b[e]
-            d = (normals[a, 0] * normals[b, 0] + normals[a, 2] * normals[b, 2]) \
-                + normals[a, 1] * normals[b, 1]
-            coplanar[e] = abs(d) > coplanar_limit
-    table = np.empty(2 * f + 2, dtype=np.uint16)
-    colour_table(front, brightness, colours[0], colours[1], colours[2], colours[3], colours[4],
-                 table)
-    draw(X, Y, depth, tri, tri_face, offset, f, slot_key, slot_start, bits, dense, classes, keys,
-         key_edge,
-         coplanar, edge_a, edge_b, edge_v, edge_creased, face_vstart, face_verts, table, with_outlines, ids, zbuf, line, low, high,
-         row_lo, row_hi)
-    return 0
-
-
-@njit(cache=True, nogil=True)
-def frame_packed(positions, view, ints, floats, dense, edge_creased, classes, colours,
+def frame_packed(positions, view, ints, face_area, dense, edge_creased, classes, colours,
                  with_outlines, ids, zbuf, line, low, high, row_lo, row_hi):
-    """`frame` from model positions (3, n), view_space done here, its arguments packed in fewer
-    arrays (a compiled call from Python costs ~75 ns an argument to dispatch; `frame` has 36).
+    """One whole frame from model positions (3, n): `project` (view space, snapping, the face
+    quantities and planes), the coplanarity of each face pair's normals, colour_table, then
+    `draw`, in one call (a compiled call from Python costs ~75 ns an argument to dispatch, so
+    the scene's arrays come packed).
 
-    view (20,) float64: R_x(theta) row-major (9), the pivot (3), scale, centre X, centre Y,
-    0.5 scale**2, scale**2, LAYER_EPS, BRIGHTNESS_NUDGE, COPLANAR (fast._packed_view).
-    ints (int64): triangles, faces, interior edges, bits, hash slots, face vertices, two
-    zeros; then tri (t, 3), tri_face (t), edge_a, edge_b (k), edge_v (k, 2), keys, key_edge
-    (k), slot_key, slot_start (slots), face_vstart (f + 1), face_verts, each flat
-    (fast._pack_ints). floats (2, f): face_area, face_layer.
+    view (18,) float64: see `project` (fast._packed_view). ints (int64): triangles, faces,
+    face pairs (interior edges and shared vertices, outline.flat_pairs), bits, hash slots,
+    face vertices, two zeros; then tri (t, 3), tri_face (t), edge_a, edge_b (k), edge_v (k, 2),
+    keys, key_edge (k), slot_key, slot_start (slots), face_vstart (f + 1), face_verts,
+    rank_pos, rank_neg (f), each flat (fast._pack_ints). face_area (f,) float64.
+    colours (5, 3) int64: front, back, background, outline, crease (-1s: none).
+    Returns 0 when the frame is drawn, 2 when the positions are not all finite (nothing is
+    drawn: the caller raises the reference's error).
     """
     t = ints[0]
     f = ints[1]
@@ -1331,18 +1282,48 @@ def frame_packed(positions, view, ints, floats, dense, edge_creased, classes, co
     face_vstart = ints[o:o + f + 1]
     o += f + 1
     face_verts = ints[o:o + verts]
-    p = np.empty((3, positions.shape[1]))
-    view_space(positions, view[0:9].reshape((3, 3)), view[9:12], p)
-    return frame(p, view[12], view[13], view[14], view[15], view[16], tri, tri_face, f,
-                 floats[0], floats[1], view[17], view[18], view[19], edge_a, edge_b, slot_key,
-                 slot_start, bits, dense, classes, keys, key_edge, edge_v, edge_creased,
-                 face_vstart, face_verts, colours, with_outlines, ids, zbuf, line, low, high,
-                 row_lo, row_hi)
-
-
-@njit(cache=True, nogil=True)
-def reduction_orders(a, b, norm_out, dot_out):
-    """The two reductions `frame` does itself, for comparing with numpy's on a probe."""
-    for i in range(a.shape[0]):
-        norm_out[i] = math.sqrt((a[i, 0] * a[i, 0] + a[i, 1] * a[i, 1]) + a[i, 2] * a[i, 2])
-        dot_out[i] = (a[i, 0] * b[i, 0] + a[i, 2] * b[i, 2]) + a[i, 1] * b[i, 1]
+    o += verts
+    rank_pos = ints[o:o + f]
+    o += f
+    rank_neg = ints[o:o + f]
+    n = positions.shape[1]
+    for i in range(3):
+        for v in range(n):
+            if not np.isfinite(positions[i, v]):
+                return 2
+    # the per-vertex and per-face floats in one allocation, the ints in another (each
+    # allocation costs ~50-80 ns)
+    work = np.empty(5 * n + 6 * f)
+    p = work[0:3 * n].reshape((3, n))
+    X = work[3 * n:4 * n]
+    Y = work[4 * n:5 * n]
+    fc = work[5 * n:5 * n + 3 * f].reshape((f, 3))
+    normals = work[5 * n + 3 * f:5 * n + 6 * f].reshape((f, 3))
+    iwork = np.empty(2 * n + 6 * f, dtype=np.int64)
+    xi = iwork[0:n]
+    yi = iwork[n:2 * n]
+    side = iwork[2 * n:2 * n + f]
+    brightness = iwork[2 * n + f:2 * n + 2 * f]
+    rank = iwork[2 * n + 2 * f:2 * n + 3 * f]
+    plane = iwork[2 * n + 3 * f:2 * n + 6 * f].reshape((f, 3))
+    project(positions, view, tri, tri_face, f, face_area, face_vstart, face_verts, rank_pos,
+            rank_neg, p, X, Y, xi, yi, fc, normals, side, brightness, plane, rank)
+    coplanar = np.zeros(k, dtype=np.bool_)
+    if with_outlines:
+        limit = view[16]
+        for e in range(k):
+            a = edge_a[e]
+            b = edge_b[e]
+            d = normals[a, 0] * normals[b, 0] + normals[a, 1] * normals[b, 1] \
+                + normals[a, 2] * normals[b, 2]
+            coplanar[e] = abs(d) > limit
+    front = np.empty(f, dtype=np.bool_)
+    for g in range(f):
+        front[g] = side[g] > 0
+    table = np.empty(2 * f + 2, dtype=np.uint16)
+    colour_table(front, brightness, colours[0], colours[1], colours[2], colours[3], colours[4],
+                 table)
+    draw(xi, yi, X, Y, tri, tri_face, side, plane, rank, f, slot_key, slot_start, bits, dense,
+         classes, keys, key_edge, coplanar, edge_a, edge_b, edge_v, edge_creased, face_vstart,
+         face_verts, table, with_outlines, ids, zbuf, line, low, high, row_lo, row_hi)
+    return 0

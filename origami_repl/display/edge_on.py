@@ -15,10 +15,8 @@ from __future__ import annotations
 import numpy as np
 
 from origami_repl.display.framestore import SIZE, FrameStore
-from origami_repl.display.projection import project
+from origami_repl.display.projection import SUBPIXEL, project, snap
 from origami_repl.display.scene import Scene
-
-HALF = 0.5 + 1e-6  # screen units: far below a pixel, far above the rounding of a turned model
 
 
 def edge_pixels(scene: Scene, positions: np.ndarray, view) -> np.ndarray:
@@ -34,17 +32,27 @@ def edge_pixels(scene: Scene, positions: np.ndarray, view) -> np.ndarray:
     # (an end scaled past the largest float has no place on the screen: its edges are left out)
     finite = np.isfinite(X[ends[:, 0]] + Y[ends[:, 0]] + X[ends[:, 1]] + Y[ends[:, 1]])
     ends = ends[finite]
-    xa, ya, xb, yb = _clipped(X[ends[:, 0]], Y[ends[:, 0]], X[ends[:, 1]], Y[ends[:, 1]])
+    # on the snapped coordinates (projection.snap), as the raster sees them; the clipped ends
+    # are snapped again, so from here on it is integers: a sheet standing on edge halfway
+    # between two columns (a flip about the model's centre, X = k + 0.5 give or take rounding)
+    # is on the grid exactly, whatever the rounding was
+    S = float(SUBPIXEL)
+    xs, ys = snap(X) / S, snap(Y) / S
+    xa, ya, xb, yb = _clipped(xs[ends[:, 0]], ys[ends[:, 0]], xs[ends[:, 1]], ys[ends[:, 1]])
     if xa.size == 0:
         return mask
-    steps = np.ceil(2 * np.maximum(np.abs(xb - xa), np.abs(yb - ya))).astype(np.int64) + 1
+    xa, ya, xb, yb = snap(xa), snap(ya), snap(xb), snap(yb)  # units of 1/SUBPIXEL pixel
+    dx, dy = xb - xa, yb - ya
+    steps = 2 * np.maximum(np.abs(dx), np.abs(dy)) // SUBPIXEL + 2  # at least two a pixel
     owner = np.repeat(np.arange(steps.size), steps)
-    t = (np.arange(owner.size) - np.repeat(np.cumsum(steps) - steps, steps)) / np.maximum(steps[owner] - 1, 1)
-    # The nearest pixel centre, halves rounded up, and a hair more: a sheet standing on edge
-    # halfway between two columns (a flip about the model's centre) is at X = k + 0.5 give or
-    # take rounding, which would pick the column left or right of it point by point
-    col = np.floor(xa[owner] + t * (xb - xa)[owner] + HALF).astype(np.int64)
-    row = np.floor(ya[owner] + t * (yb - ya)[owner] + HALF).astype(np.int64)
+    i = np.arange(owner.size) - np.repeat(np.cumsum(steps) - steps, steps)
+    n = steps[owner] - 1
+    # the points a + i (b - a) / n, rounded down to the grid, then the nearest pixel centre,
+    # halves rounded up: exact integers (|i (b - a)| < 2^40 on the clipped screen)
+    px = xa[owner] + (i * dx[owner]) // n
+    py = ya[owner] + (i * dy[owner]) // n
+    col = (px + SUBPIXEL // 2) // SUBPIXEL
+    row = (py + SUBPIXEL // 2) // SUBPIXEL
     on = (col >= 1) & (col <= SIZE) & (row >= 1) & (row <= SIZE)
     mask[row[on] - 1, col[on] - 1] = True
     return mask

@@ -23,14 +23,32 @@ from origami_repl.display.scene import Scene
 
 SCREEN_CENTRE = (1 + SIZE) / 2  # 128.5: halfway between the first and last pixel centres
 MAX_BRIGHTNESS = 7
-# Where S2 / S1 is exactly a level boundary k / 8 (cos 60 = 1/2), rounding in the area sums may
-# land a hair under it and floor() would drop a level; the nudge is far below any real change.
+# Brightness is floor(8 S2 / S1 + BRIGHTNESS_NUDGE) (section 5.4): the decision point of each
+# level k sits 1e-9 below k, so a ratio that is structurally a level boundary k / 8 (cos 60 =
+# 1/2), computed a few ulps either side of it, is level k whatever its last bits; only a ratio
+# within ~1e-11 of k / 8 - 1e-9/8, which no fold makes on purpose, could go either way.
 BRIGHTNESS_NUDGE = 1e-9
 # Screen units per model unit at most: shading squares the scale (1e150 squared is still a
 # float; a sheet of 0.001, the smallest `new` makes, fits the screen at 2.4e5).
 MAX_SCALE = 1e150
 # An adjacent-overlap area ratio this small counts as edge-on (0), not as a sign.
 EDGE_ON = 1e-9
+# A face whose unit front normal has |n_z| at most this is edge-on (section 5.3): neither front
+# nor back, it covers no pixel. Structurally edge-on faces have |n_z| of a few 1e-17; a
+# change of the positions by 1e-12 relative moves n_z by ~1e-11.
+FACE_EDGE_ON = 1e-9
+# The sub-pixel grid of snapped screen coordinates (see `snap`), and the guard band (pixels).
+SUBPIXEL = 256
+GUARD = 2.0 ** 21
+# Depth order (section 5.5) compares each face's plane, depth = A X + B Y + C in screen units,
+# with A, B, C rounded to multiples of 2^-DEPTH_BITS (`face_planes`): coplanar faces get the
+# same three integers (their floats agree to ~1e-13, a quantum is 1.5e-5), so they tie exactly
+# and their layers decide; A, B are clamped to +-SLOPE_LIMIT (a face that steep is within 2e-6
+# of edge-on) and C to +-DEPTH_LIMIT screen units, which keeps every depth an int64 with room
+# for the layer rank below it (raster.py).
+DEPTH_BITS = 16
+SLOPE_LIMIT = 2.0 ** 19
+DEPTH_LIMIT = 2.0 ** 29
 
 
 @dataclass(frozen=True)
@@ -76,10 +94,19 @@ def _check_positions(positions: np.ndarray) -> np.ndarray:
     return positions
 
 
+def _rotate(rotation: np.ndarray, d: np.ndarray) -> np.ndarray:
+    """rotation (3, 3) times d (3, ...), each element written out in one fixed order,
+    r[i, 0] d0 + r[i, 1] d1 + r[i, 2] d2 left to right: no BLAS, whose order of summation is
+    its own (and the CPU's); the compiled kernels compute the same expression (_jit.project)."""
+    r = rotation
+    return np.stack([r[i, 0] * d[0] + r[i, 1] * d[1] + r[i, 2] * d[2] for i in range(3)])
+
+
 def view_space(positions: np.ndarray, view: View) -> np.ndarray:
-    """(3, n) p' = R_x(theta)(p - pivot), still in model units."""
+    """(3, n) p' = R_x(theta)(p - pivot), still in model units (section 5.2)."""
     positions = _check_positions(positions)
-    return rotation_x(view.theta_deg) @ (positions - np.asarray(view.pivot)[:, None])
+    pivot = np.asarray(view.pivot)
+    return _rotate(rotation_x(view.theta_deg), positions - pivot[:, None])
 
 
 def project(positions: np.ndarray, view: View) -> tuple[np.ndarray, np.ndarray, np.ndarray]:
@@ -90,6 +117,21 @@ def project(positions: np.ndarray, view: View) -> tuple[np.ndarray, np.ndarray, 
         view.scale * p[1] + view.centre[1],
         view.scale * p[2],
     )
+
+
+def snap(v: np.ndarray) -> np.ndarray:
+    """Screen coordinates -> int64 multiples of 1/SUBPIXEL pixel: floor(v SUBPIXEL + 0.5),
+    after clamping v to the guard band [-GUARD, GUARD] (NaN to -GUARD). Every coverage,
+    depth-order and outline decision is made on these integers, so a change of a coordinate
+    by an ulp (or by 1e-12 relative) changes nothing unless the coordinate lies within that
+    much of a half step of the grid; structural coordinates (pixel centres, halves) are on
+    the grid. The guard band keeps the raster's integer edge functions within int64
+    (raster.py); a triangle with a vertex beyond it (a view zoomed in past 2^21 pixels) is
+    drawn with that vertex pulled in to the band."""
+    v = np.asarray(v, dtype=float)
+    v = np.where(v >= -GUARD, v, -GUARD)
+    v = np.where(v > GUARD, GUARD, v)
+    return np.floor(v * SUBPIXEL + 0.5).astype(np.int64)
 
 
 def fit_view(position_frames: np.ndarray, theta_deg: float, pivot, margin: float = 8) -> View:
@@ -106,7 +148,8 @@ def fit_view(position_frames: np.ndarray, theta_deg: float, pivot, margin: float
     span = SIZE - 1 - 2 * margin
     if span <= 0:
         raise ValueError(f"margin {margin!r} leaves no room on a {SIZE}-pixel screen")
-    rotated = rotation_x(theta_deg) @ (frames - np.asarray(pivot, dtype=float)[None, :, None])
+    d = frames - np.asarray(pivot, dtype=float)[None, :, None]
+    rotated = np.moveaxis(_rotate(rotation_x(theta_deg), np.moveaxis(d, 1, 0)), 0, 1)
     if not np.isfinite(rotated).all():
         raise ValueError("positions must be finite numbers")
     low = rotated[:, :2].min(axis=(0, 2))
@@ -124,53 +167,125 @@ def fit_view(position_frames: np.ndarray, theta_deg: float, pivot, margin: float
 class ProjectedFaces:
     """One frame on the screen: per-vertex screen coordinates and per-face quantities."""
 
-    X: np.ndarray  # (n,) screen X of each vertex
+    X: np.ndarray  # (n,) screen X of each vertex, snapped: a multiple of 1/SUBPIXEL
     Y: np.ndarray  # (n,)
-    depth: np.ndarray  # (n,) screen units, larger = nearer
+    depth: np.ndarray  # (n,) screen units, larger = nearer (not snapped)
     signed_area: np.ndarray  # (f,) projected signed area, screen units squared (section 5.3)
     brightness: np.ndarray  # (f,) int level I 0..7 (section 5.4)
     normals: np.ndarray  # (f, 3) unit front normal in view space; zero for a degenerate face
+    side: np.ndarray  # (f,) int: +1 front faces the viewer, -1 back, 0 edge-on (section 5.3)
+    plane: np.ndarray  # (f, 3) int64 A, B, C of the face's depth plane (see face_planes)
+    Xi: np.ndarray  # (n,) int64: X * SUBPIXEL, what X holds as an integer
+    Yi: np.ndarray  # (n,)
 
     @property
     def front_facing(self) -> np.ndarray:
-        """(f,) bool: the front side faces the viewer (positive signed area, section 5.3)."""
-        return self.signed_area > 0
+        """(f,) bool: the front side faces the viewer (section 5.3): n_z > FACE_EDGE_ON."""
+        return self.side > 0
 
 
 def _per_face(scene: Scene, values: np.ndarray) -> np.ndarray:
-    """Sum a per-triangle quantity into its faces."""
+    """Sum a per-triangle quantity into its faces, in triangle order onto 0.0 (np.bincount
+    adds one weight after the other: the kernels add them in the same order)."""
     # (float even for a scene of no triangles, whose bincount numpy gives as int64)
     return np.bincount(scene.triangle_face, weights=values, minlength=scene.face_count).astype(float, copy=False)
 
 
+def _cross(u: np.ndarray, v: np.ndarray) -> np.ndarray:
+    """(3, m) u x v, written out (np.cross's order is numpy's)."""
+    return np.stack([u[1] * v[2] - u[2] * v[1], u[2] * v[0] - u[0] * v[2],
+                     u[0] * v[1] - u[1] * v[0]])
+
+
+def _norm(a: np.ndarray) -> np.ndarray:
+    """(m,) |a| of (3, m): sqrt((a0 a0 + a1 a1) + a2 a2), no hypot, no BLAS."""
+    return np.sqrt(a[0] * a[0] + a[1] * a[1] + a[2] * a[2])
+
+
+def reference_vertices(scene: Scene) -> np.ndarray:
+    """(f,) int64 each face's smallest vertex index (-1 for a face without triangles): the
+    point its depth plane is taken through."""
+    tri = np.asarray(scene.triangles, dtype=np.int64).reshape(-1, 3)
+    ref = np.full(scene.face_count, np.iinfo(np.int64).max, dtype=np.int64)
+    np.minimum.at(ref, np.asarray(scene.triangle_face, dtype=np.int64), tri.min(axis=1))
+    return np.where(ref == np.iinfo(np.int64).max, -1, ref)
+
+
+def _quantise(v: np.ndarray, limit: float) -> np.ndarray:
+    """v clamped to +-limit (NaN to 0) in units of 2^-DEPTH_BITS, rounded: int64."""
+    v = np.where(v >= -limit, v, np.where(v < -limit, -limit, 0.0))
+    v = np.where(v > limit, limit, v)
+    return np.floor(v * 2.0 ** DEPTH_BITS + 0.5).astype(np.int64)
+
+
+def face_planes(face_cross: np.ndarray, side: np.ndarray, ref: np.ndarray, X: np.ndarray,
+                Y: np.ndarray, depth: np.ndarray) -> np.ndarray:
+    """(f, 3) int64 A, B, C: each face's depth as A X + B Y + C at screen point (X, Y), in
+    units of 2^-DEPTH_BITS screen units (section 5.5, hidden surfaces).
+
+    From the face's normal (the sum of its triangles' cross products, f = face_cross) through
+    its reference vertex w, unsnapped: A = -f_x / f_z, B = -f_y / f_z, C = (depth_w - A X_w) -
+    B Y_w, each clamped and rounded (`_quantise`). An edge-on face (side 0) gets 0, 0, 0: it
+    covers nothing. The kernels compute the same expressions (_jit.project)."""
+    fx, fy, fz = face_cross[:, 0], face_cross[:, 1], face_cross[:, 2]
+    solid = side != 0
+    safe_z = np.where(solid, fz, 1.0)
+    A = np.where(solid, -fx / safe_z, 0.0)
+    B = np.where(solid, -fy / safe_z, 0.0)
+    w = np.where(ref >= 0, ref, 0)
+    if X.size:
+        C = np.where(solid, (depth[w] - A * X[w]) - B * Y[w], 0.0)
+    else:
+        C = np.zeros_like(A)
+    return np.stack([_quantise(A, SLOPE_LIMIT), _quantise(B, SLOPE_LIMIT),
+                     _quantise(C, DEPTH_LIMIT)], axis=1).reshape(-1, 3)
+
+
 def project_faces(scene: Scene, positions: np.ndarray, view: View) -> ProjectedFaces:
-    """Project one frame and compute every face quantity the renderer needs, vectorised."""
+    """Project one frame and compute every face quantity the renderer needs, vectorised.
+
+    All arithmetic is elementwise and written out in one fixed order (no BLAS, no einsum, no
+    norm or hypot): the compiled kernels compute the same expressions in the same order
+    (_jit.project), so the two agree bit for bit by construction, on any CPU and any BLAS."""
     p = view_space(positions, view)
     X = view.scale * p[0] + view.centre[0]
     Y = view.scale * p[1] + view.centre[1]
-    tri = np.asarray(scene.triangles)
+    depth = view.scale * p[2]
+    Xi, Yi = snap(X), snap(Y)
+    tri = np.asarray(scene.triangles, dtype=np.int64).reshape(-1, 3)
 
     # Triangle cross products in view space; their z is twice the projected signed area
     # (shoelace), and their sum over a face points along its front normal scaled by 2 * area.
     a, b, c = p[:, tri[:, 0]], p[:, tri[:, 1]], p[:, tri[:, 2]]
-    cross = np.cross((b - a).T, (c - a).T)  # (t, 3)
-    face_cross = np.stack([_per_face(scene, cross[:, i]) for i in range(3)], axis=1)
-    length = np.linalg.norm(face_cross, axis=1)
+    cross = _cross(b - a, c - a)  # (3, t)
+    face_cross = np.stack([_per_face(scene, cross[i]) for i in range(3)], axis=1)
+    length = _norm(face_cross.T)
     normals = np.divide(face_cross, length[:, None], out=np.zeros_like(face_cross),
                         where=length[:, None] > 0)
+    nz = normals[:, 2]
+    side = np.where(nz > FACE_EDGE_ON, 1, np.where(nz < -FACE_EDGE_ON, -1, 0)).astype(np.int64)
 
     signed_area = 0.5 * view.scale**2 * face_cross[:, 2]
     true_area = np.asarray(scene.face_area, dtype=float)
-    ratio = np.divide(np.abs(signed_area) / view.scale**2, true_area,
-                      out=np.zeros_like(true_area), where=true_area > 0)
-    level = np.floor(8 * ratio + BRIGHTNESS_NUDGE).astype(np.int64)
+    # S2 / S1 in model units: half the cross product's z over the true area
+    ratio = np.divide(0.5 * np.abs(face_cross[:, 2]), true_area, out=np.zeros_like(true_area),
+                      where=true_area > 0)
+    level = 8 * ratio + BRIGHTNESS_NUDGE
+    # clip(floor(level), 0, 7), NaN to 0, written so no float outside int64 is converted
+    level = np.where(level >= 0.0, level, 0.0)
+    level = np.where(level > MAX_BRIGHTNESS, float(MAX_BRIGHTNESS), level)
+    plane = face_planes(face_cross, side, reference_vertices(scene), X, Y, depth)
     return ProjectedFaces(
-        X=X,
-        Y=Y,
-        depth=view.scale * p[2],
+        X=Xi / float(SUBPIXEL),
+        Y=Yi / float(SUBPIXEL),
+        depth=depth,
         signed_area=signed_area,
-        brightness=np.clip(level, 0, MAX_BRIGHTNESS),
+        brightness=np.floor(level).astype(np.int64),
         normals=normals,
+        side=side,
+        plane=plane,
+        Xi=Xi,
+        Yi=Yi,
     )
 
 
@@ -209,7 +324,7 @@ def _far_vertex(scene: Scene, positions: np.ndarray, faces: np.ndarray, B: np.nd
     candidates = np.asarray(scene.triangles)[order[start[owner] + rank]].ravel()
     owner = np.repeat(owner, 3)
     b, c = positions[:, B[owner]], positions[:, C[owner]]
-    reach = np.linalg.norm(np.cross((c - b).T, (positions[:, candidates] - b).T), axis=1)
+    reach = _norm(_cross(c - b, positions[:, candidates] - b))
     best = np.lexsort((reach, owner))  # by edge, then by reach: the last of each edge wins
     ranked = owner[best]
     last = np.ones(ranked.size, dtype=bool)
@@ -229,7 +344,7 @@ def _orientation(P: np.ndarray, Q: np.ndarray, R: np.ndarray, screen: np.ndarray
 
     projected = cross_z(screen[:, P], screen[:, Q], screen[:, R])
     m = model
-    true = np.linalg.norm(np.cross((m[:, Q] - m[:, P]).T, (m[:, R] - m[:, P]).T), axis=1)
+    true = _norm(_cross(m[:, Q] - m[:, P], m[:, R] - m[:, P]))
     # Compare with the true area so "edge-on" does not depend on the model's size or the scale.
     ratio = np.divide(projected, true, out=np.zeros_like(projected), where=true > 0)
     return np.where(np.abs(ratio) <= EDGE_ON, 0, np.sign(ratio)).astype(np.int64)

@@ -1,10 +1,25 @@
-"""Z-buffer rasterisation of screen-space triangles into a face-id buffer, in one numpy pass.
+"""Z-buffer rasterisation of screen-space triangles into a face-id buffer, in integers.
 
 Pixel (X, Y), 1 <= X, Y <= 256, covers [X - 0.5, X + 0.5] x [Y - 0.5, Y + 0.5] and is sampled at
-its centre (X, Y). Every triangle's bounding box (clipped to the screen, so geometry off the
-screen costs nothing and is never an error) is expanded into one array of samples; barycentric
-coordinates and depth are evaluated for all samples at once, and the nearest sample per pixel
-wins. Buffers are indexed [Y - 1, X - 1] like the frame store's planes (row 0 at the bottom).
+its centre (X, Y). Buffers are indexed [Y - 1, X - 1] like the frame store's planes (row 0 at
+the bottom).
+
+Every decision is exact integer arithmetic on the snapped coordinates (projection.snap: units of
+1/256 pixel), so it cannot flip on the last bits of a float:
+
+- Coverage: a pixel centre P is inside a triangle iff each of its three edge functions
+  E_ab(P) = (b - a) x (P - a) (the triangle taken counter-clockwise) is > 0, or = 0 on a
+  top-left edge (one going down the screen, dy < 0, or a horizontal one going left, dy = 0 and
+  dx < 0). An edge shared by two triangles is walked in opposite directions by them, so a
+  centre on it is covered by exactly one (the top-left rule). A triangle of zero area after
+  snapping covers nothing. Each row's span of covered centres is worked out exactly (floor
+  divisions of the edge functions), clipped to the screen: geometry off the screen costs nothing
+  and is never an error.
+- Depth: the face's plane A X + B Y + C in integers (projection.face_planes) at the pixel centre,
+  times 2^16, plus the face's layer rank (`layer_ranks`): one int64 key per sample. The largest
+  key wins; on equal keys (one face's own triangles, or two faces whose layer ranks saturated)
+  the larger id, so the result never depends on the order of the triangles. Coplanar faces have
+  equal planes, so the layers decide between them exactly.
 """
 
 from __future__ import annotations
@@ -14,13 +29,9 @@ import numpy as np
 from origami_repl.display.framestore import SIZE
 
 BACKGROUND = -1  # face id of a pixel no face covers
-# Samples this close outside an edge (in barycentric units) still count as inside, so a pixel
-# centre lying exactly on an edge shared by two triangles is never lost to rounding.
-INSIDE_EPS = 1e-9
-# Twice the screen area below which a triangle is treated as edge-on and covers no samples.
-DEGENERATE_AREA2 = 1e-12
-# Scanline spans are widened by this fraction of the coordinates' size (see `_samples`).
-SPAN_EPS = 1e-9
+SUBPIXEL = 256  # projection.SUBPIXEL (not imported: projection imports this module)
+RANK_BITS = 16  # the layer rank's bits below the depth in a key
+EMPTY = np.iinfo(np.int64).min  # the key of a pixel no face covers
 
 
 def expand_counts(count: np.ndarray) -> tuple[np.ndarray, np.ndarray]:
@@ -31,88 +42,95 @@ def expand_counts(count: np.ndarray) -> tuple[np.ndarray, np.ndarray]:
     return owner, rank
 
 
-def _samples(x: np.ndarray, y: np.ndarray) -> tuple[np.ndarray, np.ndarray, np.ndarray]:
-    """Pixel centres each triangle may cover, clipped to the screen: (owner, X, Y) arrays.
+def layer_ranks(face_layer: np.ndarray) -> tuple[np.ndarray, np.ndarray]:
+    """(f,) int64 rank of +layer and of -layer of each face among all the values +-layer of
+    the scene, smallest 0, capped at 2^RANK_BITS - 1.
 
-    Scanline order: every screen row the triangle's box crosses, then the span of pixel centres
-    between the triangle's left and right edges on that row, widened by SPAN_EPS so a centre on
-    an edge is never dropped here (the barycentric test downstream has the last word).
-    """
-    y0 = np.clip(np.ceil(y.min(axis=1)), 1, SIZE + 1).astype(np.int64)
-    y1 = np.clip(np.floor(y.max(axis=1)), 0, SIZE).astype(np.int64)
-    tri, rank = expand_counts(np.maximum(y1 - y0 + 1, 0))
-    row_index = y0[tri] + rank
-    row = row_index.astype(float)
-
-    # Where the horizontal line Y = row crosses each of the three edges (a -> b).
-    xa, ya = x[tri], y[tri]
-    xb, yb = np.roll(xa, -1, axis=1), np.roll(ya, -1, axis=1)
-    dy = yb - ya
-    t = np.divide(row[:, None] - ya, dy, out=np.full_like(dy, np.nan), where=dy != 0)
-    crosses = (t >= 0) & (t <= 1)
-    at = xa + t * (xb - xa)
-    slack = SPAN_EPS * (1 + np.abs(x[tri]).max(axis=1))
-    left = np.where(crosses, at, np.inf).min(axis=1) - slack
-    right = np.where(crosses, at, -np.inf).max(axis=1) + slack
-    # Rounding could leave a row through a triangle's tip crossing no edge; use the box then
-    # (only ever too wide, and the barycentric test still decides).
-    lonely = ~np.isfinite(left) | ~np.isfinite(right)
-    left = np.where(lonely, xa.min(axis=1), left)
-    right = np.where(lonely, xa.max(axis=1), right)
-    x0 = np.clip(np.ceil(left), 1, SIZE + 1).astype(np.int64)
-    x1 = np.clip(np.floor(right), 0, SIZE).astype(np.int64)
-    span, rank = expand_counts(np.maximum(x1 - x0 + 1, 0))
-    return tri[span], x0[span] + rank, row_index[span]
+    render.py orders coplanar faces by layer * n_z: nearer is larger. Coplanar faces have the
+    same |n_z|, so that order is the order of layer * sign(n_z), which is the rank of +layer on
+    a front-facing face and of -layer on a back-facing one; an integer below the depth in the
+    key, so exact (the old LAYER_EPS * layer * n_z offset added to a float depth could be lost
+    to the depth's rounding, or decide by it)."""
+    layer = np.asarray(face_layer, dtype=float).reshape(-1)
+    values = np.unique(np.concatenate([layer, -layer]))
+    cap = (1 << RANK_BITS) - 1
+    pos = np.minimum(np.searchsorted(values, layer), cap).astype(np.int64)
+    neg = np.minimum(np.searchsorted(values, -layer), cap).astype(np.int64)
+    return pos, neg
 
 
-def rasterise(
-    X: np.ndarray,
-    Y: np.ndarray,
-    depth: np.ndarray,
-    triangles: np.ndarray,
-    triangle_id: np.ndarray,
-    triangle_offset: np.ndarray | None = None,
-) -> tuple[np.ndarray, np.ndarray]:
-    """Resolve visibility of triangles given by per-vertex screen X, Y, depth (n,).
+def _oriented(xi: np.ndarray, yi: np.ndarray, tri: np.ndarray):
+    """The triangles of nonzero snapped area, each counter-clockwise: (kept, x (m, 3), y)."""
+    x, y = xi[tri], yi[tri]
+    area2 = (x[:, 1] - x[:, 0]) * (y[:, 2] - y[:, 0]) - (x[:, 2] - x[:, 0]) * (y[:, 1] - y[:, 0])
+    kept = np.flatnonzero(area2 != 0)
+    x, y, flip = x[kept], y[kept], area2[kept] < 0
+    x[flip] = x[flip][:, [0, 2, 1]]
+    y[flip] = y[flip][:, [0, 2, 1]]
+    return kept, x, y
+
+
+def row_spans(x: np.ndarray, y: np.ndarray):
+    """(owner, Y, lo, hi): each counter-clockwise triangle's rows 1..256 and, per row, the first
+    and last column whose centre it covers (lo > hi: none), all int64.
+
+    Edge a -> b (dx, dy), row Y: c = dx (256 Y - ya) + dy xa, and E = c - 256 dy X at column X.
+    Covered where E + t > 0, t = 1 on a top-left edge: dy > 0 gives X <= floor((c + t - 1) /
+    (256 dy)), dy < 0 gives X >= floor((-c - t) / (256 |dy|)) + 1, dy = 0 all or none. The
+    triangle's rows are those with a centre in its vertical extent."""
+    S = SUBPIXEL
+    y0 = np.clip(-((-y.min(axis=1)) // S), 1, SIZE + 1)
+    y1 = np.clip(y.max(axis=1) // S, 0, SIZE)
+    owner, rank = expand_counts(np.maximum(y1 - y0 + 1, 0))
+    row = y0[owner] + rank
+    lo = np.ones(owner.size, dtype=np.int64)
+    hi = np.full(owner.size, SIZE, dtype=np.int64)
+    for e in range(3):
+        xa, ya = x[owner, e], y[owner, e]
+        xb, yb = x[owner, (e + 1) % 3], y[owner, (e + 1) % 3]
+        dx, dy = xb - xa, yb - ya
+        t = ((dy < 0) | ((dy == 0) & (dx < 0))).astype(np.int64)
+        c = dx * (S * row - ya) + dy * xa
+        m = S * np.abs(dy)
+        safe = np.where(m == 0, 1, m)
+        down = (dy > 0)
+        up = (dy < 0)
+        hi = np.where(down, np.minimum(hi, (c + t - 1) // safe), hi)
+        lo = np.where(up, np.maximum(lo, (-c - t) // safe + 1), lo)
+        lo = np.where((dy == 0) & ~(c + t > 0), SIZE + 1, lo)
+    return owner, row, np.clip(lo, 1, SIZE + 1), np.clip(hi, 0, SIZE)
+
+
+def rasterise(xi: np.ndarray, yi: np.ndarray, triangles: np.ndarray, triangle_id: np.ndarray,
+              plane: np.ndarray, rank: np.ndarray) -> tuple[np.ndarray, np.ndarray]:
+    """Resolve visibility of triangles given by per-vertex snapped screen X, Y (n,) int64.
 
     triangles (t, 3) int vertex indices; triangle_id (t,) int >= 0 written into the id buffer
-    (a face id); triangle_offset (t,) added to the triangle's depth (the layer tie-break).
-    Returns ids (256, 256) int64, BACKGROUND where uncovered, and depth (256, 256) float, -inf
-    where uncovered. Where two samples are exactly as near, the larger id wins, so the result
-    never depends on the order of the triangles.
+    (a face id), or < 0 for a triangle not to draw (an edge-on face's); plane (t, 3) int64 the
+    triangle's face's depth plane (projection.face_planes); rank (t,) int64 its layer rank
+    (`layer_ranks`). Returns ids (256, 256) int64, BACKGROUND where uncovered, and keys (256,
+    256) int64, the winning sample's depth key, EMPTY where uncovered.
     """
     tri = np.asarray(triangles, dtype=np.int64).reshape(-1, 3)
-    ids_in = np.asarray(triangle_id, dtype=np.int64)
-    offset = np.zeros(tri.shape[0]) if triangle_offset is None else np.asarray(triangle_offset,
-                                                                                dtype=float)
-    x, y = np.asarray(X, dtype=float)[tri], np.asarray(Y, dtype=float)[tri]
-    z = np.asarray(depth, dtype=float)[tri] + offset[:, None]
+    ids_in = np.asarray(triangle_id, dtype=np.int64).reshape(-1)
+    plane = np.asarray(plane, dtype=np.int64).reshape(-1, 3)
+    rank = np.asarray(rank, dtype=np.int64).reshape(-1)
+    drawn = np.flatnonzero(ids_in >= 0)
+    kept, x, y = _oriented(np.asarray(xi, dtype=np.int64), np.asarray(yi, dtype=np.int64),
+                           tri[drawn])
+    which = drawn[kept]
+    owner, row, lo, hi = row_spans(x, y)
+    span, at = expand_counts(np.maximum(hi - lo + 1, 0))
+    t = which[owner[span]]
+    px, py = lo[span] + at, row[span]
+    depth = plane[t, 0] * px + plane[t, 1] * py + plane[t, 2]
+    key = depth * (1 << RANK_BITS) + rank[t]
+    pixel = (py - 1) * SIZE + (px - 1)
+    sample_id = ids_in[t]
 
-    # Work relative to each triangle's first vertex: b1, b2 are affine in the sample position.
-    ex1, ey1 = x[:, 1] - x[:, 0], y[:, 1] - y[:, 0]
-    ex2, ey2 = x[:, 2] - x[:, 0], y[:, 2] - y[:, 0]
-    area2 = ex1 * ey2 - ex2 * ey1
-    solid = np.abs(area2) > DEGENERATE_AREA2
-    tri, ids_in, x, y, z = tri[solid], ids_in[solid], x[solid], y[solid], z[solid]
-    ex1, ey1, ex2, ey2, area2 = ex1[solid], ey1[solid], ex2[solid], ey2[solid], area2[solid]
-
-    # Per triangle: origin, the gradients of b1 and b2, and depth at the origin and along the
-    # two edges. One contiguous row per coefficient keeps the per-sample gathers cheap.
-    k = np.stack([x[:, 0], y[:, 0], ey2 / area2, -ex2 / area2, -ey1 / area2, ex1 / area2,
-                  z[:, 0], z[:, 1] - z[:, 0], z[:, 2] - z[:, 0]])
-    owner, px, py = _samples(x, y)
-    dx, dy = px - k[0][owner], py - k[1][owner]
-    b1 = k[2][owner] * dx + k[3][owner] * dy
-    b2 = k[4][owner] * dx + k[5][owner] * dy
-    inside = (b1 >= -INSIDE_EPS) & (b2 >= -INSIDE_EPS) & (b1 + b2 <= 1 + INSIDE_EPS)
-    owner, b1, b2 = owner[inside], b1[inside], b2[inside]
-    sample_depth = k[6][owner] + b1 * k[7][owner] + b2 * k[8][owner]
-    pixel = (py[inside] - 1) * SIZE + (px[inside] - 1)
-    sample_id = ids_in[owner]
-
-    zbuf = np.full(SIZE * SIZE, -np.inf)
-    np.maximum.at(zbuf, pixel, sample_depth)
-    nearest = sample_depth == zbuf[pixel]
+    keys = np.full(SIZE * SIZE, EMPTY, dtype=np.int64)
+    np.maximum.at(keys, pixel, key)
+    nearest = key == keys[pixel]
     ids = np.full(SIZE * SIZE, BACKGROUND, dtype=np.int64)
     np.maximum.at(ids, pixel[nearest], sample_id[nearest])
-    return ids.reshape(SIZE, SIZE), zbuf.reshape(SIZE, SIZE)
+    return ids.reshape(SIZE, SIZE), keys.reshape(SIZE, SIZE)

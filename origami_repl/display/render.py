@@ -1,13 +1,18 @@
 """One frame of the model drawn into a FrameStore: project, shade, hide, outline (section 5).
 
-Hidden surfaces use a z-buffer over the faces. Faces that lie in one plane (paper folded flat)
-tie in depth; the tie is broken by each face's layer along its own front normal:
+Hidden surfaces use a z-buffer over the faces (section 5.5). Faces that lie in one plane (paper
+folded flat) tie in depth; the tie is broken by each face's layer along its own front normal:
+the nearer is the one with the larger
 
-    effective depth = depth + LAYER_EPS * face_layer[f] * n_z(f)
+    face_layer[f] * n_z(f)
 
 with n_z the z component of the face's current unit front normal (+z points at the viewer), so
-turning the whole stack over reverses the order, as it does with real paper. Each pixel shows
-its face's visible side (front if front-facing, section 5.3) at the face's brightness (5.4).
+turning the whole stack over reverses the order, as it does with real paper. Depths are
+compared as integers (each face's plane quantised, projection.face_planes), so coplanar faces tie
+exactly, and the layer term is an integer rank below the depth (raster.layer_ranks: for
+coplanar faces, whose |n_z| is the same, the order of layer * sign(n_z)); it was LAYER_EPS *
+layer * n_z added to a float depth, which rounding could swamp. Each pixel shows its face's
+visible side (front if front-facing, section 5.3) at the face's brightness (5.4).
 
 A frame no face covers although the model is on the screen is the model seen exactly edge-on
 (the middle of a turn-over): it is drawn as the line of its edges (edge_on.py), not as nothing.
@@ -27,11 +32,9 @@ from origami_repl.display.framestore import FrameStore
 from origami_repl.display.outline import outline_masks
 from origami_repl.display.palette import Palette, shade_array
 from origami_repl.display.projection import ProjectedFaces, View, project_faces
-from origami_repl.display.raster import rasterise
+from origami_repl.display.raster import layer_ranks, rasterise
 from origami_repl.display.scene import Scene
 
-# Screen units per layer step: far below a pixel, far above the rounding of coplanar depths.
-LAYER_EPS = 1e-6
 # A crease drawn in the face's own colour is this many brightness levels darker.
 CREASE_DARKER = 2
 
@@ -39,18 +42,20 @@ CREASE_DARKER = 2
 def _visible_faces(scene: Scene, positions: np.ndarray,
                    view: View) -> tuple[ProjectedFaces, np.ndarray, np.ndarray]:
     faces = project_faces(scene, positions, view)
-    layer = np.asarray(scene.face_layer, dtype=float)
-    face_offset = LAYER_EPS * layer * faces.normals[:, 2]
+    pos, neg = layer_ranks(scene.face_layer)
+    rank = np.where(faces.side > 0, pos, neg)  # (f,) see raster.layer_ranks
     tri_face = np.asarray(scene.triangle_face, dtype=np.int64)
-    ids, zbuf = rasterise(faces.X, faces.Y, faces.depth, scene.triangles, tri_face,
-                          face_offset[tri_face])
-    return faces, ids, zbuf
+    drawn = np.where(faces.side[tri_face] != 0, tri_face, -1)  # edge-on faces cover nothing
+    ids, keys = rasterise(faces.Xi, faces.Yi, scene.triangles, drawn, faces.plane[tri_face],
+                          rank[tri_face])
+    return faces, ids, keys
 
 
 def render_ids(scene: Scene, positions: np.ndarray, view: View) -> np.ndarray:
     """(256, 256) int face id visible at each pixel, -1 for background, indexed [Y-1, X-1]."""
     if fast.kernels() is not None:
-        return fast.draw_packed(scene, positions, view, Palette(), False, want_buffers=True)[1]
+        fast.draw_frame(scene, positions, view, Palette(), False)
+        return fast.frame_buffers()[0]
     return render_ids_reference(scene, positions, view)
 
 
@@ -63,10 +68,7 @@ def render(scene: Scene, positions: np.ndarray, view: View, palette: Palette = P
            outlines: bool = True) -> FrameStore:
     """Draw one frame: positions (3, n) of the scene's vertices, seen through `view`."""
     if fast.kernels() is not None:
-        packed = fast.draw_frame(scene, positions, view, palette, outlines)
-        if packed is None:
-            packed = fast.draw_packed(scene, positions, view, palette, outlines)[0]
-        store = FrameStore._from_packed(*packed)
+        store = FrameStore._from_packed(*fast.draw_frame(scene, positions, view, palette, outlines))
         return _seen_edge_on(scene, positions, view, palette, store) if fast.drew_nothing() else store
     return render_reference(scene, positions, view, palette, outlines)
 

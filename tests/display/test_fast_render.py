@@ -19,7 +19,8 @@ from origami_repl.display.projection import View
 from origami_repl.display.render import render, render_ids, render_ids_reference, render_reference
 from origami_repl.display.scene import Scene
 
-pytestmark = pytest.mark.skipif(fast.kernels() is None, reason="numba is not installed")
+pytestmark = pytest.mark.skipif(fast.kernels() is None, reason="the compiled kernels are off: "
+                                "numba does not import here, or ORIGAMI_NO_JIT is set")
 
 SESSIONS = sorted((Path(__file__).resolve().parents[2] / "sessions").glob("*.ori"))
 
@@ -162,7 +163,7 @@ def test_face_pairs_decided_per_frame_agree_with_each_boundarys_test(seed):
     Sheets flat with their vertices jittered in the plane (obtuse triangles), or folded flat
     over themselves (coplanar faces overlapping), are where a per-pair rule could go wrong."""
     from origami_repl.display import _jit
-    from origami_repl.display.outline import _changes, _flat_edges
+    from origami_repl.display.outline import COPLANAR, LEVEL, LINE, RISING, _changes, _flat_edges
     from origami_repl.display.projection import project_faces
 
     rng = np.random.default_rng(1000 + seed)
@@ -178,11 +179,11 @@ def test_face_pairs_decided_per_frame_agree_with_each_boundarys_test(seed):
     ip, iq = ids.ravel()[p], ids.ravel()[q]
     both = (ip >= 0) & (iq >= 0)
     ip, iq, mid_x, mid_y = ip[both], iq[both], mid_x[both], mid_y[both]
-    hidden, creased, rising = _flat_edges(scene, faces, ip, iq, mid_x, mid_y)
+    hidden, creased, side = _flat_edges(scene, faces, ip, iq, mid_x, mid_y)
 
     arrays = fast.scene_arrays(scene)
-    n = faces.normals
-    coplanar = np.abs(np.einsum("ij,ij->i", n[arrays.edge_a], n[arrays.edge_b])) > 1 - 1e-9
+    na, nb = faces.normals[arrays.edge_a], faces.normals[arrays.edge_b]
+    coplanar = np.abs(na[:, 0] * nb[:, 0] + na[:, 1] * nb[:, 1] + na[:, 2] * nb[:, 2]) > COPLANAR
     f = scene.face_count
     want = np.minimum(ip, iq) * f + np.maximum(ip, iq)
     classes = np.full((f + 1) ** 2, _jit.OUTLINE, dtype=np.uint8)
@@ -214,11 +215,13 @@ def test_face_pairs_decided_per_frame_agree_with_each_boundarys_test(seed):
             got = int(band_value[k])
             at = np.flatnonzero(at)[by_band]
         decided += got != _jit.OUTLINE
-        expect_hidden = got in (_jit.HIDDEN, _jit.CREASE_LINE, _jit.CREASE_RISING)
+        crease_classes = {_jit.CREASE_LINE: LINE, _jit.CREASE_RISING: RISING,
+                          _jit.CREASE_LEVEL: LEVEL}
+        expect_hidden = got == _jit.HIDDEN or got in crease_classes
         assert (hidden[at] == expect_hidden).all(), (key, got)
-        assert (creased[at] == (got in (_jit.CREASE_LINE, _jit.CREASE_RISING))).all(), (key, got)
-        if got in (_jit.CREASE_LINE, _jit.CREASE_RISING):  # and the side its line is drawn on
-            assert (rising[at] == (got == _jit.CREASE_RISING)).all(), (key, got)
+        assert (creased[at] == (got in crease_classes)).all(), (key, got)
+        if got in crease_classes:  # and the side its line is drawn on
+            assert (side[at] == crease_classes[got]).all(), (key, got)
     if seed % 2 == 0:  # the flat sheets have pairs decided flat: the rule was put to the test
         assert decided > 0 and banded > 0
 
@@ -331,23 +334,44 @@ def test_groups_drawn_from_the_pixel_tables_are_the_colour_picked_per_pixel(face
     assert np.array_equal(high, want_high)
 
 
-def test_view_space_in_the_kernel_is_numpys_matmul_bit_for_bit():
-    """projection.view_space is R_x(theta) (p - pivot) by numpy's matmul (BLAS, here a fused
-    multiply-add chain per element); the kernel computes it itself only when fast's probe
-    found the two equal, and then it must be equal on the views and models drawn."""
+def kernel_projection(scene, positions, view):
+    """_jit.project's outputs for one frame, as fast.draw_frame feeds it."""
     from origami_repl.display import _jit
-    from origami_repl.display.projection import view_space
 
-    if not fast._matmul:
-        pytest.skip("this numpy's matmul is not the kernel's arithmetic: numpy does it")
-    rng = np.random.default_rng(77)
-    for n in (1, 3, 10, 121, 578):
-        positions = rng.normal(0, 80, size=(3, n))
-        view = View(theta_deg=float(rng.uniform(-180, 180)),
-                    pivot=tuple(rng.normal(0, 50, 3)), scale=1.0, centre=(128.0, 128.0))
-        got = np.empty((3, n))
-        _jit.view_space(positions, fast._view_of(view)[0], np.asarray(view.pivot), got)
-        assert np.array_equal(got, view_space(positions, view))
+    a = fast.scene_arrays(scene)
+    n, f = positions.shape[1], scene.face_count
+    out = dict(p=np.empty((3, n)), X=np.empty(n), Y=np.empty(n),
+               Xi=np.empty(n, dtype=np.int64), Yi=np.empty(n, dtype=np.int64),
+               cross=np.empty((f, 3)), normals=np.empty((f, 3)),
+               side=np.empty(f, dtype=np.int64), brightness=np.empty(f, dtype=np.int64),
+               plane=np.empty((f, 3), dtype=np.int64), rank=np.empty(f, dtype=np.int64))
+    _jit.project(np.ascontiguousarray(positions), fast._packed_view(view), a.tri, a.tri_face, f,
+                 a.face_area, a.face_vstart, a.face_verts, a.rank_pos, a.rank_neg, *out.values())
+    return out
+
+
+@pytest.mark.parametrize("seed", range(8))
+def test_the_kernels_projection_is_the_references_bit_for_bit(seed):
+    """Section 5.2 - 5.5: view space, snapped screen coordinates, normals, front/back side,
+    brightness and depth planes, computed by _jit.project with the expressions
+    projection.project_faces writes out (no BLAS, no einsum, no norm: the same operations in
+    the same order), must be the reference's bits exactly, on any machine."""
+    from origami_repl.display.projection import project_faces, view_space
+    from origami_repl.display.raster import layer_ranks
+
+    rng = np.random.default_rng(300 + seed)
+    scene, positions = random_sheet(rng, int(rng.integers(1, 12)))
+    positions = positions * float(rng.choice([1.0, 1e-3, 250.0]))
+    view = View(theta_deg=float(rng.uniform(-180, 180)), pivot=tuple(rng.normal(0, 2, 3)),
+                scale=float(rng.choice([1.0, 30.0, 180.0, 1e6])),
+                centre=tuple(rng.uniform(60, 200, 2)))
+    want = project_faces(scene, positions, view)
+    got = kernel_projection(scene, positions, view)
+    assert np.array_equal(got["p"], view_space(positions, view))
+    for name in ("X", "Y", "Xi", "Yi", "normals", "side", "brightness", "plane"):
+        assert np.array_equal(got[name], getattr(want, name)), name
+    pos, neg = layer_ranks(scene.face_layer)
+    assert np.array_equal(got["rank"], np.where(want.side > 0, pos, neg))
 
 
 @pytest.mark.parametrize("scale", [1e5, 3e12, 1e17, 1e19])

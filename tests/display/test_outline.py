@@ -116,9 +116,11 @@ def _crease_pixels(scene, positions, view):
 
 
 def test_a_crease_line_keeps_to_one_side_of_its_crease_whatever_the_face_numbers():
-    """Between two faces in one plane, "the nearer pixel" is rounding noise; the line is put on
-    the left of the crease taken left to right on the screen, so numbering the faces the other
-    way round (as a later fold's split does) does not move it, and it never wanders across."""
+    """Between two faces in one plane, "the nearer pixel" means nothing; the line is put on the
+    side of the crease whose face the raster's top-left rule gives the crease's pixel centres
+    (outline.crease_side: below-right of a rising crease, so on it where it runs through pixel
+    centres), so numbering the faces the other way round (as a later fold's split does) does
+    not move it, and it never wanders across."""
     scene, positions = square_two_faces(creased=True)
     swapped = make_scene([[0, 2, 3], [0, 1, 2]], [0, 1], [0.5, 0.5], edge_faces=[[1, 0]],
                          edge_vertices=[[0, 2]], edge_creased=[True])
@@ -127,9 +129,11 @@ def test_a_crease_line_keeps_to_one_side_of_its_crease_whatever_the_face_numbers
         line = _crease_pixels(scene, positions, view)
         assert line.sum() > 50
         assert np.array_equal(line, _crease_pixels(swapped, positions, view))
-        # Every line pixel's centre lies on the left of (above) the crease A -> C on the screen.
+        # Every line pixel's centre lies on or right of (below) the rising crease A -> C on the
+        # screen, within a pixel of it.
         X, Y, _ = project(positions, view)
         (ax, ay), (cx, cy) = (X[0], Y[0]), (X[2], Y[2])
         rows, cols = np.nonzero(line)
         side = (cx - ax) * (rows + 1 - ay) - (cy - ay) * (cols + 1 - ax)
-        assert (side >= -1e-9).all()
+        assert (side <= 1e-9).all()
+        assert (side / np.hypot(cx - ax, cy - ay) > -1.5).all()
