@@ -5,7 +5,7 @@
 
 For each size, us a frame (the scene's 33 frames drawn in turn, as bench.run draws them; min
 over 40 passes, so a busy machine shows up less): `render` (everything), `_jit.frame` (the one
-kernel call, Python and numpy left out), `rasterise` alone, and the outlines with compose
+kernel call, `_jit.frame_packed`, Python left out), `rasterise` alone, and the outlines with compose
 (`outline_compose`, or `outlines` + `compose` above fast.DENSE_FACES faces), each fed what the
 frame kernel would feed it. pyinstrument (bench.profile) sees a kernel as one call; this splits
 it. Needs numba (the kernels).
@@ -41,25 +41,27 @@ def best(work, passes: int = 40) -> float:
 
 
 def frame_inputs(s, j: int, K):
-    """What `_jit.frame` computes for frame j before it draws: screen coordinates, layer
-    offsets, coplanarity and the colour table (the numpy-assisted path's way, the same bits)."""
+    """What `_jit.frame_packed` computes for frame j before it draws (`_jit.project`): snapped
+    screen coordinates, face sides, planes, layer ranks, coplanarity and the colour table."""
     scene = s.scene_at(j)
     a = fast.scene_arrays(scene)
-    rotation, pivot, scale, cx, cy, half_scale2, scale2, _ = fast._view_of(s.view)
-    layer_eps, nudge, _, _ = fast._constants()
-    p = rotation @ (s.frames[j] - pivot)
-    f, n = a.face_count, p.shape[1]
-    X, Y, depth, cross = np.empty(n), np.empty(n), np.empty(n), np.empty((f, 3))
-    K.face_cross(p, scale, cx, cy, a.tri, a.tri_face, f, X, Y, depth, cross)
-    normals, offset = np.empty((f, 3)), np.empty(f)
-    brightness, front = np.empty(f, dtype=np.int64), np.empty(f, dtype=bool)
-    K.face_quantities(cross, np.linalg.norm(cross, axis=1), half_scale2, scale2, a.face_area,
-                      a.face_layer, layer_eps, nudge, normals, brightness, offset, front)
-    coplanar = np.abs(np.einsum("ij,ij->i", normals[a.edge_a], normals[a.edge_b])) > COPLANAR
+    positions = np.ascontiguousarray(s.frames[j])
+    view = fast._packed_view(s.view)
+    f, n = a.face_count, positions.shape[1]
+    p, X, Y = np.empty((3, n)), np.empty(n), np.empty(n)
+    xi, yi = np.empty(n, dtype=np.int64), np.empty(n, dtype=np.int64)
+    cross, normals = np.empty((f, 3)), np.empty((f, 3))
+    side, brightness = np.empty(f, dtype=np.int64), np.empty(f, dtype=np.int64)
+    plane, rank = np.empty((f, 3), dtype=np.int64), np.empty(f, dtype=np.int64)
+    K.project(positions, view, a.tri, a.tri_face, f, a.face_area, a.face_vstart, a.face_verts,
+              a.rank_pos, a.rank_neg, p, X, Y, xi, yi, cross, normals, side, brightness, plane,
+              rank)
+    na, nb = normals[a.edge_a], normals[a.edge_b]
+    coplanar = np.abs(na[:, 0] * nb[:, 0] + na[:, 1] * nb[:, 1] + na[:, 2] * nb[:, 2]) > COPLANAR
     colours = fast._palette_colours(s.palette)
     table = np.empty(2 * f + 2, dtype=np.uint16)
-    K.colour_table(front, brightness, *colours, table)
-    return scene, a, p, (X, Y, depth, offset, coplanar, table)
+    K.colour_table(side > 0, brightness, *colours, table)
+    return scene, a, positions, (xi, yi, X, Y, side, plane, rank, coplanar, table)
 
 
 def measure(size: int) -> dict:
@@ -69,8 +71,7 @@ def measure(size: int) -> dict:
     buf = fast._Buffers()  # work buffers of our own, as a thread of its own would have
     low = np.empty(fast.SIZE * fast.SIZE // 8, dtype=np.uint64)
     high = np.empty(fast.SIZE * fast.SIZE // 8, dtype=np.uint8)
-    layer_eps, nudge, coplanar_limit, _ = fast._constants()
-    rotation, pivot, scale, cx, cy, half_scale2, scale2, _ = fast._view_of(s.view)
+    view = fast._packed_view(s.view)
     colours = fast._palette_colours(s.palette)
 
     def whole():
@@ -78,22 +79,19 @@ def measure(size: int) -> dict:
             render(s.scene_at(j), s.frames[j], s.view, s.palette)
 
     def frame_kernel():
-        for _, a, p, _ in frames:
-            K.frame(p, scale, cx, cy, half_scale2, scale2, a.tri, a.tri_face, a.face_count,
-                    a.face_area, a.face_layer, layer_eps, nudge, coplanar_limit, a.edge_a,
-                    a.edge_b, a.slot_key, a.slot_start, a.bits, a.dense, buf.classes_of(a, K),
-                    a.keys, a.key_edge, a.edge_v, a.edge_creased, a.face_vstart, a.face_verts,
-                    colours, True, buf.ids, buf.zbuf, buf.line, low, high, buf.row_lo,
-                    buf.row_hi)
+        for _, a, positions, _ in frames:
+            K.frame_packed(positions, view, a.ints, a.face_area, a.dense, a.edge_creased,
+                           buf.classes_of(a, K), colours, True, buf.ids, buf.zbuf, buf.line, low,
+                           high, buf.row_lo, buf.row_hi)
 
     def raster_only():
-        for _, a, _, (X, Y, depth, offset, _, _) in frames:
-            K.rasterise(X, Y, depth, a.tri, a.tri_face, a.tri_face, offset, buf.ids, buf.zbuf,
+        for _, a, _, (xi, yi, _, _, side, plane, rank, _, _) in frames:
+            K.rasterise(xi, yi, a.tri, a.tri_face, side, plane, rank, buf.ids, buf.zbuf,
                         buf.row_lo, buf.row_hi)
 
     def raster_and_lines():
-        for _, a, _, (X, Y, depth, offset, coplanar, table) in frames:
-            K.rasterise(X, Y, depth, a.tri, a.tri_face, a.tri_face, offset, buf.ids, buf.zbuf,
+        for _, a, _, (xi, yi, X, Y, side, plane, rank, coplanar, table) in frames:
+            K.rasterise(xi, yi, a.tri, a.tri_face, side, plane, rank, buf.ids, buf.zbuf,
                         buf.row_lo, buf.row_hi)
             if a.bits == 0:
                 K.outline_compose(buf.ids, buf.zbuf, a.face_count, a.dense, buf.classes_of(a, K),
