@@ -222,7 +222,10 @@ def test_interrupted_export_leaves_no_half_file_and_says_what_was_written(tmp_pa
     def broken(*a, **k):
         raise KeyboardInterrupt
 
-    monkeypatch.setattr(images.Image.Image, "save", broken)
+    # Ctrl-C while the GIF's frames are being encoded (they stream into the temporary file).
+    from origami_repl.display import animation_files
+
+    monkeypatch.setattr(animation_files.GifStream, "add", broken)
     with pytest.raises(CommandError, match="export interrupted: nothing was written"):
         it.run_line(f"export {tmp_path / 'anim.gif'}")
     assert [p.name for p in tmp_path.iterdir() if p.is_file()] == []
