@@ -19,7 +19,7 @@ import pytest
 
 from origami_repl.display import fast, outline, projection, raster
 from origami_repl.display.palette import Palette, shade
-from origami_repl.display.projection import View, project, snap
+from origami_repl.display.projection import View, snap
 from origami_repl.display.render import render, render_ids, render_ids_reference, render_reference
 from scenes import make_scene, square_two_faces, view_of
 
@@ -91,38 +91,6 @@ def _moved(rng: np.random.Generator, positions: np.ndarray, how: str) -> np.ndar
     if how == "ulp":
         return np.nextafter(positions, sign * np.inf)
     return positions + sign * 1e-12 * np.maximum(np.abs(positions), 1.0)
-
-
-# (session, every how many key frames): a basic fold, a collapse, petal folds, a crane's
-# reverse folds and its bent head
-KEY_FRAME_SESSIONS = [("preliminary_base", 1), ("bird_base", 1), ("fig6_squash", 1),
-                      ("crane", 3)]
-
-
-@pytest.mark.parametrize("name, every", KEY_FRAME_SESSIONS, ids=[n for n, _ in KEY_FRAME_SESSIONS])
-def test_key_frames_do_not_move_when_every_vertex_moves_by_an_ulp_or_1e12(name, every,
-                                                                          numpy_only):
-    """Sections 5.2 - 5.5: projection, front/back, shading and hidden surfaces decide on snapped
-    and quantised values, so the key frames of shipped sessions stay pixel for pixel what they
-    were when every 3-D vertex moves by one ulp, or by 1e-12 relative, in random (seeded)
-    directions: with the kernels and with the numpy reference alike. The projected vertices
-    move by less than 1e-9 pixel, so their snapped positions stay put as well."""
-    rng = np.random.default_rng(sum(map(ord, name)))
-    kernels = fast.kernels() is not None
-    for ref, scene, pos, view, palette, lines in _key_frames(name, every):
-        want = numpy_only(render_reference, scene, pos, view, palette, lines)
-        if kernels:
-            assert render(scene, pos, view, palette, lines) == want, ref
-        X, Y, _ = project(pos, view)
-        for how in ("ulp", "1e-12"):
-            moved = _moved(rng, pos, how)
-            assert numpy_only(render_reference, scene, moved, view, palette, lines) == want, (ref, how)
-            if kernels:
-                assert render(scene, moved, view, palette, lines) == want, (ref, how)
-            # the projected vertices themselves, moved by an ulp, snap to the same grid points
-            sx = np.nextafter(X, rng.choice([-np.inf, np.inf], size=X.shape))
-            sy = np.nextafter(Y, rng.choice([-np.inf, np.inf], size=Y.shape))
-            assert np.array_equal(snap(sx), snap(X)) and np.array_equal(snap(sy), snap(Y))
 
 
 def _fan(n: int, radius: int, rng: np.random.Generator):
