@@ -24,21 +24,10 @@ from numba.cpython.unsafe.numbers import trailing_zeros
 from numba.extending import intrinsic
 from llvmlite import ir
 
-SIZE = 256
-
-# projection.py's and raster.py's constants (not imported: this module is imported on its own
-# by fast.kernels; tests/display/test_exact_raster.py checks they agree)
-SUBPIXEL = 256
-GUARD = 2.0 ** 21
-DEPTH_BITS = 16
-DEPTH_SCALE = 2.0 ** DEPTH_BITS
-SLOPE_LIMIT = 2.0 ** 19
-DEPTH_LIMIT = 2.0 ** 29
-RANK_BITS = 16
-MAX_BRIGHTNESS = 7
-EMPTY = np.iinfo(np.int64).min  # raster.EMPTY: the depth key of a pixel no face covers
-ON_EDGE = 1.0
-PAD = 8  # work buffers' length beyond the 65536 pixels (see rasterise)
+# The renderer's numbers, from their one definition (frozen into each kernel as it compiles;
+# constants_seen below reports them, and fast.kernels() checks them before use).
+from origami_repl.display.constants import (DEPTH_BITS, DEPTH_LIMIT, DEPTH_SCALE, EMPTY, GUARD, MAX_BRIGHTNESS,
+                                            ON_EDGE, PAD, RANK_BITS, SIZE, SLOPE_LIMIT, SUBPIXEL)
 
 _M1 = np.uint64(0x00AA00AA00AA00AA)
 _M2 = np.uint64(0x0000CCCC0000CCCC)
@@ -1327,3 +1316,11 @@ def frame_packed(positions, view, ints, face_area, dense, edge_creased, classes,
          classes, keys, key_edge, coplanar, edge_a, edge_b, edge_v, edge_creased, face_vstart,
          face_verts, table, with_outlines, ids, zbuf, line, low, high, row_lo, row_hi)
     return 0
+
+
+@njit(cache=True)
+def constants_seen():
+    """The constants as this compiled code has them (constants.KERNEL_CONSTANTS' order): a
+    cached build from before a constant changed would disagree with constants.py."""
+    return (SIZE, SUBPIXEL, GUARD, DEPTH_BITS, DEPTH_SCALE, SLOPE_LIMIT, DEPTH_LIMIT, RANK_BITS, MAX_BRIGHTNESS,
+            EMPTY, ON_EDGE, PAD)

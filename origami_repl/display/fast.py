@@ -18,7 +18,8 @@ import numpy as np
 
 from origami_repl.display.scene import Scene
 
-SIZE = 256  # framestore.SIZE (not imported: framestore imports this module)
+from origami_repl.display.constants import BRIGHTNESS_NUDGE, COPLANAR, FACE_EDGE_ON, SIZE
+from origami_repl.display.constants import PAD as _PAD
 
 _kernels = None  # None: not decided yet; False: numpy only; else the _jit module
 
@@ -40,8 +41,23 @@ def kernels():
             except ImportError:
                 _kernels = False
             else:
-                _kernels = _jit
+                _kernels = _jit if _built_with_these_constants(_jit) else False
     return _kernels or None
+
+
+def _built_with_these_constants(K) -> bool:
+    """Whether the kernels (perhaps loaded from numba's cache) were compiled with constants.py's
+    values; a stale build is not used, with a warning that says how to clear it."""
+    from origami_repl.display import constants
+
+    if K.constants_seen() == constants.kernel_constants():
+        return True
+    import warnings
+
+    warnings.warn("the compiled drawing kernels were built with other constants than display/constants.py "
+                  "(a stale cache in origami_repl/display/__pycache__): drawing with numpy instead; delete "
+                  "that folder's *.nbi and *.nbc files to rebuild them", RuntimeWarning, stacklevel=2)
+    return False
 
 
 def use_kernels(enabled: bool) -> None:
@@ -216,7 +232,6 @@ class _Buffers(threading.local):
         return got
 
 
-_PAD = 8  # _jit.PAD (not imported: _jit imports numba)
 _buffers = _Buffers()
 
 
@@ -229,8 +244,7 @@ def _constants():
     BRIGHTNESS_NUDGE, COPLANAR, FACE_EDGE_ON, rotation_x."""
     global _consts
     if _consts is None:
-        from origami_repl.display.outline import COPLANAR
-        from origami_repl.display.projection import BRIGHTNESS_NUDGE, FACE_EDGE_ON, rotation_x
+        from origami_repl.display.projection import rotation_x
 
         _consts = (BRIGHTNESS_NUDGE, COPLANAR, FACE_EDGE_ON, rotation_x)
     return _consts

@@ -24,7 +24,8 @@ import threading
 
 import numpy as np
 
-SIZE = 256
+from origami_repl.display.constants import SIZE
+
 BITS = 3
 LEVELS = 1 << BITS  # 8 levels per channel
 PLANES = 3 * BITS

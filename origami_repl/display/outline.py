@@ -29,12 +29,9 @@ from origami_repl.display.framestore import SIZE
 from origami_repl.display.projection import ProjectedFaces
 import weakref
 
+from origami_repl.display.constants import COPLANAR, ON_EDGE  # noqa: F401  (also read from here)
 from origami_repl.display.raster import expand_counts
 from origami_repl.display.scene import Scene
-
-COPLANAR = 1 - 1e-9  # |n_f . n_g| above this: the two faces lie in one plane
-# A pixel boundary whose midpoint is this close (screen units) to the projected edge is on it.
-ON_EDGE = 1.0
 
 
 def _changes(ids: np.ndarray) -> tuple[np.ndarray, np.ndarray, np.ndarray, np.ndarray]:

@@ -17,38 +17,15 @@ from dataclasses import dataclass
 
 import numpy as np
 
-from origami_repl.display.framestore import SIZE
+from origami_repl.display.constants import (BRIGHTNESS_NUDGE, DEPTH_BITS, DEPTH_LIMIT, EDGE_ON,  # noqa: F401
+                                            FACE_EDGE_ON, GUARD, MAX_BRIGHTNESS, SCREEN_CENTRE, SIZE, SLOPE_LIMIT,
+                                            SUBPIXEL)
 from origami_repl.display.raster import expand_counts
 from origami_repl.display.scene import Scene
 
-SCREEN_CENTRE = (1 + SIZE) / 2  # 128.5: halfway between the first and last pixel centres
-MAX_BRIGHTNESS = 7
-# Brightness is floor(8 S2 / S1 + BRIGHTNESS_NUDGE) (section 5.4): the decision point of each
-# level k sits 1e-9 below k, so a ratio that is structurally a level boundary k / 8 (cos 60 =
-# 1/2), computed a few ulps either side of it, is level k whatever its last bits; only a ratio
-# within ~1e-11 of k / 8 - 1e-9/8, which no fold makes on purpose, could go either way.
-BRIGHTNESS_NUDGE = 1e-9
 # Screen units per model unit at most: shading squares the scale (1e150 squared is still a
 # float; a sheet of 0.001, the smallest `new` makes, fits the screen at 2.4e5).
 MAX_SCALE = 1e150
-# An adjacent-overlap area ratio this small counts as edge-on (0), not as a sign.
-EDGE_ON = 1e-9
-# A face whose unit front normal has |n_z| at most this is edge-on (section 5.3): neither front
-# nor back, it covers no pixel. Structurally edge-on faces have |n_z| of a few 1e-17; a
-# change of the positions by 1e-12 relative moves n_z by ~1e-11.
-FACE_EDGE_ON = 1e-9
-# The sub-pixel grid of snapped screen coordinates (see `snap`), and the guard band (pixels).
-SUBPIXEL = 256
-GUARD = 2.0 ** 21
-# Depth order (section 5.5) compares each face's plane, depth = A X + B Y + C in screen units,
-# with A, B, C rounded to multiples of 2^-DEPTH_BITS (`face_planes`): coplanar faces get the
-# same three integers (their floats agree to ~1e-13, a quantum is 1.5e-5), so they tie exactly
-# and their layers decide; A, B are clamped to +-SLOPE_LIMIT (a face that steep is within 2e-6
-# of edge-on) and C to +-DEPTH_LIMIT screen units, which keeps every depth an int64 with room
-# for the layer rank below it (raster.py).
-DEPTH_BITS = 16
-SLOPE_LIMIT = 2.0 ** 19
-DEPTH_LIMIT = 2.0 ** 29
 
 
 @dataclass(frozen=True)

@@ -26,12 +26,9 @@ from __future__ import annotations
 
 import numpy as np
 
-from origami_repl.display.framestore import SIZE
+from origami_repl.display.constants import EMPTY, RANK_BITS, SIZE, SUBPIXEL  # noqa: F401
 
 BACKGROUND = -1  # face id of a pixel no face covers
-SUBPIXEL = 256  # projection.SUBPIXEL (not imported: projection imports this module)
-RANK_BITS = 16  # the layer rank's bits below the depth in a key
-EMPTY = np.iinfo(np.int64).min  # the key of a pixel no face covers
 
 
 def expand_counts(count: np.ndarray) -> tuple[np.ndarray, np.ndarray]:
