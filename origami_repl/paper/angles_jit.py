@@ -6,12 +6,14 @@ bird base: about 25 times a replay, 0.1 ms each, nearly all numpy's per-call ove
 collapses and named folds decide what turns, and by how much, from them, so they must be the
 numpy code's to the last bit. The kernel takes the same steps: np.cross's products row by row
 (a1 b2 - a2 b1, a2 b0 - a0 b2, a0 b1 - a1 b0), the Newell sum in cycle order, halved, each
-normal and edge direction divided by the square root of its ddot, the sine as minus the ddot of
-n_f x n_g with the direction and the cosine as ddot(n_f, n_g), with blas_jit's ddot (OpenBLAS's
-fused multiply-adds) and plain operations for the rest. arctan2 and degrees stay with numpy.
+normal and edge direction divided by the square root of its vec.dot, the sine as minus the
+vec.dot of n_f x n_g with the direction and the cosine as vec.dot(n_f, n_g). The dot products
+are vec's scalar twins (the same expression as the numpy form, so the same IEEE operations on
+every CPU; no BLAS is involved on either side). arctan2 and degrees stay with numpy.
+tests/paper/test_fold_angles.py checks the kernel against the numpy code directly.
 
-numba is imported on the first call, not with the package; without numba, ORIGAMI_NO_JIT set or
-a BLAS that sums otherwise (blas_jit), compiled() is None and the numpy code stays.
+numba is imported on the first call, not with the package; without numba or with
+ORIGAMI_NO_JIT set, compiled() is None and the numpy code stays.
 Compiled code is cached beside this file (cache=True).
 """
 
@@ -19,17 +21,16 @@ from __future__ import annotations
 
 import numpy as np
 
-from . import blas_jit
-from .lazy_jit import lazy_kernel
+from . import vec
+from .lazy_jit import jit_with_twins, lazy_kernel
 
 compiled = lazy_kernel(
-    lambda njit: blas_jit.kernel_with_helpers(njit, globals(), sines_cosines),
+    lambda njit: jit_with_twins(njit, globals(), sines_cosines),
     "The compiled sines_cosines, or None.",
 )
 
 
-dot3 = None  # blas_jit's, bound by kernel_with_helpers before the kernel is compiled
-
+dot3 = vec.dot3  # rebound to its compiled twin before the kernel is compiled
 
 
 def sines_cosines(pos, verts, starts, ef, eg, ea, eb, sin, cos):

@@ -22,6 +22,7 @@ import numpy as np
 
 from ..errors import FoldError
 from . import kinematics_jit
+from . import vec
 from .bounded import remember
 from .compound import vertex_names
 from .geometry import unit
@@ -35,7 +36,7 @@ from .solver import CompoundPath, Constraints
 
 def crease_edges_on(sheet: Sheet, a: np.ndarray, b: np.ndarray) -> list[tuple[int, int]]:
     """Interior edges lying on the flat-sheet line through a and b (paper coordinates)."""
-    d = (b - a) / np.linalg.norm(b - a)
+    d = (b - a) / vec.norm(b - a)
     off = sheet.paper - a[None]
     dist = np.abs(off[:, 0] * d[1] - off[:, 1] * d[0])
     on = dist <= sheet.eps * 10
@@ -116,10 +117,10 @@ class FoldKinematics:
     """Faces placed by turning each tree edge by a fraction of its fold-angle change.
 
     Every sample fraction is computed at once: the tree is walked level by level (all faces at
-    one depth from their parents in one stacked matmul), each face's vertices placed in one
-    stacked matmul per cycle length. numpy's stacked matmul calls the same BLAS routine per
-    item as a lone 3 x 3 product does, so each sample's numbers are exactly those of composing
-    its face motions one by one (tests/paper/test_kinematics.py compares with that loop).
+    one depth from their parents in one stacked vec.matmul), each face's vertices placed in one
+    stacked vec.matmul per cycle length. vec's products are elementwise, so each sample's
+    numbers are exactly those of composing its face motions one by one, on every CPU
+    (tests/paper/test_kinematics.py compares with that loop).
     With numba, sample() runs the same walk compiled (kinematics_jit), with the same numbers.
     """
 
@@ -201,7 +202,7 @@ class FoldKinematics:
         angles = t[:, None] * self._angle[None]  # (T, E)
         s = np.sin(angles)[..., None, None]
         c = np.cos(angles)[..., None, None]
-        return np.eye(3)[None, None] + s * kx[None] + (1.0 - c) * (kx @ kx)[None]
+        return np.eye(3)[None, None] + s * kx[None] + (1.0 - c) * vec.matmul(kx, kx)[None]
 
     def motions(self, t) -> tuple[np.ndarray, np.ndarray]:
         """Each face's rigid motion from its start place at fractions t (T,): rotations
@@ -218,9 +219,9 @@ class FoldKinematics:
             if which.size:
                 r, p = turn[:, which], self._pivot[which]
                 # Turn about the edge's start line, then move with the parent face.
-                rp = (r @ p[None, :, :, None])[..., 0]
-                moved = (rf[:, turning] @ (p[None] - rp)[..., None])[..., 0] + tf[:, turning]
-                rf[:, turning] = rf[:, turning] @ r
+                rp = vec.matvec(r, p[None])
+                moved = vec.matvec(rf[:, turning], p[None] - rp) + tf[:, turning]
+                rf[:, turning] = vec.matmul(rf[:, turning], r)
                 tf[:, turning] = moved
             rot[:, members], shift[:, members] = rf, tf
         return rot[:, self._slot], shift[:, self._slot]
@@ -249,7 +250,7 @@ class FoldKinematics:
         rot, shift = self.motions(t)
         placed = np.empty((len(t), self._incidences, 3))
         for faces, corners, where in self._groups:
-            p = rot[:, faces] @ corners[None] + shift[:, faces, :, None]  # (T, Fk, 3, k)
+            p = vec.matmul(rot[:, faces], corners[None]) + shift[:, faces, :, None]  # (T, Fk, 3, k)
             placed[:, where] = p.transpose(0, 1, 3, 2).reshape(len(t), -1, 3)
         out = np.full((len(t), self.sheet.vertex_count, 3), np.nan)
         have = self._first >= 0
@@ -295,7 +296,7 @@ def collapse(
     pairs = face_pairs(sheet)
     keep = np.isin(pairs[:, 0], solved) | np.isin(pairs[:, 1], solved)
     a, b = pairs[keep, 0], pairs[keep, 1]
-    constraints = Constraints(a, b, np.linalg.norm(sheet.paper[a] - sheet.paper[b], axis=1), solved)
+    constraints = Constraints(a, b, vec.norm(sheet.paper[a] - sheet.paper[b]), solved)
 
     def seeded(t: np.ndarray) -> np.ndarray:
         return kin.positions_many(t)[0]

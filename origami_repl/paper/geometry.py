@@ -10,7 +10,7 @@ from dataclasses import dataclass
 
 import numpy as np
 
-from . import overlap_jit
+from . import overlap_jit, vec
 
 
 @dataclass(frozen=True)
@@ -29,7 +29,7 @@ TOL = Tolerance()
 
 def unit(v: np.ndarray) -> np.ndarray:
     """v / |v| for a (3,) vector; the caller has checked |v| is not zero."""
-    return v / np.linalg.norm(v)
+    return v / vec.norm(v)
 
 
 def viewer_facing(n: np.ndarray) -> np.ndarray:
@@ -51,20 +51,20 @@ def rotation_matrices(axis: np.ndarray, angles: np.ndarray) -> np.ndarray:
     s = np.sin(angles)[:, None, None]
     c = np.cos(angles)[:, None, None]
     eye = np.eye(3)[None]
-    return eye + s * kx[None] + (1.0 - c) * (kx @ kx)[None]
+    return eye + s * kx[None] + (1.0 - c) * vec.matmul(kx, kx)[None]
 
 
 def rotate(points: np.ndarray, origin: np.ndarray, axis: np.ndarray, angle: float) -> np.ndarray:
     """Rotate (3, k) points by `angle` about the line through `origin` along unit `axis`."""
     r = rotation_matrices(axis, np.array([angle]))[0]
     o = np.asarray(origin, dtype=float)[:, None]
-    return r @ (points - o) + o
+    return vec.matmul(r, points - o) + o
 
 
 def polygon_area(uv: np.ndarray) -> float:
     """Signed area of a planar polygon given as (k, 2) vertices (positive if counter-clockwise)."""
     x, y = uv[:, 0], uv[:, 1]
-    return 0.5 * float(np.dot(x, np.roll(y, -1)) - np.dot(y, np.roll(x, -1)))
+    return 0.5 * float(vec.dot(x, np.roll(y, -1)) - vec.dot(y, np.roll(x, -1)))
 
 
 def cross3(a: np.ndarray, b: np.ndarray) -> np.ndarray:
@@ -78,7 +78,7 @@ def cross3(a: np.ndarray, b: np.ndarray) -> np.ndarray:
 def orthonormal_frame(c: np.ndarray, t: np.ndarray) -> np.ndarray:
     """The right-handed orthonormal frame (3, 3), columns c, then t made square to c, then their
     cross product: the rotation taking one frame to another is frame_b @ frame_a.T."""
-    e2 = unit(t - (t @ c) * c)
+    e2 = unit(t - vec.dot(t, c) * c)
     return np.array([c, e2, cross3(c, e2)]).T
 
 
@@ -95,7 +95,7 @@ def point_in_convex(uv: np.ndarray, point: np.ndarray, eps: float) -> bool:
     edge = b - a
     rel = point[None, :] - a
     cross = edge[:, 0] * rel[:, 1] - edge[:, 1] * rel[:, 0]
-    lengths = np.linalg.norm(edge, axis=1)
+    lengths = vec.norm(edge)
     return bool(np.all(cross >= -eps * lengths))
 
 
@@ -107,11 +107,11 @@ def convex_overlap(p: np.ndarray, q: np.ndarray, eps: float) -> bool:
     for poly in (p, q):
         edges = np.roll(poly, -1, axis=0) - poly
         normals = np.stack([-edges[:, 1], edges[:, 0]], axis=1)
-        norms = np.linalg.norm(normals, axis=1)
+        norms = vec.norm(normals)
         keep = norms > 0
         normals = normals[keep] / norms[keep, None]
-        pp = p @ normals.T
-        qq = q @ normals.T
+        pp = vec.dot(p[:, None, :], normals[None])  # (k, normals)
+        qq = vec.dot(q[:, None, :], normals[None])
         if np.any((pp.max(axis=0) <= qq.min(axis=0) + eps) | (qq.max(axis=0) <= pp.min(axis=0) + eps)):
             return False
     return True
@@ -176,8 +176,8 @@ def _overlapping_numpy(polys, verts, eps, wanted) -> list[tuple[int, int]]:
         return proj.min(axis=1), proj.max(axis=1)
 
     own_min, own_max = extent(verts, normals)  # each polygon on its own normals
-    # convex_overlap projects by a BLAS product, which may round the last bit otherwise (a fused
-    # multiply-add): a comparison this close to its threshold is left to convex_overlap itself.
+    # convex_overlap projects by vec.dot (the same x nx + y ny); a comparison this close to its
+    # threshold is left to convex_overlap itself, all the same.
     margin = 1e-12 * max(1.0, float(np.abs(verts).max()))
     apart = np.zeros(len(ii), dtype=bool)
     unsure = np.zeros(len(ii), dtype=bool)
@@ -197,7 +197,7 @@ def line_intersection_2d(p1, p2, p3, p4, eps: float):
     d1 = p2 - p1
     d2 = p4 - p3
     den = d1[0] * d2[1] - d1[1] * d2[0]
-    scale = np.linalg.norm(d1) * np.linalg.norm(d2)
+    scale = vec.norm(d1) * vec.norm(d2)
     if abs(den) <= eps * max(scale, 1.0):
         return None
     t = ((p3[0] - p1[0]) * d2[1] - (p3[1] - p1[1]) * d2[0]) / den

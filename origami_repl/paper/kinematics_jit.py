@@ -11,12 +11,12 @@ vertex.
 
 Bit for bit: the Newton legs seeded from these positions start near branch points, where a seed
 a rounding away can end a frame 1e-3 away (and change a picture), so every number is the numpy
-walk's. numpy hands each small product to OpenBLAS, which fuses multiply-adds in a fixed order;
-the kernel's products are blas_jit's, which reproduce it (and are None, keeping the numpy walk,
-where a BLAS sums otherwise), and numpy's elementwise steps are plain operations (numba does
-not contract them without fastmath). sin and cos come from numpy (its SIMD versions may differ
-from libm's in the last bit). tests/paper/test_kinematics.py checks the kernel against
-the numpy walk for equality on every face tree the shipped sessions build.
+walk's. The numpy walk's products are vec.matmul / vec.matvec (explicit products summed left to
+right, no BLAS); the kernel's are vec.row3, the same expression, and numpy's elementwise steps
+are plain operations here (numba does not contract them without fastmath): the same IEEE
+operations on the same operands, on every CPU. sin and cos come from numpy (its SIMD versions
+may differ from libm's in the last bit) and are handed in. tests/paper/test_kinematics.py checks
+the kernel against the numpy walk for equality on every face tree the shipped sessions build.
 
 numba is imported on the first call, not with the package; without numba, or with
 ORIGAMI_NO_JIT set, compiled() is None and FoldKinematics walks the tree with numpy.
@@ -27,18 +27,16 @@ from __future__ import annotations
 
 import numpy as np
 
-from . import blas_jit
-from .lazy_jit import lazy_kernel
+from . import vec
+from .lazy_jit import jit_with_twins, lazy_kernel
 
 compiled = lazy_kernel(
-    lambda njit: blas_jit.kernel_with_helpers(njit, globals(), _walk_kernel),
+    lambda njit: jit_with_twins(njit, globals(), _walk_kernel),
     "The compiled walk, or None (numba missing, or ORIGAMI_NO_JIT set).",
 )
 
 
-gemm = gemv = None  # blas_jit's, bound by kernel_with_helpers before the kernel is compiled
-
-
+row3 = vec.row3  # rebound to its compiled twin before the kernel is compiled
 
 def _walk_kernel(sin, cos, parent, turn, axis, pivot, face_slot, inc_face, inc_corner, first, later, later_first,
            out, worst, rot, shift):
@@ -70,21 +68,21 @@ def _walk_kernel(sin, cos, parent, turn, axis, pivot, face_slot, inc_face, inc_c
             kx[2, 0], kx[2, 1], kx[2, 2] = -ay, ax, 0.0
             for i in range(3):
                 for j in range(3):
-                    kk[i, j] = gemm(kx, i, kx[0, j], kx[1, j], kx[2, j])
+                    kk[i, j] = row3(kx, i, kx[0, j], kx[1, j], kx[2, j])
             s, c = sin[ti, e], cos[ti, e]
             for i in range(3):
                 for j in range(3):
                     r[i, j] = ((1.0 if i == j else 0.0) + s * kx[i, j]) + (1.0 - c) * kk[i, j]
             # Turn about the edge's start line, then move with the parent face.
             px, py, pz = pivot[e, 0], pivot[e, 1], pivot[e, 2]
-            d0 = px - gemv(r, 0, px, py, pz)
-            d1 = py - gemv(r, 1, px, py, pz)
-            d2 = pz - gemv(r, 2, px, py, pz)
+            d0 = px - row3(r, 0, px, py, pz)
+            d1 = py - row3(r, 1, px, py, pz)
+            d2 = pz - row3(r, 2, px, py, pz)
             for i in range(3):
-                s_s[k, i] = gemv(r_s[p], i, d0, d1, d2) + s_s[p, i]
+                s_s[k, i] = row3(r_s[p], i, d0, d1, d2) + s_s[p, i]
             for i in range(3):
                 for j in range(3):
-                    r_s[k, i, j] = gemm(r_s[p], i, r[0, j], r[1, j], r[2, j])
+                    r_s[k, i, j] = row3(r_s[p], i, r[0, j], r[1, j], r[2, j])
         for f in range(len(face_slot)):
             k = face_slot[f]
             for i in range(3):
@@ -95,7 +93,7 @@ def _walk_kernel(sin, cos, parent, turn, axis, pivot, face_slot, inc_face, inc_c
             k = face_slot[inc_face[m]]
             x, y, z = inc_corner[m, 0], inc_corner[m, 1], inc_corner[m, 2]
             for i in range(3):
-                placed[m, i] = gemm(r_s[k], i, x, y, z) + s_s[k, i]
+                placed[m, i] = row3(r_s[k], i, x, y, z) + s_s[k, i]
         for v in range(len(first)):
             q = first[v]
             for i in range(3):

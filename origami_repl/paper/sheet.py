@@ -15,7 +15,7 @@ from typing import Mapping
 
 import numpy as np
 
-from . import angles_jit
+from . import angles_jit, vec
 from .bounded import remember
 from .geometry import TOL, newell_normal
 
@@ -234,12 +234,12 @@ def face_normals(faces, positions: np.ndarray, cycles=None) -> np.ndarray:
     # np.cross(a.T, b.T) written out: its products and differences, without its axis shuffling.
     cross = (a[1] * b[2] - a[2] * b[1], a[2] * b[0] - a[0] * b[2], a[0] * b[1] - a[1] * b[0])
     n = np.stack([np.bincount(owner, c, minlength=len(faces)) for c in cross], axis=1)
-    return n / np.linalg.norm(n, axis=1, keepdims=True)
+    return n / vec.norm(n)[:, None]
 
 
 def _unit_normal(xyz: np.ndarray) -> np.ndarray:
     n = newell_normal(xyz)
-    return n / np.linalg.norm(n)
+    return n / vec.norm(n)
 
 
 def signed_fold_angle(pos: np.ndarray, face_f, face_g, e) -> float:
@@ -253,11 +253,11 @@ def signed_fold_angle(pos: np.ndarray, face_f, face_g, e) -> float:
     i = cf.index(e[0])
     a, b = (e[0], e[1]) if cf[(i + 1) % len(cf)] == e[1] else (e[1], e[0])
     d = pos[:, b] - pos[:, a]
-    d = d / np.linalg.norm(d)
+    d = d / vec.norm(d)
     nf = _unit_normal(pos[:, cf])
     ng = _unit_normal(pos[:, list(face_g)])
-    sin = -float(np.dot(np.cross(nf, ng), d))
-    cos = float(np.dot(nf, ng))
+    sin = -float(vec.dot(vec.cross(nf, ng), d))
+    cos = float(vec.dot(nf, ng))
     return float(np.degrees(np.arctan2(sin, cos)))
 
 
@@ -266,8 +266,7 @@ class _FoldAngles:
 
     Every step is the one signed_fold_angle takes, done for all faces or edges together:
     np.cross's products row by row, the Newell sum face by face in cycle order (as numpy sums a
-    (k, 3) array's rows), each dot product and squared norm as a stacked (1, 3) @ (3, 1)
-    matmul, which numpy hands to the same BLAS dot as np.dot and np.linalg.norm of a vector
+    (k, 3) array's rows), each dot product and squared norm as vec.dot of the pair
     (tests/paper/test_fold_angles.py compares the two on every shipped session's states).
     """
 
@@ -337,8 +336,8 @@ class _FoldAngles:
 
 
 def _dots(x: np.ndarray, y: np.ndarray) -> np.ndarray:
-    """(m,) dot products of the rows of two (m, 3) arrays, each as np.dot of the pair."""
-    return (np.ascontiguousarray(x)[:, None, :] @ np.ascontiguousarray(y)[:, :, None])[:, 0, 0]
+    """(m,) dot products of the rows of two (m, 3) arrays, each as vec.dot of the pair."""
+    return vec.dot(x, y)
 
 
 def new_square(size: float = 200.0) -> Sheet:
