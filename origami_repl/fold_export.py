@@ -22,6 +22,7 @@ import numpy as np
 from .atomic import atomic_path, refuse_existing
 from .document import Document
 from .errors import OrigamiError
+from .paper import vec
 from .paper.geometry import convex_overlap
 from .paper.layers import plane_groups
 from .paper.motion import INTERP_MODES
@@ -98,7 +99,7 @@ def _locate(sheet: Sheet, pts: np.ndarray) -> np.ndarray:
     m = _mesh(sheet)
     a = sheet.paper[m.cyc_src]
     e = sheet.paper[m.cyc_dst] - a
-    length = np.linalg.norm(e, axis=1)
+    length = vec.lnorm(e, axis=1)
     out = np.empty(len(pts), dtype=int)
     block = max(1, _LOCATE_BLOCK // max(1, len(a)))
     for lo in range(0, len(pts), block):
@@ -137,7 +138,7 @@ def _vertex_weights(start: Sheet, final: Sheet) -> tuple[np.ndarray, np.ndarray]
             m = np.vstack([start.paper[tri].T, np.ones(3)])
             rhs = np.vstack([uv[sel].T, np.ones(len(sel))])
             ids[todo[sel]] = tri
-            w[todo[sel]] = np.linalg.solve(m, rhs).T
+            w[todo[sel]] = vec.solve(m, rhs.T)
     return ids, w
 
 
@@ -149,7 +150,7 @@ def _place(poses: np.ndarray, ids: np.ndarray, w: np.ndarray) -> np.ndarray:
 
     One product for all frames: the weights hold in every frame, faces being rigid.
     """
-    return np.einsum("fdnk,nk->fdn", poses[:, :, ids], w)
+    return vec.dot(poses[:, :, ids], w)
 
 
 def _normals(mesh: _Mesh, x: np.ndarray) -> tuple[np.ndarray, np.ndarray]:
@@ -162,7 +163,7 @@ def _normals(mesh: _Mesh, x: np.ndarray) -> tuple[np.ndarray, np.ndarray]:
     p0 = x[:, :, mesh.cyc_first]
     cr = np.cross(x[:, :, mesh.cyc_src] - p0, x[:, :, mesh.cyc_dst] - p0, axis=1)
     n = np.add.reduceat(cr, mesh.face_start, axis=2)
-    norm = np.linalg.norm(n, axis=1)
+    norm = vec.lnorm(n, axis=1)
     valid = norm > 1e-6 * mesh.flat_area2[None]
     return n / np.where(valid, norm, 1.0)[:, None, :], valid
 
@@ -182,10 +183,11 @@ def _raw_angles(mesh: _Mesh, x: np.ndarray, normals: np.ndarray, valid: np.ndarr
     a, b = mesh.edges[inner, 0], mesh.edges[inner, 1]
     f, g = mesh.edge_faces[inner, 0], mesh.edge_faces[inner, 1]
     d = x[:, :, b] - x[:, :, a]
-    dl = np.linalg.norm(d, axis=1)
+    dl = vec.lnorm(d, axis=1)
     nf, ng = normals[:, :, f], normals[:, :, g]
-    sin = -np.einsum("fdk,fdk->fk", np.cross(nf, ng, axis=1), d) / np.where(dl > 0, dl, 1.0)
-    cos = np.einsum("fdk,fdk->fk", nf, ng)
+    last = lambda v: np.moveaxis(v, 1, -1)  # (F, 3, k) -> (F, k, 3): vec sums the last axis
+    sin = -vec.dot(vec.cross(last(nf), last(ng)), last(d)) / np.where(dl > 0, dl, 1.0)
+    cos = vec.dot(last(nf), last(ng))
     ang[:, inner] = np.degrees(np.arctan2(sin, cos))
     ok[:, inner] = valid[:, f] & valid[:, g] & (dl > 0)
     return ang, ok
@@ -256,14 +258,14 @@ def _key_orders(final: Sheet, x: np.ndarray, normals: np.ndarray, layer: np.ndar
             continue
         c0 = final.faces[members[0]]
         e1 = x[:, c0[1]] - x[:, c0[0]]
-        e1 = e1 / np.linalg.norm(e1)
+        e1 = e1 / vec.lnorm(e1)
         e2 = np.cross(gn, e1)
         pts = [x[:, list(final.faces[f])].T for f in members]
-        flat = [np.stack([p @ e1, p @ e2], axis=1) for p in pts]
+        flat = [np.stack([vec.mm(p, e1), vec.mm(p, e2)], axis=1) for p in pts]
         lo = np.array([p.min(axis=0) for p in flat])
         hi = np.array([p.max(axis=0) for p in flat])
         boxes = np.all((lo[:, None] < hi[None] - eps) & (lo[None] < hi[:, None] - eps), axis=2)
-        facing = np.sign(normals[members] @ gn)  # +1 / -1: each face's front along gn
+        facing = np.sign(vec.mm(normals[members], gn))  # +1 / -1: each face's front along gn
         world = layer[members] * facing
         for i, j in zip(*np.nonzero(np.triu(boxes, 1))):
             if convex_overlap(flat[i], flat[j], eps):
@@ -276,7 +278,7 @@ def _face_frames(mesh: _Mesh, x: np.ndarray, normals: np.ndarray) -> tuple[np.nd
     """(bases (F, faces, 3, 3), origins (F, faces, 3)): a right-handed frame on every face."""
     o = x[:, :, mesh.cyc_first[mesh.face_start]]
     u = x[:, :, mesh.cyc_dst[mesh.face_start]] - o
-    u = u / np.linalg.norm(u, axis=1, keepdims=True)
+    u = u / vec.lnorm(u, axis=1, keepdims=True)
     w = np.cross(normals, u, axis=1)
     basis = np.stack([u, w, normals], axis=2)  # (F, 3, 3, faces): columns u, w, n
     return basis.transpose(0, 3, 1, 2), o.transpose(0, 2, 1)
@@ -288,8 +290,9 @@ def _relative_placement(mesh: _Mesh, x: np.ndarray, normals: np.ndarray, pairs: 
         basis, origin = _face_frames(mesh, x, normals)
     f, g = pairs[:, 0], pairs[:, 1]
     bf = basis[:, f]
-    rot = np.einsum("fpji,fpjk->fpik", bf, basis[:, g])
-    off = np.einsum("fpji,fpj->fpi", bf, origin[:, g] - origin[:, f])
+    bft = np.swapaxes(bf, -1, -2)
+    rot = vec.matmul(bft, basis[:, g])
+    off = vec.matvec(bft, origin[:, g] - origin[:, f])
     return rot, off
 
 

@@ -17,6 +17,7 @@ from typing import Mapping
 
 import numpy as np
 
+from . import vec
 from ..errors import FoldError
 from .folds import FoldSpec, VALLEY_SENSE, resolve_crease
 from .geometry import rotation_matrices, unit
@@ -47,7 +48,7 @@ class CompoundSpec:
 def vertex_of(sheet: Sheet, points: Mapping[str, PaperPoint], name: str) -> int:
     """The vertex at a named point, or an error saying how to make one there."""
     p = lookup(points, name)
-    d = np.linalg.norm(sheet.paper - p.uv[None], axis=1)
+    d = vec.lnorm(sheet.paper - p.uv[None], axis=1)
     k = int(np.argmin(d))
     if d[k] > sheet.eps * 10:
         raise FoldError(
@@ -62,7 +63,7 @@ def vertex_names(sheet: Sheet, points: Mapping[str, PaperPoint]) -> dict[int, st
     """Vertex id -> the name of the named point lying there, where there is one."""
     out = {}
     for name, p in points.items():
-        d = np.linalg.norm(sheet.paper - p.uv[None], axis=1)
+        d = vec.lnorm(sheet.paper - p.uv[None], axis=1)
         k = int(np.argmin(d))
         if d[k] <= sheet.eps * 10 and k not in out:
             out[k] = name
@@ -73,7 +74,7 @@ def _turn_for(sheet: Sheet, points, drive: Drive, ids: list[int]) -> Turn:
     crease, default_side = resolve_crease(sheet, points, drive.fold)
     cut = unit(np.cross(crease.normal, crease.direction))
     probe = default_side if drive.fold.kind == "diag" else sheet.positions[:, ids].mean(axis=1)
-    if cut @ (probe - crease.origin) < 0:
+    if vec.mm(cut, probe - crease.origin) < 0:
         cut = -cut
     axis = unit(np.cross(cut, crease.normal))
     sense = 1.0 if drive.fold.sense == VALLEY_SENSE else -1.0
@@ -83,7 +84,7 @@ def _turn_for(sheet: Sheet, points, drive: Drive, ids: list[int]) -> Turn:
 def _arc(start: np.ndarray, end: np.ndarray, up: np.ndarray, t: np.ndarray) -> np.ndarray:
     """(F, 3) points on the half circle from start to end bulging toward `up` (eq. 10's path)."""
     m = (start + end) / 2.0
-    r = np.linalg.norm(start - m)
+    r = vec.lnorm(start - m)
     c, s = np.cos(np.pi * t)[:, None], np.sin(np.pi * t)[:, None]
     return m[None] + c * (start - m)[None] + s * r * up[None]
 
@@ -119,7 +120,7 @@ def compound_fold(sheet: Sheet, points: Mapping[str, PaperPoint], spec: Compound
         for turn in turns:
             r = rotation_matrices(turn.axis, turn.angles(t))
             rel = out[:, :, turn.vertices] - turn.origin[None, :, None]
-            out[:, :, turn.vertices] = r @ rel + turn.origin[None, :, None]
+            out[:, :, turn.vertices] = vec.mm(r, rel) + turn.origin[None, :, None]
         return out
 
     path = None
@@ -136,7 +137,7 @@ def compound_fold(sheet: Sheet, points: Mapping[str, PaperPoint], spec: Compound
                 )
         a = np.array([r[0] for r in rows])
         b = np.array([r[1] for r in rows])
-        d = np.linalg.norm(sheet.paper[a] - sheet.paper[b], axis=1)
+        d = vec.lnorm(sheet.paper[a] - sheet.paper[b], axis=1)
         constraints = Constraints(a, b, d, np.array(solved))
         up = np.array([0.0, 0.0, 1.0 if spec.sense == VALLEY_SENSE else -1.0])
         onto = list(spec.onto) + [None] * (len(solved) - len(spec.onto))
@@ -152,7 +153,7 @@ def compound_fold(sheet: Sheet, points: Mapping[str, PaperPoint], spec: Compound
         def seeded(t: np.ndarray) -> np.ndarray:
             out = known(t)
             for v in solved:
-                out[:, :, v] = _arc(start[:, v], seeds[v], up, t) if np.linalg.norm(seeds[v] - start[:, v]) > sheet.eps else start[:, v]
+                out[:, :, v] = _arc(start[:, v], seeds[v], up, t) if vec.lnorm(seeds[v] - start[:, v]) > sheet.eps else start[:, v]
             return out
 
         end = np.stack([targets[v] for v in solved], axis=1) if len(targets) == len(solved) else None

@@ -24,6 +24,7 @@ from typing import Mapping
 
 import numpy as np
 
+from . import vec
 from ..errors import FoldError
 from .geometry import overlapping_polygons, rotate, unit, viewer_facing
 from .layers import in_plane, plane_groups, settle
@@ -65,8 +66,8 @@ class Crease:
     def distance(self, pts: np.ndarray) -> np.ndarray:
         """(k,) distances of (3, k) points from the crease line."""
         rel = pts - self.origin[:, None]
-        along = self.direction @ rel
-        return np.linalg.norm(rel - np.outer(self.direction, along), axis=0)
+        along = vec.mm(self.direction, rel)
+        return vec.lnorm(rel - np.outer(self.direction, along), axis=0)
 
 
 def _paper_plane_normal(sheet: Sheet, held: PaperPoint, others: list[np.ndarray], what: str,
@@ -80,7 +81,7 @@ def _paper_plane_normal(sheet: Sheet, held: PaperPoint, others: list[np.ndarray]
     both = [f for f in faces_holding(sheet, also.uv) if f in candidates] if also is not None else []
     for f in both + candidates + list(range(sheet.face_count)):
         x0 = sheet.positions[:, sheet.faces[f][0]]
-        if all(abs(normals[f] @ (o - x0)) <= eps for o in others):
+        if all(abs(vec.mm(normals[f], o - x0)) <= eps for o in others):
             return viewer_facing(normals[f])
     raise FoldError(f"{what} does not lie in the plane of the paper")
 
@@ -92,14 +93,14 @@ def resolve_crease(sheet: Sheet, points: Mapping[str, PaperPoint], spec: FoldSpe
     if spec.kind == "diag":
         if spec.a == spec.b:
             raise FoldError(f"a point cannot fold onto itself: diag {spec.a} {spec.b}", subject=spec.b)
-        if np.linalg.norm(xb - xa) <= sheet.eps:
+        if vec.lnorm(xb - xa) <= sheet.eps:
             raise FoldError(f"{spec.a} already lies on {spec.b}; there is nothing to fold", subject=spec.b)
         n = _paper_plane_normal(sheet, pa, [xa, xb], f"the fold of {spec.a} onto {spec.b}", pb)
         d = xb - xa
-        if abs(n @ unit(d)) > 1e-6:
+        if abs(vec.mm(n, unit(d))) > 1e-6:
             raise FoldError(f"{spec.a} and {spec.b} are not on one plane of paper; cannot fold one onto the other", subject=spec.b)
         return Crease((xa + xb) / 2.0, unit(np.cross(n, d)), n), xa
-    if spec.a == spec.b or np.linalg.norm(xb - xa) <= sheet.eps:
+    if spec.a == spec.b or vec.lnorm(xb - xa) <= sheet.eps:
         raise FoldError(
             f"crease {spec.crease_name} needs two points apart; {spec.a} and {spec.b} lie on each other", subject=spec.b
         )
@@ -136,7 +137,7 @@ def _lying_over(sheet: Sheet, chosen: np.ndarray, others: np.ndarray, toward: np
     stack are two chosen faces or two others.
     """
     out = np.zeros(sheet.face_count, dtype=bool)
-    height = sheet.layer * (sheet.face_normals @ toward)
+    height = sheet.layer * (vec.mm(sheet.face_normals, toward))
     for members, gn in plane_groups(sheet, sheet.positions, sheet.face_normals):
         if len(members) < 2:
             continue
@@ -189,7 +190,7 @@ def basic_fold(sheet: Sheet, points: Mapping[str, PaperPoint], spec: FoldSpec, f
     if mover is not None:
         side = _side(sheet, points, mover, crease, cut_normal)
     elif spec.kind == "diag":
-        side = 1.0 if cut_normal @ (default_side - crease.origin) > 0 else -1.0
+        side = 1.0 if vec.mm(cut_normal, default_side - crease.origin) > 0 else -1.0
     else:
         side = _lighter_side(sheet, crease, cut_normal)
     cut_normal = cut_normal * side
@@ -205,7 +206,7 @@ def basic_fold(sheet: Sheet, points: Mapping[str, PaperPoint], spec: FoldSpec, f
         seeds = [f for f in faces_holding(trial.sheet, lookup(points, flap_name).uv) if plus[f]]
         if not seeds:
             raise FoldError(f"point {flap_name} is not on the side that moves", subject=flap_name)
-        seeds = [max(seeds, key=lambda f: trial.sheet.layer[f] * trial.sheet.face_normals[f] @ crease.normal)]
+        seeds = [max(seeds, key=lambda f: vec.mm(trial.sheet.layer[f] * trial.sheet.face_normals[f], crease.normal))]
         # A flap is what turns about the crease: never what lies beyond its hinge. (Folded over
         # onto the moving side earlier, the rest of the model is on that side too: a wing spread
         # again along the line it was folded down on.)
@@ -296,7 +297,7 @@ def turn_faces(
     for e, fs in start.edge_faces.items():
         if len(fs) == 2 and moving[fs[0]] != moving[fs[1]] and on_line[e[0]] and on_line[e[1]]:
             still = fs[0] if not moving[fs[0]] else fs[1]
-            front_up = normals[still] @ crease.normal > 0
+            front_up = vec.mm(normals[still], crease.normal) > 0
             if abs(angle) > 1e-12:
                 creases[e] = "V" if (angle > 0) == front_up else "M"
             crease_edges.append(e)
@@ -311,7 +312,7 @@ def _crease_words(spec: FoldSpec) -> str:
 
 def _side(sheet: Sheet, points, name: str, crease: Crease, cut_normal: np.ndarray) -> float:
     x = position(sheet, lookup(points, name))
-    s = cut_normal @ (x - crease.origin)
+    s = vec.mm(cut_normal, x - crease.origin)
     if abs(s) <= sheet.eps * 10:
         raise FoldError(f"point {name} is on the crease; name a point on the side that should move", subject=name)
     return 1.0 if s > 0 else -1.0

@@ -4,12 +4,11 @@ each face's paper point at the region's centre.
 
 Each face's point comes from affine weights in its first best-spread triangle (chosen as
 layers._affine_frame chooses it, with the same arithmetic), solved by Gaussian elimination with
-partial pivoting instead of LAPACK's dgesv, and placed in the approach frame with plain sums
-instead of einsum: the heights agree with layers._heights to rounding (~1e-13 of the sheet),
-and order_from_approach asks layers._height itself for every pair whose two heights are within
-1e-10 of the sheet of its threshold, as it does with the numpy heights, so the layers are the
-same (tests/paper/test_order_heights.py compares the layers both ways on every call of every
-shipped session).
+partial pivoting in vec.solve's order, and placed in the approach frame with vec's scalar twin
+dot3 in vec.matvec's and vec.dot's order: the heights are layers._heights' bit for bit, on every
+CPU (order_from_approach still asks layers._height itself for every pair whose two heights are
+within 1e-10 of the sheet of its threshold; tests/paper/test_order_heights.py compares the
+layers both ways on every call of every shipped session).
 
 numba is imported on the first call, not with the package; without numba, or with
 ORIGAMI_NO_JIT set, compiled() is None and order_from_approach uses layers._heights.
@@ -20,12 +19,15 @@ from __future__ import annotations
 
 import numpy as np
 
-from .lazy_jit import lazy_kernel
+from . import vec
+from .lazy_jit import jit_with_twins, lazy_kernel
 
 compiled = lazy_kernel(
-    lambda njit: njit(cache=True, nogil=True, error_model="numpy")(pair_heights),
+    lambda njit: jit_with_twins(njit, globals(), pair_heights),
     "The compiled pair_heights, or None (numba missing, or ORIGAMI_NO_JIT set).",
 )
+
+dot3 = vec.dot3  # rebound to its compiled twin before the kernel is compiled
 
 
 def pair_heights(verts, counts, ids, fi, gi, centres, approach, gn, hf, hg):
@@ -75,12 +77,11 @@ def pair_heights(verts, counts, ids, fi, gi, centres, approach, gn, hf, hg):
                 for c in range(r + 1, 3):
                     t -= m[r, c] * w[c]
                 w[r] = t / m[r, r]
-            h = 0.0
-            for ax in range(3):
-                x = 0.0
-                for c in range(3):
-                    x += approach[ax, ids[f, tri[f, c]]] * w[c]
-                h += x * gn[ax]
+            i0, i1, i2 = ids[f, tri[f, 0]], ids[f, tri[f, 1]], ids[f, tri[f, 2]]
+            x0 = dot3(approach[0, i0], approach[0, i1], approach[0, i2], w[0], w[1], w[2])
+            x1 = dot3(approach[1, i0], approach[1, i1], approach[1, i2], w[0], w[1], w[2])
+            x2 = dot3(approach[2, i0], approach[2, i1], approach[2, i2], w[0], w[1], w[2])
+            h = dot3(x0, x1, x2, gn[0], gn[1], gn[2])
             if side == 0:
                 hf[p] = h
             else:

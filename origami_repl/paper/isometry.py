@@ -11,6 +11,7 @@ from dataclasses import dataclass
 
 import numpy as np
 
+from . import vec
 from .sheet import Sheet
 
 
@@ -38,8 +39,8 @@ def face_pairs(sheet: Sheet) -> np.ndarray:
 def relative_errors(sheet: Sheet, frames: np.ndarray, pairs: np.ndarray | None = None) -> np.ndarray:
     """(F, p) relative deviation of each face pair's distance from the flat sheet, for (F, 3, n)."""
     pairs = face_pairs(sheet) if pairs is None else pairs
-    flat = np.linalg.norm(sheet.paper[pairs[:, 0]] - sheet.paper[pairs[:, 1]], axis=1)
-    d = np.linalg.norm(frames[:, :, pairs[:, 0]] - frames[:, :, pairs[:, 1]], axis=1)
+    flat = vec.lnorm(sheet.paper[pairs[:, 0]] - sheet.paper[pairs[:, 1]], axis=1)
+    d = vec.lnorm(frames[:, :, pairs[:, 0]] - frames[:, :, pairs[:, 1]], axis=1)
     return np.abs(d - flat[None]) / flat[None]
 
 

@@ -15,6 +15,7 @@ from typing import Mapping
 
 import numpy as np
 
+from . import vec
 from ..errors import FoldError, SolveError
 from .bounded import remember
 from .collapse import FoldKinematics, _check_maekawa, refuse_stretching
@@ -95,7 +96,7 @@ class _Leg:
                 )
         path[inner] = solved[:, :, c.solved]
         self.worst_residual = float(residual.max()) if len(residual) else 0.0
-        strides = np.max(np.linalg.norm(np.diff(path, axis=0), axis=1), axis=1)
+        strides = np.max(vec.lnorm(np.diff(path, axis=0), axis=1), axis=1)
         typical = float(np.median(strides))
         k = int(np.argmax(strides))
         if strides[k] > 4.0 * typical + sheet.eps * 10:
@@ -161,7 +162,7 @@ def _constraints(sheet: Sheet, fixed: tuple, is_solved: np.ndarray, solved: np.n
     pairs = face_pairs(sheet)
     keep = is_solved[pairs[:, 0]] | is_solved[pairs[:, 1]]
     a, b = pairs[keep, 0], pairs[keep, 1]
-    c = Constraints(a, b, np.linalg.norm(sheet.paper[a] - sheet.paper[b], axis=1), solved)
+    c = Constraints(a, b, vec.lnorm(sheet.paper[a] - sheet.paper[b], axis=1), solved)
     remember(_made, key, (sheet.faces, sheet.paper, c), 16)
     return c
 

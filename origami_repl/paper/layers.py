@@ -12,7 +12,7 @@ from __future__ import annotations
 
 import numpy as np
 
-from . import clip_jit, heights_jit
+from . import clip_jit, heights_jit, vec
 from .geometry import cross3, overlapping_polygons
 from .sheet import Sheet, face_normals
 
@@ -31,8 +31,8 @@ def plane_groups(sheet: Sheet, positions: np.ndarray, normals: np.ndarray) -> li
         if taken[f]:
             continue
         nf = normals[f]
-        parallel = np.abs(normals @ nf) > 1.0 - 1e-9
-        same_plane = np.abs((anchor_pts - anchor_pts[f]) @ nf) <= eps
+        parallel = np.abs(vec.mm(normals, nf)) > 1.0 - 1e-9
+        same_plane = np.abs(vec.mm(anchor_pts - anchor_pts[f], nf)) <= eps
         members = np.flatnonzero(parallel & same_plane & ~taken)
         taken[members] = True
         groups.append((members, nf))
@@ -52,13 +52,13 @@ def settle(sheet: Sheet, end_positions: np.ndarray, moving: np.ndarray, approach
         still = members[~moving[members]]
         if len(mov) == 0 or len(still) == 0:
             continue
-        orient = normals[members] @ gn  # +1 / -1: each face's front along the plane normal
+        orient = vec.mm(normals[members], gn)  # +1 / -1: each face's front along the plane normal
         world = layer[members] * orient
         w_still = world[~moving[members]]
         w_mov = world[moving[members]]
         plane_pt = end_positions[:, sheet.faces[members[0]][0]]
         centres = np.array([approach_positions[:, list(sheet.faces[f])].mean(axis=1) for f in mov])
-        side = np.sign(np.sum((centres - plane_pt) @ gn))
+        side = np.sign(np.sum(vec.mm(centres - plane_pt, gn)))
         if side >= 0:
             new = w_mov - w_mov.min() + w_still.max() + 1.0
         else:
@@ -73,7 +73,7 @@ def in_plane(sheet: Sheet, positions: np.ndarray, members, gn: np.ndarray, only=
     first = sheet.faces[members[0]]
     origin = positions[:, first[0]]
     e1 = positions[:, first[1]] - origin
-    e1 = e1 / np.linalg.norm(e1)
+    e1 = e1 / vec.lnorm(e1)
     e2 = cross3(gn, e1)
     out = {}
     col = origin[:, None]
@@ -82,8 +82,8 @@ def in_plane(sheet: Sheet, positions: np.ndarray, members, gn: np.ndarray, only=
         xyz = positions[:, list(sheet.faces[f])] - col
         # (k, 2) C-ordered, as np.stack([...], axis=1) made it; each column one product as before.
         poly = np.empty((xyz.shape[1], 2))
-        poly[:, 0] = e1 @ xyz
-        poly[:, 1] = e2 @ xyz
+        poly[:, 0] = vec.mm(e1, xyz)
+        poly[:, 1] = vec.mm(e2, xyz)
         out[int(f)] = poly
     return out
 
@@ -101,12 +101,12 @@ def overlapping_pairs(sheet: Sheet) -> list[tuple[int, int, int]]:
         if len(members) < 2:
             continue
         flat = in_plane(sheet, pos, members, gn)
-        world = {int(f): sheet.layer[f] * (normals[f] @ gn) for f in members}
+        world = {int(f): sheet.layer[f] * (vec.mm(normals[f], gn)) for f in members}
         ms = [int(f) for f in members]
         for i, j in overlapping_polygons([flat[f] for f in ms], sheet.eps):
             f, g = ms[i], ms[j]
             above = 1 if world[f] > world[g] else -1
-            along_f = above * int(np.sign(normals[f] @ gn))
+            along_f = above * int(np.sign(vec.mm(normals[f], gn)))
             out.append((f, g, along_f))
     return out
 
@@ -117,7 +117,7 @@ def ties(sheet: Sheet) -> list[tuple[int, int]]:
     normals = sheet.face_normals
     for f, g, _ in overlapping_pairs(sheet):
         gn = normals[f]
-        if abs(sheet.layer[f] * (normals[f] @ gn) - sheet.layer[g] * (normals[g] @ gn)) < 0.5:
+        if abs(sheet.layer[f] * (vec.mm(normals[f], gn)) - sheet.layer[g] * (vec.mm(normals[g], gn))) < 0.5:
             out.append((f, g))
     return out
 
@@ -206,7 +206,7 @@ def _ccw(poly: np.ndarray) -> bool:
     nxt = _NEXT.get(k)
     if nxt is None:
         nxt = _NEXT[k] = np.roll(np.arange(k), -1)
-    return float(np.dot(x, y[nxt]) - np.dot(y, x[nxt])) >= 0
+    return float(vec.mm(x, y[nxt]) - vec.mm(y, x[nxt])) >= 0
 
 
 def order_from_approach(sheet: Sheet, end_positions: np.ndarray, approach_positions: np.ndarray) -> np.ndarray:
@@ -225,7 +225,7 @@ def order_from_approach(sheet: Sheet, end_positions: np.ndarray, approach_positi
             continue
         flat = in_plane(sheet, end_positions, members, gn)
         # Offsets turn with their faces: this is the order carried into the end state.
-        old = {int(f): sheet.layer[f] * (normals[f] @ gn) for f in members}
+        old = {int(f): sheet.layer[f] * (vec.mm(normals[f], gn)) for f in members}
         above: dict[int, set[int]] = {int(f): set() for f in members}
         ms = [int(f) for f in members]
         ccw: dict[int, bool] = {}
@@ -245,7 +245,7 @@ def order_from_approach(sheet: Sheet, end_positions: np.ndarray, approach_positi
                 _order_compiled(kernel, sheet, ms, polys, flat, pairs, [ccw.get(f, False) for f in ms], old, above,
                                 approach_positions, gn, eps, margin)
             levels = _levels(above)
-            orient = normals[members] @ gn
+            orient = vec.mm(normals[members], gn)
             for f, o in zip(members, orient):
                 layer[f] = levels[int(f)] * o
             continue
@@ -272,7 +272,7 @@ def order_from_approach(sheet: Sheet, end_positions: np.ndarray, approach_positi
                 continue
             above[a].add(b)  # a lies above b along gn
         levels = _levels(above)
-        orient = normals[members] @ gn
+        orient = vec.mm(normals[members], gn)
         for f, o in zip(members, orient):
             layer[f] = levels[int(f)] * o
     return layer
@@ -300,15 +300,15 @@ def _height(sheet: Sheet, f: int, point2: np.ndarray, poly2: np.ndarray, approac
     """Height along gn, in the approach frame, of the paper point of face f lying at point2.
     frame is _affine_frame(sheet, f, poly2) if the caller has it."""
     m, corners = _affine_frame(sheet, f, poly2) if frame is None else frame
-    w = np.linalg.solve(m, np.array([point2[0], point2[1], 1.0]))
-    xyz = approach[:, corners] @ w
-    return float(xyz @ gn)
+    w = vec.solve(m, np.array([point2[0], point2[1], 1.0]))
+    xyz = vec.mm(approach[:, corners], w)
+    return float(vec.mm(xyz, gn))
 
 
 def _heights(asks: list[tuple[int, np.ndarray]], frames: dict, approach: np.ndarray, gn: np.ndarray) -> np.ndarray:
     """_height of each (face, point (2,)) in `asks`, all at once: (n,). The same weights and
-    heights up to rounding (the solves stacked, the products as einsum, not BLAS calls one by
-    one); order_from_approach asks _height itself where that rounding could tip a comparison."""
+    heights bit for bit (vec's solve and products, stacked); order_from_approach still asks
+    _height itself where a height is within rounding of its threshold."""
     if not asks:
         return np.zeros(0)
     # Each face's frame once, then picked per ask: the same stacked arrays as building them ask
@@ -320,12 +320,10 @@ def _heights(asks: list[tuple[int, np.ndarray]], frames: dict, approach: np.ndar
     m = np.stack([frames[h][0] for h in row])[at]
     rhs = np.ones((len(asks), 3, 1))
     rhs[:, :2, 0] = [c2 for _, c2 in asks]
-    w = np.linalg.solve(m, rhs)[:, :, 0]
+    w = vec.solve(m, rhs[:, :, 0])
     corner_ids = np.array([frames[h][1] for h in row], dtype=np.intp)[at]  # (n, 3)
-    # (n, 3, 3): columns. Left as the transposed view: its memory layout is the one np.stack of
-    # the (3, 3) pieces had, and einsum's rounding follows the layout (a copy differs in a bit).
-    corners = approach[:, corner_ids].transpose(1, 0, 2)
-    return np.einsum("nij,nj->ni", corners, w) @ gn
+    corners = approach[:, corner_ids].transpose(1, 0, 2)  # (n, 3, 3): columns
+    return vec.dot(vec.matvec(corners, w), gn)
 
 
 def _order_compiled(kernel, sheet, ms, polys, flat, pairs, ccw, old, above, approach, gn, eps, margin) -> None:

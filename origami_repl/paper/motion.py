@@ -15,6 +15,7 @@ from typing import Callable
 
 import numpy as np
 
+from . import vec
 from .geometry import rotation_matrices
 from .sheet import Sheet
 
@@ -84,7 +85,7 @@ class Step:
             r = rotation_matrices(turn.axis, turn.angles(t))  # (F, 3, 3)
             idx = turn.vertices
             rel = out[:, :, idx] - turn.origin[None, :, None]
-            out[:, :, idx] = r @ rel + turn.origin[None, :, None]
+            out[:, :, idx] = vec.mm(r, rel) + turn.origin[None, :, None]
         if self.solver is not None:
             out = self.solver(a, out, t)
         # The end key is the end state exactly, so consecutive steps share their key frame.

@@ -13,6 +13,7 @@ from typing import Mapping
 
 import numpy as np
 
+from . import vec
 from ..errors import FoldError, UnknownPointError
 from .geometry import line_intersection_2d, point_in_convex, viewer_facing
 from .sheet import Sheet
@@ -44,7 +45,7 @@ def anchor(sheet: Sheet, uv: np.ndarray, face: int | None = None) -> tuple[np.nd
         face = fs[0]
     ids = _triple(sheet, sheet.faces[face])
     m = np.vstack([sheet.paper[ids].T, np.ones(3)])
-    w = np.linalg.solve(m, np.array([uv[0], uv[1], 1.0]))
+    w = vec.solve(m, np.array([uv[0], uv[1], 1.0]))
     return ids, w
 
 
@@ -52,7 +53,7 @@ def position(sheet: Sheet, point: PaperPoint, positions: np.ndarray | None = Non
     """Where `point` is (3,) in this state (or in `positions`, a (3, n) frame of the same mesh)."""
     ids, w = anchor(sheet, point.uv)
     pos = sheet.positions if positions is None else positions
-    return pos[:, ids] @ w
+    return vec.mm(pos[:, ids], w)
 
 
 def lookup(points: Mapping[str, PaperPoint], name: str) -> PaperPoint:
@@ -88,27 +89,27 @@ def _paper_point_at(sheet: Sheet, target3d: np.ndarray, preferred_uv: np.ndarray
     eps = sheet.eps * 10
     if faces_holding(sheet, preferred_uv):
         here = position(sheet, PaperPoint(*preferred_uv))
-        if np.linalg.norm(here - target3d) <= eps:
+        if vec.lnorm(here - target3d) <= eps:
             return PaperPoint(float(preferred_uv[0]), float(preferred_uv[1]))
     best = None
     for f, cyc in enumerate(sheet.faces):
         xyz = sheet.positions[:, list(cyc)]
         n = sheet.face_normals[f]
-        if abs(np.dot(n, target3d - xyz[:, 0])) > eps:
+        if abs(vec.mm(n, target3d - xyz[:, 0])) > eps:
             continue
         # Express the target in the face's own frame and map back to the flat sheet.
         ids = _triple(sheet, cyc)
         m3 = sheet.positions[:, ids]
         e1, e2 = m3[:, 1] - m3[:, 0], m3[:, 2] - m3[:, 0]
-        g = np.array([[e1 @ e1, e1 @ e2], [e1 @ e2, e2 @ e2]])
-        rhs = np.array([e1 @ (target3d - m3[:, 0]), e2 @ (target3d - m3[:, 0])])
-        s, t = np.linalg.solve(g, rhs)
+        g = np.array([[vec.mm(e1, e1), vec.mm(e1, e2)], [vec.mm(e1, e2), vec.mm(e2, e2)]])
+        rhs = np.array([vec.mm(e1, target3d - m3[:, 0]), vec.mm(e2, target3d - m3[:, 0])])
+        s, t = vec.solve(g, rhs)
         p = sheet.paper[ids]
         uv = p[0] + s * (p[1] - p[0]) + t * (p[2] - p[0])
         if not point_in_convex(sheet.paper[list(cyc)], uv, sheet.eps):
             continue
         # Heights along the plane's viewer-facing normal: the layer a person looking sees on top.
-        height = sheet.layer[f] * float(n @ viewer_facing(n))
+        height = sheet.layer[f] * float(vec.mm(n, viewer_facing(n)))
         if best is None or height > best[0]:
             best = (height, uv)
     if best is None:
@@ -153,17 +154,17 @@ def point_cross(sheet: Sheet, points, name: str, a: str, b: str, c: str, d: str)
     ps = [lookup(points, n) for n in (a, b, c, d)]
     xs = [position(sheet, p) for p in ps]
     for (n1, n2), (x1, x2) in (((a, b), (xs[0], xs[1])), ((c, d), (xs[2], xs[3]))):
-        if np.linalg.norm(x2 - x1) <= sheet.eps:
+        if vec.lnorm(x2 - x1) <= sheet.eps:
             raise FoldError(f"line {n1}{n2} needs two points apart; {n1} and {n2} lie on each other", subject=n2)
     d1, d2 = xs[1] - xs[0], xs[3] - xs[2]
     normal = np.cross(d1, d2)
-    if np.linalg.norm(normal) <= sheet.eps * np.linalg.norm(d1) * np.linalg.norm(d2) / sheet.size:
+    if vec.lnorm(normal) <= sheet.eps * vec.lnorm(d1) * vec.lnorm(d2) / sheet.size:
         raise FoldError(f"lines {a}{b} and {c}{d} are parallel; they do not cross", subject=c)
-    if abs(np.dot(normal / np.linalg.norm(normal), xs[2] - xs[0])) > sheet.eps * 10:
+    if abs(vec.mm(normal / vec.lnorm(normal), xs[2] - xs[0])) > sheet.eps * 10:
         raise FoldError(f"lines {a}{b} and {c}{d} do not meet (they lie in different planes)", subject=c)
     # Solve x0 + s d1 = x2 + t d2 by least squares in 3-D (the lines are coplanar).
     m = np.stack([d1, -d2], axis=1)
-    s, _t = np.linalg.lstsq(m, xs[2] - xs[0], rcond=None)[0]
+    s, _t = vec.lstsq2(m, xs[2] - xs[0])
     target = xs[0] + s * d1
     flat = line_intersection_2d(ps[0].uv, ps[1].uv, ps[2].uv, ps[3].uv, sheet.eps)
     preferred = flat if flat is not None else ps[0].uv
@@ -188,12 +189,12 @@ def point_bisect(sheet: Sheet, points, name: str, a: str, v: str, b: str,
     ps = [lookup(points, n) for n in (a, v, b)]
     xa, xv, xb = (position(sheet, p) for p in ps)
     for k, x in ((1, xa), (3, xb)):
-        if np.linalg.norm(x - xv) <= sheet.eps:
+        if vec.lnorm(x - xv) <= sheet.eps:
             raise FoldError(f"the angle {a}{v}{b} needs {typed[k]} apart from its corner {v}; they lie on each "
                             "other", **_typed(typed, k))
-    la, lb = float(np.linalg.norm(xa - xv)), float(np.linalg.norm(xb - xv))
+    la, lb = float(vec.lnorm(xa - xv)), float(vec.lnorm(xb - xv))
     side_a, side_b = (xa - xv) / la, (xb - xv) / lb
-    if np.linalg.norm(np.cross(side_a, side_b)) <= sheet.eps / sheet.size:
+    if vec.lnorm(np.cross(side_a, side_b)) <= sheet.eps / sheet.size:
         raise FoldError(f"{a}, {v} and {b} lie on one line: the angle {a}{v}{b} has no corner to bisect",
                         **_typed(typed, 2))
     if line is None:
@@ -202,21 +203,21 @@ def point_bisect(sheet: Sheet, points, name: str, a: str, v: str, b: str,
     c, d = line
     pc, pd = lookup(points, c), lookup(points, d)
     xc, xd = position(sheet, pc), position(sheet, pd)
-    if np.linalg.norm(xd - xc) <= sheet.eps:
+    if vec.lnorm(xd - xc) <= sheet.eps:
         raise FoldError(f"line {c}{d} needs two points apart; {c} and {d} lie on each other", **_typed(typed, 5))
     direction = side_a + side_b
     along = xd - xc
     normal = np.cross(direction, along)
-    if np.linalg.norm(normal) <= sheet.eps * np.linalg.norm(direction) * np.linalg.norm(along) / sheet.size:
-        off = np.cross(direction / np.linalg.norm(direction), xc - xv)
-        if np.linalg.norm(off) <= sheet.eps * 10:
+    if vec.lnorm(normal) <= sheet.eps * vec.lnorm(direction) * vec.lnorm(along) / sheet.size:
+        off = np.cross(direction / vec.lnorm(direction), xc - xv)
+        if vec.lnorm(off) <= sheet.eps * 10:
             raise FoldError(f"the bisector of {a}{v}{b} is the line {c}{d} itself; name a line that crosses it",
                             **_typed(typed, 4))
         raise FoldError(f"the bisector of {a}{v}{b} runs parallel to {c}{d}; they do not cross", **_typed(typed, 4))
-    if abs(np.dot(normal / np.linalg.norm(normal), xc - xv)) > sheet.eps * 10:
+    if abs(vec.mm(normal / vec.lnorm(normal), xc - xv)) > sheet.eps * 10:
         raise FoldError(f"the bisector of {a}{v}{b} and line {c}{d} do not meet (they lie in different planes)",
                         **_typed(typed, 4))
-    s, u = np.linalg.lstsq(np.stack([direction, -along], axis=1), xc - xv, rcond=None)[0]
+    s, u = vec.lstsq2(np.stack([direction, -along], axis=1), xc - xv)
     if s < -sheet.eps / sheet.size:
         raise FoldError(f"line {c}{d} crosses the bisector of {a}{v}{b} behind its corner {v}, "
                         "not inside the angle", **_typed(typed, 4))
@@ -235,35 +236,35 @@ def point_square(sheet: Sheet, points, name: str, to: tuple[str, str], through: 
     pa, pb, pt = lookup(points, a), lookup(points, b), lookup(points, through)
     xa, xb, xt = position(sheet, pa), position(sheet, pb), position(sheet, pt)
     along = xb - xa
-    length = float(np.linalg.norm(along))
+    length = float(vec.lnorm(along))
     if length <= sheet.eps:
         raise FoldError(f"line {a}{b} needs two points apart; {a} and {b} lie on each other", **_typed(typed, 2))
     n = along / length
     if line is None:
-        t = float((xt - xa) @ along) / (length * length)
+        t = float(vec.mm(xt - xa, along)) / (length * length)
         return _paper_point_at(sheet, xa + t * along, pa.uv + t * (pb.uv - pa.uv), name)
     c, d = line
     pc, pd = lookup(points, c), lookup(points, d)
     xc, xd = position(sheet, pc), position(sheet, pd)
     other = xd - xc
-    if np.linalg.norm(other) <= sheet.eps:
+    if vec.lnorm(other) <= sheet.eps:
         raise FoldError(f"line {c}{d} needs two points apart; {c} and {d} lie on each other", **_typed(typed, 5))
     # Off the line ab, `through` and ab span the plane the square line lies in; on it, any
     # direction square to ab will do, so cd only has to meet the normal plane.
     plane = np.cross(n, xt - xa)
-    plane = plane / np.linalg.norm(plane) if np.linalg.norm(plane) > sheet.eps else None
+    plane = plane / vec.lnorm(plane) if vec.lnorm(plane) > sheet.eps else None
     # The square line lies in the plane through `through` normal to ab; cd crosses it there.
-    rate = float(other @ n)
-    if abs(rate) <= sheet.eps / sheet.size * np.linalg.norm(other):
-        if abs(float((xc - xt) @ n)) <= sheet.eps * 10 and (plane is None or max(
-                abs(float((xc - xa) @ plane)), abs(float((xd - xa) @ plane))) <= sheet.eps * 10):
+    rate = float(vec.mm(other, n))
+    if abs(rate) <= sheet.eps / sheet.size * vec.lnorm(other):
+        if abs(float(vec.mm(xc - xt, n))) <= sheet.eps * 10 and (plane is None or max(
+                abs(float(vec.mm(xc - xa, plane))), abs(float(vec.mm(xd - xa, plane)))) <= sheet.eps * 10):
             raise FoldError(f"line {c}{d} is the square line through {through} itself; name a line that "
                             "crosses it", **_typed(typed, 4))
         raise FoldError(f"line {c}{d} runs square to {a}{b} too: it never crosses the square "
                         f"line through {through}", **_typed(typed, 4))
-    u = float((xt - xc) @ n) / rate
+    u = float(vec.mm(xt - xc, n)) / rate
     target = xc + u * other
-    if plane is not None and abs(float((target - xa) @ plane)) > sheet.eps * 10:
+    if plane is not None and abs(float(vec.mm(target - xa, plane))) > sheet.eps * 10:
         raise FoldError(f"line {c}{d} and the square line through {through} do not meet "
                         "(they lie in different planes)", **_typed(typed, 4))
     return _paper_point_at(sheet, target, pc.uv + u * (pd.uv - pc.uv), name)

@@ -38,6 +38,7 @@ from typing import Mapping
 
 import numpy as np
 
+from . import vec
 from ..errors import FoldError
 from .geometry import convex_overlap, cross3 as _cross3, orthonormal_frame, rotation_matrices, unit, viewer_facing
 from .keyed import Path, keyed_fold
@@ -84,8 +85,8 @@ class Triangle:
 
     def wedge_of(self, x: np.ndarray, tol: float) -> str | None:
         for kind, (u, v, turn, lu, lv) in self._rays.items():
-            if turn * (_cross3(u, x - self.i) @ self.g) >= -tol * lu and \
-                    turn * (_cross3(x - self.i, v) @ self.g) >= -tol * lv:
+            if turn * (vec.mm(_cross3(u, x - self.i), self.g)) >= -tol * lu and \
+                    turn * (vec.mm(_cross3(x - self.i, v), self.g)) >= -tol * lv:
                 return kind
         return None
 
@@ -95,13 +96,13 @@ class Triangle:
         out = {}
         for kind, (p, q) in self.wedges().items():
             u, v = p - self.i, q - self.i
-            out[kind] = (u, v, np.sign(_cross3(u, v) @ self.g), np.linalg.norm(u), np.linalg.norm(v))
+            out[kind] = (u, v, np.sign(vec.mm(_cross3(u, v), self.g)), vec.lnorm(u), vec.lnorm(v))
         return out
 
 
 def incircle(xa: np.ndarray, xb: np.ndarray, xc: np.ndarray):
     """(I, touch point on BA, on BC, on AC) of the triangle ABC, points (3,) in space."""
-    a, b, c = np.linalg.norm(xc - xb), np.linalg.norm(xa - xc), np.linalg.norm(xb - xa)
+    a, b, c = vec.lnorm(xc - xb), vec.lnorm(xa - xc), vec.lnorm(xb - xa)
     s = (a + b + c) / 2.0
     i = (a * xa + b * xb + c * xc) / (a + b + c)
     return i, xb + (s - b) * unit(xa - xb), xb + (s - b) * unit(xc - xb), xa + (s - a) * unit(xc - xa)
@@ -115,12 +116,12 @@ def _inside(tri, x: np.ndarray, g: np.ndarray, tol: float) -> bool:
 def _inside_test(tri, g: np.ndarray, tol: float):
     """_inside(tri, x, g, tol) as a function of x, its edges taken once."""
     p, q, r = tri
-    turn = np.sign(_cross3(q - p, r - p) @ g)
-    edges = [(u, v - u, -tol * np.linalg.norm(v - u)) for u, v in ((p, q), (q, r), (r, p))]
+    turn = np.sign(vec.mm(_cross3(q - p, r - p), g))
+    edges = [(u, v - u, -tol * vec.lnorm(v - u)) for u, v in ((p, q), (q, r), (r, p))]
 
     def inside(x: np.ndarray) -> bool:
         for u, d, bound in edges:
-            if turn * (_cross3(d, x - u) @ g) < bound:
+            if turn * (vec.mm(_cross3(d, x - u), g)) < bound:
                 return False
         return True
 
@@ -129,8 +130,8 @@ def _inside_test(tri, g: np.ndarray, tol: float):
 
 def _in_plane(sheet: Sheet, origin: np.ndarray, g: np.ndarray) -> np.ndarray:
     """bool (f,): faces lying in the plane through origin with normal g."""
-    off = np.abs(g @ (sheet.positions - origin[:, None]))
-    flat = np.abs(sheet.face_normals @ g) > 1.0 - 1e-9
+    off = np.abs(vec.mm(g, sheet.positions - origin[:, None]))
+    flat = np.abs(vec.mm(sheet.face_normals, g)) > 1.0 - 1e-9
     return np.array([flat[f] and off[list(c)].max() <= sheet.eps * 10 for f, c in enumerate(sheet.faces)])
 
 
@@ -139,13 +140,13 @@ def _crossed_along(sheet: Sheet, faces, p: np.ndarray, q: np.ndarray, g: np.ndar
     segment does not end inside them)."""
     u = unit(q - p)
     w = np.cross(g, u)
-    length = float(np.linalg.norm(q - p))
+    length = float(vec.lnorm(q - p))
     tol = sheet.eps * 10
     out = set()
     for f in faces:
         cyc = list(sheet.faces[f])
         rel = sheet.positions[:, cyc] - p[:, None]
-        s, t = w @ rel, u @ rel
+        s, t = vec.mm(w, rel), vec.mm(u, rel)
         if not (s.max() > tol and s.min() < -tol):
             continue
         cross = [t[k] for k in range(len(cyc)) if abs(s[k]) <= tol]
@@ -187,7 +188,7 @@ def _inside_face(sheet: Sheet, f: int, x: np.ndarray) -> bool:
     tol = sheet.eps * 10
     for k in range(len(cyc)):
         d = pos[:, (k + 1) % len(cyc)] - pos[:, k]
-        if _cross3(d, x - pos[:, k]) @ n < -tol * np.linalg.norm(d):
+        if vec.mm(_cross3(d, x - pos[:, k]), n) < -tol * vec.lnorm(d):
             return False
     return True
 
@@ -252,9 +253,9 @@ def _sides_overrun(sheet: Sheet, kinds, tri: Triangle, corners, b: str) -> list[
     out = []
     for name, x in corners:
         inward = np.cross(tri.g, x - tri.b)
-        inward = inward if inward @ (tri.i - tri.b) > 0 else -inward
+        inward = inward if vec.mm(inward, tri.i - tri.b) > 0 else -inward
         inward = unit(inward)
-        beyond = any(inward @ (sheet.positions[:, v] - tri.b) < -tol
+        beyond = any(vec.mm(inward, sheet.positions[:, v] - tri.b) < -tol
                      for f, k in enumerate(kinds) if k in (NEAR, EAR, FAR) for v in sheet.faces[f])
         if beyond:
             out.append(f"{b}{name}" if len(b) == len(name) == 1 else f"{b} {name}")
@@ -279,11 +280,11 @@ def rabbit_fold(
         )
     for k, (n1, x1) in enumerate(zip(names, xs)):
         for n2, x2 in list(zip(names, xs))[k + 1 :]:
-            if np.linalg.norm(x1 - x2) <= sheet.eps * 10:
+            if vec.lnorm(x1 - x2) <= sheet.eps * 10:
                 raise FoldError(f"{what}: {n1} and {n2} lie on each other; a rabbit ear needs a triangle", subject=n2)
     normal = np.cross(xs[1] - xs[0], xs[2] - xs[0])
-    scale = np.linalg.norm(xs[1] - xs[0]) * np.linalg.norm(xs[2] - xs[0])
-    if np.linalg.norm(normal) <= 1e-9 * scale:
+    scale = vec.lnorm(xs[1] - xs[0]) * vec.lnorm(xs[2] - xs[0])
+    if vec.lnorm(normal) <= 1e-9 * scale:
         raise FoldError(f"{what}: {a}, {b} and {c} lie on one line; a rabbit ear needs a triangle", subject=c)
     g = viewer_facing(unit(normal))
     i, t_ba, t_bc, f = incircle(*xs)
@@ -339,16 +340,16 @@ class _Vertex4:
         self.a, self.c = unit(tri.near - tri.i), unit(tri.far - tri.i)
         self.b, self.d = unit(tri.b - tri.i), unit(tri.t - tri.i)
         # Each flap's turn that lifts it toward the viewer.
-        self.sa = np.sign(np.cross(self.a, self.d) @ g)
-        self.sc = np.sign(np.cross(self.c, self.b) @ g)
+        self.sa = np.sign(vec.mm(np.cross(self.a, self.d), g))
+        self.sc = np.sign(vec.mm(np.cross(self.c, self.b), g))
         self.g = g
 
     def psi_roots(self, rho: float) -> list[float]:
         """The far flap's turns that keep the ear's angle with the near flap turned by rho."""
-        d1 = _rotation(self.a, self.sa * rho) @ self.d
-        along = (self.c @ self.b) * self.c
-        k0, k1, k2 = d1 @ along, d1 @ (self.b - along), d1 @ (self.sc * np.cross(self.c, self.b))
-        x = (self.d @ self.b - k0) / np.hypot(k1, k2)
+        d1 = vec.mm(_rotation(self.a, self.sa * rho), self.d)
+        along = (vec.mm(self.c, self.b)) * self.c
+        k0, k1, k2 = vec.mm(d1, along), vec.mm(d1, self.b - along), vec.mm(d1, self.sc * np.cross(self.c, self.b))
+        x = (vec.mm(self.d, self.b) - k0) / np.sqrt(k1 * k1 + k2 * k2)
         if abs(x) > 1.0 + 1e-12:
             return []
         phase, spread = np.arctan2(k2, k1), np.arccos(np.clip(x, -1.0, 1.0))
@@ -357,14 +358,14 @@ class _Vertex4:
     def rotations(self, rho: float, psi: float) -> dict[str, np.ndarray]:
         rn = _rotation(self.a, self.sa * rho)
         rf = _rotation(self.c, self.sc * psi)
-        re = orthonormal_frame(rf @ self.b, rn @ self.d) @ orthonormal_frame(self.b, self.d).T
+        re = vec.mm(orthonormal_frame(vec.mm(rf, self.b), vec.mm(rn, self.d)), orthonormal_frame(self.b, self.d).T)
         return {FIXED: np.eye(3), NEAR: rn, FAR: rf, EAR: re}
 
     def ear_mountain(self, rho: float, psi: float) -> bool:
         """Whether the ear turns to the near flap's back at IT: the ear relative to that flap (a
         turn about IT) carries B below the flap's plane, seen with the flap's front up."""
         r = self.rotations(rho, psi)
-        return float((r[NEAR].T @ r[EAR] @ self.b) @ self.g) < 0.0
+        return float(vec.mm(vec.mm(vec.mm(r[NEAR].T, r[EAR]), self.b), self.g)) < 0.0
 
 
 def _rigid_path(start: Sheet, tri: Triangle, region, targets: dict, what: str) -> tuple[Path, float]:
@@ -398,7 +399,7 @@ def _rigid_path(start: Sheet, tri: Triangle, region, targets: dict, what: str) -
         out = x0.copy()
         for r, idx in groups.items():
             if len(idx):
-                out[:, idx] = rot[r] @ (x0[:, idx] - centre) + centre
+                out[:, idx] = vec.mm(rot[r], x0[:, idx] - centre) + centre
         return out
 
     got = start.fold_angles(positions(1.0))
@@ -427,7 +428,7 @@ def _targets(start: Sheet, tri: Triangle, moving, region, kinds, what: str, corn
             continue
         if abs(angles[e]) > 1e-6:
             raise FoldError(f"{what}: a crease of the ear runs along a fold already made; unfold it first", subject=b)
-        out[e] = FLAT * SENSES[pair] * np.sign(normals[fs[0]] @ tri.g)
+        out[e] = FLAT * SENSES[pair] * np.sign(vec.mm(normals[fs[0]], tri.g))
     if torn:
         # Name the side the paper runs on beyond, where the flap is joined to it.
         kinds_torn = [NEAR if f in torn else None for f in range(start.face_count)]
@@ -441,10 +442,10 @@ def _refuse_layers_above(start: Sheet, tri: Triangle, moving, what: str) -> None
     """The folding layers must be the top of the stack where they lie: a layer that stays and
     lies over them would be passed through."""
     g = tri.g
-    height = start.layer * (start.face_normals @ g)
+    height = start.layer * (vec.mm(start.face_normals, g))
     e1 = unit(np.cross(g, [1.0, 0.0, 0.0]) if abs(g[0]) < 0.9 else np.cross(g, [0.0, 1.0, 0.0]))
     e2 = np.cross(g, e1)
-    flat = lambda xyz: np.stack([e1 @ xyz, e2 @ xyz], axis=1)
+    flat = lambda xyz: np.stack([vec.mm(e1, xyz), vec.mm(e2, xyz)], axis=1)
     polygon = {f: flat(start.positions[:, list(c)]) for f, c in enumerate(start.faces)}
     whole = flat(np.array([tri.near, tri.b, tri.far]).T)
     low = height[moving].min()

@@ -31,6 +31,7 @@ from __future__ import annotations
 
 import numpy as np
 
+from . import vec
 from ..errors import FoldError
 from .folds import _components
 from .geometry import cross3, orthonormal_frame, rotation_matrices, unit
@@ -61,34 +62,34 @@ def bent_reverse(start: Sheet, moving: np.ndarray, front: np.ndarray, crease, fi
     i, j = spine[0]
     d = unit(pos[:, j] - pos[:, i])
     # V: where the crease line meets the spine line.
-    tau = np.linalg.lstsq(np.array([crease.direction, -d]).T, pos[:, i] - crease.origin, rcond=None)[0]
+    tau = vec.lstsq2(np.array([crease.direction, -d]).T, pos[:, i] - crease.origin)
     v = crease.origin + tau[0] * crease.direction
-    s = d if (pos[:, _vertices(start, moving)].mean(axis=1) - v) @ d > 0 else -d
+    s = d if vec.mm(pos[:, _vertices(start, moving)].mean(axis=1) - v, d) > 0 else -d
     on_crease = crease.distance(pos) <= start.eps * 10
     crossed = [f for f in range(start.face_count) if moving[f] and sum(on_crease[k] for k in start.faces[f]) >= 2]
     toward = pos[:, _vertices(start, np.isin(np.arange(start.face_count), crossed))].mean(axis=1) - v
-    w0 = crease.direction if toward @ crease.direction > 0 else -crease.direction
-    alpha = float(np.arccos(np.clip(s @ w0, -1.0, 1.0)))
+    w0 = crease.direction if vec.mm(toward, crease.direction) > 0 else -crease.direction
+    alpha = float(np.arccos(np.clip(vec.mm(s, w0), -1.0, 1.0)))
     if not alpha < SOFT_ANGLE - 1e-6:
         raise FoldError(
             f"{what}: the crease is square to the flap's folded edge, so the tip would fold straight back along "
             "that edge, over the paper that has to bend; lean the crease toward the tip"
         )
-    turn = float(np.sign(np.cross(s, w0) @ g))  # turning s toward w0 about g has this sign
-    soft = rotation_matrices(g, np.array([turn * SOFT_ANGLE]))[0] @ w0
+    turn = float(np.sign(vec.mm(np.cross(s, w0), g)))  # turning s toward w0 about g has this sign
+    soft = vec.mm(rotation_matrices(g, np.array([turn * SOFT_ANGLE]))[0], w0)
 
     # The wedges: each half's faces between the crease and the soft line, joined to the tip's
     # crease (cut along the soft line first, in those faces only).
     cut = unit(np.cross(g, soft))
-    cut = cut if cut @ w0 > 0 else -cut
+    cut = cut if vec.mm(cut, w0) > 0 else -cut
     trial = split_faces(start, v, cut)
     ts, tmoving = trial.sheet, moving[trial.origin]
     rel = ts.positions - v[:, None]
-    rel = rel - np.outer(g, g @ rel)
+    rel = rel - np.outer(g, vec.mm(g, rel))
 
     def in_wedge(f: int) -> bool:
         c = rel[:, list(ts.faces[f])].mean(axis=1)
-        ang = np.arctan2(turn * (np.cross(w0, c) @ g), w0 @ c)
+        ang = np.arctan2(turn * (vec.mm(np.cross(w0, c), g)), vec.mm(w0, c))
         return -1e-9 <= ang <= SOFT_ANGLE + 1e-9
 
     allowed = np.array([not tmoving[f] and trial.side[f] >= 0 and in_wedge(f) for f in range(ts.face_count)])
@@ -102,7 +103,7 @@ def bent_reverse(start: Sheet, moving: np.ndarray, front: np.ndarray, crease, fi
     tip = moving[result.origin]
     near = front[result.origin]
     wedge = np.array([int(o) in keys and int(sd) > 0 for o, sd in zip(result.origin, result.side)])
-    on_soft = np.abs(cut @ (sheet.positions - v[:, None])) <= sheet.eps * 10
+    on_soft = np.abs(vec.mm(cut, sheet.positions - v[:, None])) <= sheet.eps * 10
     for (p, q), fs in sheet.edge_faces.items():
         if len(fs) == 2 and not (tip[fs[0]] or tip[fs[1]]) and wedge[fs[0]] != wedge[fs[1]] and not (on_soft[p] and on_soft[q]):
             raise FoldError(
@@ -114,7 +115,7 @@ def bent_reverse(start: Sheet, moving: np.ndarray, front: np.ndarray, crease, fi
     mirror = np.eye(3) - 2.0 * np.outer(g, g)
     base, home = sheet.positions, orthonormal_frame(w0, s)
     cos_a, cos_d = np.cos(alpha), np.cos(SOFT_ANGLE)
-    w0_off = w0 - (w0 @ soft) * soft
+    w0_off = w0 - (vec.mm(w0, soft)) * soft
 
     # The end exactly: the wedges closed, each tip turned over its crease (a half turn about w0;
     # solving the cones there would leave a square root of rounding, ~1e-8, in the flat result).
@@ -127,25 +128,25 @@ def bent_reverse(start: Sheet, moving: np.ndarray, front: np.ndarray, crease, fi
             out = base.copy()
             for idx, kind, back in groups:
                 if kind == "tip" and len(idx):
-                    r = mirror @ half_turn @ mirror if back else half_turn
-                    out[:, idx] = r @ (base[:, idx] - v[:, None]) + v[:, None]
+                    r = vec.mm(vec.mm(mirror, half_turn), mirror) if back else half_turn
+                    out[:, idx] = vec.mm(r, base[:, idx] - v[:, None]) + v[:, None]
             return out
         phi = 2.0 * alpha * (1.0 - np.cos(np.pi * t)) / 2.0
-        a = rotation_matrices(g, np.array([turn * phi]))[0] @ s
-        k = float(a @ soft)
+        a = vec.mm(rotation_matrices(g, np.array([turn * phi]))[0], s)
+        k = float(vec.mm(a, soft))
         den = 1.0 - k * k
         p_, q_ = (cos_a - cos_d * k) / den, (cos_d - cos_a * k) / den
         r_ = np.sqrt(max(1.0 - (p_ * p_ + q_ * q_ + 2.0 * p_ * q_ * k), 0.0) / den)
         lift = cross3(a, soft)
-        u = p_ * a + q_ * soft + (r_ if lift @ g >= 0 else -r_) * lift  # the front's crease rises
-        u_off = u - (u @ soft) * soft
-        theta = np.arctan2(cross3(w0_off, u_off) @ soft, w0_off @ u_off)
-        turns = {"wedge": rotation_matrices(soft, np.array([theta]))[0], "tip": orthonormal_frame(u, a) @ home.T}
+        u = p_ * a + q_ * soft + (r_ if vec.mm(lift, g) >= 0 else -r_) * lift  # the front's crease rises
+        u_off = u - (vec.mm(u, soft)) * soft
+        theta = np.arctan2(vec.mm(cross3(w0_off, u_off), soft), vec.mm(w0_off, u_off))
+        turns = {"wedge": rotation_matrices(soft, np.array([theta]))[0], "tip": vec.mm(orthonormal_frame(u, a), home.T)}
         out = base.copy()
         for idx, kind, back in groups:
             if len(idx):
-                r = mirror @ turns[kind] @ mirror if back else turns[kind]
-                out[:, idx] = r @ (base[:, idx] - v[:, None]) + v[:, None]
+                r = vec.mm(vec.mm(mirror, turns[kind]), mirror) if back else turns[kind]
+                out[:, idx] = vec.mm(r, base[:, idx] - v[:, None]) + v[:, None]
         return out
 
     def at_many(ts: np.ndarray) -> np.ndarray:
@@ -161,7 +162,7 @@ def bent_reverse(start: Sheet, moving: np.ndarray, front: np.ndarray, crease, fi
             return out
         t = ts[inner]
         phi = 2.0 * alpha * (1.0 - np.cos(np.pi * t)) / 2.0
-        a = rotation_matrices(g, turn * phi) @ s  # (T, 3)
+        a = vec.mm(rotation_matrices(g, turn * phi), s)  # (T, 3)
         k = _dots(a, np.broadcast_to(soft, a.shape))
         den = 1.0 - k * k
         p_, q_ = (cos_a - cos_d * k) / den, (cos_d - cos_a * k) / den
@@ -177,12 +178,12 @@ def bent_reverse(start: Sheet, moving: np.ndarray, front: np.ndarray, crease, fi
         e2 = a - _dots(a, u)[:, None] * u
         e2 = e2 / np.sqrt(_dots(e2, e2))[:, None]
         frame = np.swapaxes(np.stack([u, e2, _cross_rows(u, e2)], axis=1), 1, 2)
-        turns = {"wedge": rotation_matrices(soft, theta), "tip": frame @ home.T}
+        turns = {"wedge": rotation_matrices(soft, theta), "tip": vec.mm(frame, home.T)}
         part = np.repeat(base[None], len(t), axis=0)
         for idx, kind, back in groups:
             if len(idx):
-                r = mirror @ turns[kind] @ mirror if back else turns[kind]
-                part[:, :, idx] = r @ (base[:, idx] - v[:, None]) + v[:, None]
+                r = vec.mm(vec.mm(mirror, turns[kind]), mirror) if back else turns[kind]
+                part[:, :, idx] = vec.mm(r, base[:, idx] - v[:, None]) + v[:, None]
         out[inner] = part
         return out
 

@@ -27,6 +27,7 @@ from dataclasses import dataclass
 
 import numpy as np
 
+from . import vec
 from ..errors import FoldError
 from .collapse import FoldKinematics
 from .geometry import rotation_matrices, unit
@@ -52,7 +53,7 @@ class FlapCorner:
 
     @property
     def cos_beta(self) -> float:
-        return float(self.h @ self.b)
+        return float(vec.mm(self.h, self.b))
 
 
 def flap_corner(sheet: Sheet, moving: np.ndarray, half: dict, crease, root: int, what: str) -> FlapCorner:
@@ -66,17 +67,17 @@ def flap_corner(sheet: Sheet, moving: np.ndarray, half: dict, crease, root: int,
     pos = sheet.positions
     x0, d = pos[:, i], unit(pos[:, j] - pos[:, i])
     u = crease.direction
-    if np.linalg.norm(np.cross(u, d)) < 1e-9:
+    if vec.lnorm(np.cross(u, d)) < 1e-9:
         raise FoldError(f"{what}: the crease runs along the flap's folded edge; it must cross it")
-    s = np.linalg.lstsq(np.array([u, -d]).T, x0 - crease.origin, rcond=None)[0]
+    s = vec.lstsq2(np.array([u, -d]).T, x0 - crease.origin)
     v = crease.origin + s[0] * u
-    b = d if ((pos[:, i] + pos[:, j]) / 2 - v) @ d < 0 else -d  # the tip's spine lies beyond V
+    b = d if vec.mm((pos[:, i] + pos[:, j]) / 2 - v, d) < 0 else -d  # the tip's spine lies beyond V
     across = np.cross(sheet.face_normals[root], b)
     tip = sorted({k for f in np.flatnonzero(moving) for k in sheet.faces[f]})
-    offsets = across @ (pos[:, tip] - v[:, None])  # the tip's layers lie on the flap's side of the spine
+    offsets = vec.mm(across, pos[:, tip] - v[:, None])  # the tip's layers lie on the flap's side of the spine
     into = across if offsets[np.argmax(np.abs(offsets))] > 0 else -across
-    h = u if u @ into > 0 else -u
-    return FlapCorner(v, b, h, into, float(np.degrees(np.arccos(np.clip(h @ b, -1.0, 1.0)))))
+    h = u if vec.mm(u, into) > 0 else -u
+    return FlapCorner(v, b, h, into, float(np.degrees(np.arccos(np.clip(vec.mm(h, b), -1.0, 1.0)))))
 
 
 def _all_but_square(corner: FlapCorner, what: str) -> FoldError:
@@ -162,20 +163,20 @@ def reverse_keys(sheet: Sheet, moving: np.ndarray, held: np.ndarray, corner: Fla
     other_body, other_tip, held_tip = verts(~held & ~moving), verts(~held & moving), verts(held & moving)
     if not other_tip or not held_tip:
         raise FoldError(f"{what}: the crease must cross both layers of the flap")
-    height = sheet.layer * (sheet.face_normals @ sheet.face_normals[root])
+    height = sheet.layer * (vec.mm(sheet.face_normals, sheet.face_normals[root]))
     side = np.sign(height[~held].mean() - height[held].mean())
     if side == 0:
         raise FoldError(f"{what}: the flap's layers lie side by side; there is no flap to open")
     lift = side * sheet.face_normals[root]  # where the other layer lies, seen from the held one
     e3 = np.cross(b, corner.into)
-    k = 1.0 if e3 @ lift > 0 else -1.0  # R_b(k * 90) turns `into` to `lift`: the book opens away
+    k = 1.0 if vec.mm(e3, lift) > 0 else -1.0  # R_b(k * 90) turns `into` to `lift`: the book opens away
     c = corner.cos_beta
     sign_gamma = -k * np.sign(c) if abs(c) > SQUARE else (k if inside else -k)
-    h_other = h - 2 * (h @ corner.into) * corner.into
+    h_other = h - 2 * (vec.mm(h, corner.into)) * corner.into
 
     def turn(axis, degrees, pts):
         r = rotation_matrices(axis, np.array([np.radians(degrees)]))[0]
-        return r @ (pts - v[:, None]) + v[:, None]
+        return vec.mm(r, pts - v[:, None]) + v[:, None]
 
     book = sorted(set(other_body) | set(other_tip))
     at_open = x0.copy()

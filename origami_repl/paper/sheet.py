@@ -116,7 +116,7 @@ class Sheet:
         edge = self.paper[nxt] - a
         rel = uv[None, :] - a
         cross = edge[:, 0] * rel[:, 1] - edge[:, 1] * rel[:, 0]
-        outside = cross < -self.eps * np.hypot(edge[:, 0], edge[:, 1])
+        outside = cross < -self.eps * vec.norm(edge)
         return np.flatnonzero(np.bincount(owner, outside, minlength=self.face_count) == 0)
 
     def fold_angles(self, positions: np.ndarray | None = None) -> dict[tuple[int, int], float]:

@@ -16,6 +16,7 @@ from dataclasses import dataclass
 
 import numpy as np
 
+from . import vec
 from ..errors import SolveError
 from .lazy_jit import lazy_kernel
 
@@ -52,8 +53,8 @@ def _residual(x: np.ndarray, c: Constraints) -> np.ndarray:
 
 
 def _batch_dot(u: np.ndarray, v: np.ndarray) -> np.ndarray:
-    """(F,) dot products of the rows of (F, m) arrays, one BLAS dot per row whatever F is."""
-    return (u[:, None, :] @ v[:, :, None])[:, 0, 0]
+    """(F,) dot products of the rows of (F, m) arrays, each summed left to right (vec.dot)."""
+    return vec.dot(u, v)
 
 
 @dataclass(frozen=True, eq=False)
@@ -312,7 +313,7 @@ def newton_batch(x: np.ndarray, c: Constraints,
     iterations (F,), residuals (F,) (largest relative distance error, as SolveStats).
 
     Each system runs exactly the iteration `newton` describes, with its own damping, and stops
-    on its own; every step is elementwise or one LAPACK/BLAS call per system, so a system's
+    on its own; every step is elementwise (vec's fixed-order sums and elimination), so a system's
     result does not depend on which others share its batch (a frame asked alone is the same
     frame asked with the whole step).
     """
@@ -349,13 +350,17 @@ def newton_batch(x: np.ndarray, c: Constraints,
             jac[:, plan.b_flat[axis]] = -2.0 * diff[:, axis, plan.b_rows] + 0.0
         jac = jac.reshape(A, m, 3 * k)
         jt = jac.transpose(0, 2, 1)
-        jtj = jt @ jac
-        g = (jt @ ra[:, :, None])[:, :, 0]
+        # J^T J and J^T r summed over the equations in order (vec: no BLAS), as the compiled
+        # Newton accumulates its blocks; the zeros between add nothing.
+        jtj = vec.matmul(jt, jac)
+        g = vec.matvec(jt, ra)
         trace = jtj[:, 0, 0].copy()
         for i in range(1, 3 * k):  # the diagonal summed in order, elementwise
             trace += jtj[:, i, i]
         damp = la * (trace / (3 * k) + 1e-30)
-        step = np.linalg.solve(jtj + damp[:, None, None] * plan.eye, -g[:, :, None])[:, :, 0]
+        # _gauss's elimination (vec.solve takes its steps in its order): on the block diagonal
+        # J^T J it does what _gauss does block by block, so both paths give the same step.
+        step = vec.solve(jtj + damp[:, None, None] * plan.eye, -g)
         trial = xa.copy()
         trial[:, :, c.solved] += step.reshape(A, k, 3).transpose(0, 2, 1)
         r_new = _residual(trial, c) / scale
@@ -496,8 +501,8 @@ class CompoundPath:
     def _jumps(self, a: np.ndarray, b: np.ndarray, guesses: np.ndarray, i: int) -> bool:
         """A solved point moving between grid points much more than its seed does."""
         c = self.constraints
-        seed_move = np.linalg.norm(guesses[i][:, c.solved] - guesses[i - 1][:, c.solved], axis=0)
-        move = np.linalg.norm(b - a, axis=0)
+        seed_move = vec.lnorm(guesses[i][:, c.solved] - guesses[i - 1][:, c.solved], axis=0)
+        move = vec.lnorm(b - a, axis=0)
         return bool(np.any(move > 3.0 * seed_move + 1e-3 * (1.0 + np.abs(a).max())))
 
     def _jumps_batch(self, a: np.ndarray, b: np.ndarray, guesses: np.ndarray,
@@ -505,8 +510,8 @@ class CompoundPath:
         """`_jumps(a[n], b[n], guesses, idx[n])` for every n at once: (N,) bool."""
         c = self.constraints
         seeds = guesses[:, :, c.solved]
-        seed_move = np.linalg.norm(seeds[idx] - seeds[idx - 1], axis=1)
-        move = np.linalg.norm(b - a, axis=1)
+        seed_move = vec.lnorm(seeds[idx] - seeds[idx - 1], axis=1)
+        move = vec.lnorm(b - a, axis=1)
         slack = 1e-3 * (1.0 + np.abs(a).max(axis=(1, 2)))
         return np.any(move > 3.0 * seed_move + slack[:, None], axis=1)
 
@@ -517,7 +522,7 @@ class CompoundPath:
         jumps = self._jumps_batch(path[:-1], path[1:], guesses, idx)
         for i in idx[jumps][:1].tolist():
             if self._jumps(path[i - 1], path[i], guesses, i):
-                k = int(np.argmax(np.linalg.norm(path[i] - path[i - 1], axis=0)))
+                k = int(np.argmax(vec.lnorm(path[i] - path[i - 1], axis=0)))
                 name = self.names.get(int(c.solved[k]), f"vertex {c.solved[k]}")
                 raise SolveError(
                     f"no continuous motion takes {name} from the start to the end of this fold "
@@ -530,7 +535,7 @@ class CompoundPath:
             return
         c = self.constraints
         diff = x[:, c.a] - x[:, c.b]
-        got = np.linalg.norm(diff, axis=0)
+        got = vec.lnorm(diff, axis=0)
         bad = int(np.argmax(np.abs(got - c.d) / c.d))
         s = c.a[bad] if c.a[bad] in set(c.solved.tolist()) else c.b[bad]
         name = self.names.get(int(s), f"vertex {s}")

@@ -12,6 +12,7 @@ from dataclasses import dataclass
 
 import numpy as np
 
+from . import vec
 from .sheet import Sheet, edge_key
 
 
@@ -29,7 +30,7 @@ class SplitResult:
 
 def classify(sheet: Sheet, point: np.ndarray, normal: np.ndarray) -> np.ndarray:
     """(n,) int: each vertex's side of the plane through `point` with unit `normal` (0 = on it)."""
-    s = normal @ (sheet.positions - point[:, None])
+    s = vec.mm(normal, sheet.positions - point[:, None])
     out = np.zeros(s.shape, dtype=int)
     out[s > sheet.eps] = 1
     out[s < -sheet.eps] = -1
@@ -39,7 +40,7 @@ def classify(sheet: Sheet, point: np.ndarray, normal: np.ndarray) -> np.ndarray:
 def split_faces(sheet: Sheet, point: np.ndarray, normal: np.ndarray, only: set[int] | None = None) -> SplitResult:
     """Split the faces the plane crosses (all of them, or those in `only`)."""
     vside = classify(sheet, point, normal)
-    dist = normal @ (sheet.positions - point[:, None])
+    dist = vec.mm(normal, sheet.positions - point[:, None])
     # The cut edges are collected as (i, j) and their new vertices placed all at once at the end
     # (the same elementwise arithmetic as placing them one by one).
     cut_i, cut_j = [], []

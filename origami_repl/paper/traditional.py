@@ -26,7 +26,7 @@ from typing import Mapping
 import numpy as np
 
 from ..errors import FoldError
-from . import track_jit
+from . import track_jit, vec
 from .folds import FoldSpec, _components, _lighter_side, _touching, resolve_crease
 from .compound import vertex_of
 from .geometry import orthonormal_frame, unit
@@ -46,8 +46,8 @@ def _touching_span(sheet: Sheet, crease, span) -> np.ndarray:
     """bool (f,): faces with an edge on the crease line between the two points of `span` (3,)
     each: the flap the crease is drawn across, not every flap its line runs on into."""
     on_line = crease.distance(sheet.positions) <= sheet.eps * 10
-    along = crease.direction @ (sheet.positions - crease.origin[:, None])
-    lo, hi = sorted(float(crease.direction @ (x - crease.origin)) for x in span)
+    along = vec.mm(crease.direction, sheet.positions - crease.origin[:, None])
+    lo, hi = sorted(float(vec.mm(crease.direction, x - crease.origin)) for x in span)
     tol = sheet.eps * 10
     inside = (along >= lo - tol) & (along <= hi + tol)
     out = np.zeros(sheet.face_count, dtype=bool)
@@ -83,7 +83,7 @@ def _split_flap(sheet: Sheet, origin, cut_normal, crease, what: str, span=None):
 
 def _world_height(sheet: Sheet, g: np.ndarray) -> np.ndarray:
     """(f,) each face's stacking offset along the direction g (layers.py keeps it per face)."""
-    return sheet.layer * (sheet.face_normals @ g)
+    return sheet.layer * (vec.mm(sheet.face_normals, g))
 
 
 def reverse_fold(
@@ -133,7 +133,7 @@ def reverse_fold(
             if side == 0:
                 raise FoldError(f"{what}: the flap has a middle layer; it has no inside to reverse into")
             w = side * g if inside else -side * g  # where this layer's tip goes
-            final[e] = FLAT if normals[still] @ w > 0 else -FLAT
+            final[e] = FLAT if vec.mm(normals[still], w) > 0 else -FLAT
             opened[e] = 0.0
             crease_vertices.update(e)
     # The flap opens flat where the crease meets its spine, so the tip can turn inside out.
@@ -229,7 +229,7 @@ def _book_opening(start: Sheet, moving, half, on_line, angles, root: int, what: 
     x0 = start.positions[:, i]
     d = unit(start.positions[:, j] - x0)
     rel = start.positions - x0[:, None]
-    on_spine = np.linalg.norm(rel - np.outer(d, d @ rel), axis=0) <= start.eps * 10
+    on_spine = vec.lnorm(rel - np.outer(d, vec.mm(d, rel)), axis=0) <= start.eps * 10
     hinge = {e for e, fs in start.edge_faces.items() if len(fs) == 2 and on_spine[e[0]] and on_spine[e[1]]
              and abs(abs(angles[e]) - FLAT) < 1e-6}
     neighbours: dict[int, list[int]] = {}
@@ -255,7 +255,7 @@ def _book_opening(start: Sheet, moving, half, on_line, angles, root: int, what: 
     # The half that turns must lie on one side of the spine line: one lying on both (the bird
     # base's front layers round two legs' spines on one line) would have to pass through the rest.
     n = start.face_normals[root]
-    across = np.cross(n, d) @ rel
+    across = vec.mm(np.cross(n, d), rel)
     turning = sorted({v for f in np.flatnonzero(~held) for v in start.faces[f]})
     if across[turning].min() < -start.eps * 10 and across[turning].max() > start.eps * 10:
         raise _WrappedSpine(
@@ -278,34 +278,34 @@ def _closing(sheet: Sheet, opened: np.ndarray, half_open: np.ndarray, moving, he
     # The crease meets the spine line at V (the crease of the held half lies where it was).
     a, u = crease.origin, crease.direction
     m = np.array([u, -d]).T
-    tau = np.linalg.lstsq(m, x0 - a, rcond=None)[0]
+    tau = vec.lstsq2(m, x0 - a)
     v = a + tau[0] * u
     centre = lambda faces, pos: pos[:, verts(faces)].mean(axis=1)
     tip_c = centre(moving, opened)
-    b = d if (tip_c - v) @ d < 0 else -d  # along the spine away from the tip
-    perp = lambda x: (x - v) - ((x - v) @ b) * b
+    b = d if vec.mm(tip_c - v, d) < 0 else -d  # along the spine away from the tip
+    perp = lambda x: (x - v) - (vec.mm(x - v, b)) * b
     xdir = unit(perp(centre(held & ~moving, opened)))
-    cx0 = u if u @ xdir > 0 else -u
-    cy0 = 2 * (cx0 @ b) * b - cx0
+    cx0 = u if vec.mm(u, xdir) > 0 else -u
+    cy0 = 2 * (vec.mm(cx0, b)) * b - cx0
     t0 = -b
-    cosb = float(cx0 @ t0)
+    cosb = float(vec.mm(cx0, t0))
     y_half = unit(perp(centre(~held & ~moving, half_open)))
     y_open = -xdir
     rot = lambda ang: rotation_matrices(b, np.array([np.radians(ang)]))[0]
-    sign = 1.0 if (rot(90.0) @ y_open) @ y_half > (rot(-90.0) @ y_open) @ y_half else -1.0
+    sign = 1.0 if vec.mm(vec.mm(rot(90.0), y_open), y_half) > vec.mm(vec.mm(rot(-90.0), y_open), y_half) else -1.0
 
     groups = [(held & ~moving, None), (held & moving, "x"), (~held & ~moving, "ybody"), (~held & moving, "y")]
     def pose(psi: float) -> np.ndarray:
         r = rot(sign * psi)
-        cx, cy = cx0, r @ cy0
-        k = float(cx @ cy)
+        cx, cy = cx0, vec.mm(r, cy0)
+        k = float(vec.mm(cx, cy))
         alpha = cosb / (1.0 + k)
         w = np.cross(cx, cy)
-        rest = 1.0 - (alpha * cx + alpha * cy) @ (alpha * cx + alpha * cy)
-        delta = np.sqrt(max(rest, 0.0)) / np.linalg.norm(w)
-        mid = unit(xdir + r @ y_open)
+        rest = 1.0 - vec.mm(alpha * cx + alpha * cy, alpha * cx + alpha * cy)
+        delta = np.sqrt(max(rest, 0.0)) / vec.lnorm(w)
+        mid = unit(xdir + vec.mm(r, y_open))
         roots = [alpha * (cx + cy) + s * delta * w for s in (1.0, -1.0)]
-        t = max(roots, key=lambda x: (x @ mid) * (1.0 if inside else -1.0))
+        t = max(roots, key=lambda x: (vec.mm(x, mid)) * (1.0 if inside else -1.0))
         pos = opened.copy()
         for faces, kind in groups:
             idx = verts(faces)
@@ -314,10 +314,10 @@ def _closing(sheet: Sheet, opened: np.ndarray, half_open: np.ndarray, moving, he
             if kind == "ybody":
                 q = r
             elif kind == "x":
-                q = orthonormal_frame(cx, t) @ orthonormal_frame(cx0, t0).T
+                q = vec.mm(orthonormal_frame(cx, t), orthonormal_frame(cx0, t0).T)
             else:
-                q = orthonormal_frame(cy, t) @ orthonormal_frame(cy0, t0).T
-            pos[:, idx] = q @ (opened[:, idx] - v[:, None]) + v[:, None]
+                q = vec.mm(orthonormal_frame(cy, t), orthonormal_frame(cy0, t0).T)
+            pos[:, idx] = vec.mm(q, opened[:, idx] - v[:, None]) + v[:, None]
         return pos
 
     return pose
@@ -350,10 +350,10 @@ def _wedge(sheet: Sheet, faces: np.ndarray, c: np.ndarray, r0: np.ndarray, r1: n
     """bool (f,): faces of `faces` whose centre lies in the angle from ray r0 to ray r1 about c
     (both rays from c, in the plane with normal g; the angle is the one under 180 degrees)."""
     out = np.zeros(sheet.face_count, dtype=bool)
-    turn = np.sign(np.cross(r0, r1) @ g)
+    turn = np.sign(vec.mm(np.cross(r0, r1), g))
     for f in np.flatnonzero(faces):
         m = sheet.positions[:, list(sheet.faces[f])].mean(axis=1) - c
-        out[f] = np.sign(np.cross(r0, m) @ g) == turn and np.sign(np.cross(m, r1) @ g) == turn
+        out[f] = np.sign(vec.mm(np.cross(r0, m), g)) == turn and np.sign(vec.mm(np.cross(m, r1), g)) == turn
     return out
 
 
@@ -376,9 +376,9 @@ def squash_fold(sheet: Sheet, points: Mapping[str, PaperPoint], p: str, q: str, 
     other = spine[0] if spine[1] == vp else spine[1]
     d = unit(sheet.positions[:, other] - xp)
     pq = xq - xp
-    if abs(d @ pq) <= sheet.eps:
+    if abs(vec.mm(d, pq)) <= sheet.eps:
         raise FoldError(f"{what}: {q} is not on the side the spine runs to; P cannot land there", subject=q)
-    c = xp + d * (pq @ pq) / (2.0 * (d @ pq))
+    c = xp + d * (vec.mm(pq, pq)) / (2.0 * (vec.mm(d, pq)))
     fa, fb = sheet.edge_faces[spine]
     g = _viewer(sheet.face_normals[fa])
     height = _world_height(sheet, g)
@@ -398,7 +398,7 @@ def squash_fold(sheet: Sheet, points: Mapping[str, PaperPoint], p: str, q: str, 
     w1_low = _wedge(start, low_layer, c, rs, rb, g)
     ang = start.settled_fold_angles()
     normals = start.face_normals
-    on = lambda e, ray: all(np.linalg.norm(np.cross(start.positions[:, v] - c, ray)) <= start.eps * 10 and (start.positions[:, v] - c) @ ray >= -start.eps for v in e)
+    on = lambda e, ray: all(vec.lnorm(np.cross(start.positions[:, v] - c, ray)) <= start.eps * 10 and vec.mm(start.positions[:, v] - c, ray) >= -start.eps for v in e)
     final: dict = {}
     b_up = []
     for e, fs in start.edge_faces.items():
@@ -409,10 +409,10 @@ def squash_fold(sheet: Sheet, points: Mapping[str, PaperPoint], p: str, q: str, 
             final[e] = 0.0  # the spine opens
         elif on(e, rb) and low_layer[f0] and low_layer[f1] and w1_low[f0] != w1_low[f1]:
             still = f0 if not w1_low[f0] else f1
-            final[e] = FLAT if normals[still] @ u > 0 else -FLAT
+            final[e] = FLAT if vec.mm(normals[still], u) > 0 else -FLAT
         elif on(e, rh) and up_layer[f0] and up_layer[f1] and w2_up[f0] != w2_up[f1]:
             still = f0 if not w2_up[f0] else f1
-            final[e] = FLAT if normals[still] @ u > 0 else -FLAT
+            final[e] = FLAT if vec.mm(normals[still], u) > 0 else -FLAT
         elif on(e, rh) and w2_up[f0] != w2_up[f1] and abs(abs(ang[e]) - FLAT) < 1e-6:
             # The flap is hinged here (it was folded over along h): its upper layer's wedge
             # turns back over the hinge and lies flat beside the paper it was folded from.
@@ -422,7 +422,7 @@ def squash_fold(sheet: Sheet, points: Mapping[str, PaperPoint], p: str, q: str, 
     if not b_up or not any(v == 0.0 for v in final.values()):
         raise FoldError(f"{what}: the creases do not cross the flap's two layers")
     # The upper layer's bisector crease takes the sense that lets the creases at C lie flat.
-    vc = [v for v in range(start.vertex_count) if np.linalg.norm(start.positions[:, v] - c) <= start.eps * 10]
+    vc = [v for v in range(start.vertex_count) if vec.lnorm(start.positions[:, v] - c) <= start.eps * 10]
     for sense in (FLAT, -FLAT):
         trial = {**final, **{e: sense for e in b_up}}
         merged = {**ang, **trial}
@@ -468,7 +468,7 @@ def _split_ray(sheet: Sheet, c, ray, g, layer: np.ndarray) -> Sheet:
     normal = unit(np.cross(g, ray))
     only = set()
     for f in np.flatnonzero(layer):
-        ahead = [(sheet.positions[:, v] - c) @ ray for v in sheet.faces[f]]
+        ahead = [vec.mm(sheet.positions[:, v] - c, ray) for v in sheet.faces[f]]
         if min(ahead) >= -sheet.eps * 10:
             only.add(int(f))
     return split_faces(sheet, c, normal, only=only).sheet
@@ -480,7 +480,7 @@ def _merge_coincident(sheet: Sheet) -> Sheet:
     n = sheet.vertex_count
     keep = np.arange(n)
     for v in range(n):
-        d = np.linalg.norm(sheet.paper[:v] - sheet.paper[v], axis=1) if v else np.array([])
+        d = vec.lnorm(sheet.paper[:v] - sheet.paper[v], axis=1) if v else np.array([])
         close = np.flatnonzero(d <= sheet.eps)
         if close.size:
             keep[v] = keep[close[0]]
@@ -508,13 +508,13 @@ def _with_points_on_edges(paper: np.ndarray, cyc: tuple[int, ...], eps: float) -
         out.append(a)
         pa, pb = paper[a], paper[b]
         d = pb - pa
-        length = float(np.linalg.norm(d))
+        length = float(vec.lnorm(d))
         inner = []
         for v in range(len(paper)):
             if v in cyc:
                 continue
-            t = float((paper[v] - pa) @ d) / length**2
-            if 0.0 < t < 1.0 and np.linalg.norm(pa + t * d - paper[v]) <= eps:
+            t = float(vec.mm(paper[v] - pa, d)) / length**2
+            if 0.0 < t < 1.0 and vec.lnorm(pa + t * d - paper[v]) <= eps:
                 inner.append((t, v))
         out.extend(v for _, v in sorted(inner))
     return tuple(out)
@@ -523,7 +523,7 @@ def _with_points_on_edges(paper: np.ndarray, cyc: tuple[int, ...], eps: float) -
 def _in_plane_normal(g: np.ndarray, a: np.ndarray, b: np.ndarray, toward: np.ndarray) -> np.ndarray:
     """Unit normal, in the paper's plane, of the line through a and b, on the side of `toward`."""
     n = unit(np.cross(g, b - a))
-    return n if (toward - a) @ n > 0 else -n
+    return n if vec.mm(toward - a, n) > 0 else -n
 
 
 def petal_fold(sheet: Sheet, points: Mapping[str, PaperPoint], corner: str, p: str, q: str, frames: int, text: str = "") -> Step:
@@ -548,7 +548,7 @@ def petal_fold(sheet: Sheet, points: Mapping[str, PaperPoint], corner: str, p: s
     front = _flat_layer(sheet, front_face)
     angles = sheet.settled_fold_angles()
     npq = _in_plane_normal(g, xp, xq, xb)
-    if (xb - xp) @ npq <= sheet.eps * 10:
+    if vec.mm(xb - xp, npq) <= sheet.eps * 10:
         raise FoldError(f"{what}: {corner} must lie beyond the crease {p}{q}", subject=corner)
 
     def side_layer(x: np.ndarray, name: str) -> np.ndarray:
@@ -558,9 +558,9 @@ def petal_fold(sheet: Sheet, points: Mapping[str, PaperPoint], corner: str, p: s
                 continue
             a, b = sheet.positions[:, e[0]], sheet.positions[:, e[1]]
             d = b - a
-            t = float((x - a) @ d) / float(d @ d)
-            if -1e-9 <= t <= 1 + 1e-9 and np.linalg.norm(a + t * d - x) <= sheet.eps * 10:
-                if max((a - xp) @ npq, (b - xp) @ npq) > sheet.eps * 10:
+            t = float(vec.mm(x - a, d)) / float(vec.mm(d, d))
+            if -1e-9 <= t <= 1 + 1e-9 and vec.lnorm(a + t * d - x) <= sheet.eps * 10:
+                if max(vec.mm(a - xp, npq), vec.mm(b - xp, npq)) > sheet.eps * 10:
                     other = fs[0] if not front[fs[0]] else fs[1]
                     return _flat_layer(sheet, other)
         raise FoldError(f"{what}: {name} must lie on a folded edge of the flap with B", subject=name)
@@ -580,9 +580,9 @@ def petal_fold(sheet: Sheet, points: Mapping[str, PaperPoint], corner: str, p: s
     start = _merge_coincident(start)
     centre = np.array([start.positions[:, list(c)].mean(axis=1) for c in start.faces])
     in_front, in_p, in_q = front[origin_of], side_p[origin_of], side_q[origin_of]
-    beyond = (centre - xp) @ npq > sheet.eps * 10
-    out_p = (centre - xp) @ _in_plane_normal(g, xp, xb, 2 * xp - xq) > sheet.eps * 10
-    out_q = (centre - xq) @ _in_plane_normal(g, xq, xb, 2 * xq - xp) > sheet.eps * 10
+    beyond = vec.mm(centre - xp, npq) > sheet.eps * 10
+    out_p = vec.mm(centre - xp, _in_plane_normal(g, xp, xb, 2 * xp - xq)) > sheet.eps * 10
+    out_q = vec.mm(centre - xq, _in_plane_normal(g, xq, xb, 2 * xq - xp)) > sheet.eps * 10
     petal = in_front & beyond & ~out_p & ~out_q
     wing_p, wing_q = in_front & beyond & out_p, in_front & beyond & out_q
     leg_p, leg_q = in_p & out_p, in_q & out_q
@@ -596,15 +596,15 @@ def petal_fold(sheet: Sheet, points: Mapping[str, PaperPoint], corner: str, p: s
         rest = in_front & ~beyond
         if pair(petal, rest):
             s = f0 if rest[f0] else f1
-            final[e] = FLAT if normals[s] @ g > 0 else -FLAT  # the petal turns up toward the viewer
+            final[e] = FLAT if vec.mm(normals[s], g) > 0 else -FLAT  # the petal turns up toward the viewer
         elif pair(petal, wing_p) or pair(petal, wing_q):
             s = f0 if petal[f0] else f1
-            final[e] = FLAT if -normals[s] @ g > 0 else -FLAT  # each side on top of the turned petal
+            final[e] = FLAT if vec.mm(-normals[s], g) > 0 else -FLAT  # each side on top of the turned petal
         elif pair(wing_p, leg_p) or pair(wing_q, leg_q):
             final[e] = 0.0  # the folded edge below P (or Q) opens flat
         elif pair(leg_p, in_p & ~out_p) or pair(leg_q, in_q & ~out_q):
             s = f0 if not (leg_p[f0] or leg_q[f0]) else f1
-            final[e] = FLAT if normals[s] @ g > 0 else -FLAT  # the layer behind comes forward
+            final[e] = FLAT if vec.mm(normals[s], g) > 0 else -FLAT  # the layer behind comes forward
     if not petal.any() or not (wing_p.any() and wing_q.any() and leg_p.any() and leg_q.any()):
         raise FoldError(f"{what}: the creases do not cut the flap into a petal and two sides")
     moving = petal | wing_p | wing_q | leg_p | leg_q
@@ -630,27 +630,25 @@ PETAL_KEYS = (30.0, 60.0, 90.0, 120.0, 150.0)
 
 
 def _kabsch(src: np.ndarray, dst: np.ndarray):
-    """Proper rigid motion (R, t) taking the columns of src (3, k) onto dst."""
-    sc, dc = src.mean(axis=1, keepdims=True), dst.mean(axis=1, keepdims=True)
-    u, _, vt = np.linalg.svd((src - sc) @ (dst - dc).T)
-    d = np.sign(np.linalg.det(vt.T @ u.T))
-    r = vt.T @ np.diag([1.0, 1.0, d]) @ u.T
-    return r, dc - r @ sc
+    """Proper rigid motion (R, t) taking the columns of src (3, k) onto dst, which are the same
+    points moved rigidly (up to rounding): _kabsch_keys of one placement."""
+    r, t = _kabsch_keys(src, dst[None])
+    return r[0], t[0]
 
 
 def _trilaterate(c: np.ndarray, r: np.ndarray, near: np.ndarray) -> np.ndarray:
     """The point at distances r (3,) from the columns of c (3, 3) nearest `near`."""
     ex = unit(c[:, 1] - c[:, 0])
-    i = ex @ (c[:, 2] - c[:, 0])
+    i = vec.mm(ex, c[:, 2] - c[:, 0])
     ey = unit(c[:, 2] - c[:, 0] - i * ex)
     ez = np.cross(ex, ey)
-    d = np.linalg.norm(c[:, 1] - c[:, 0])
-    j = ey @ (c[:, 2] - c[:, 0])
+    d = vec.lnorm(c[:, 1] - c[:, 0])
+    j = vec.mm(ey, c[:, 2] - c[:, 0])
     x = (r[0] ** 2 - r[1] ** 2 + d**2) / (2 * d)
     y = (r[0] ** 2 - r[2] ** 2 + i**2 + j**2 - 2 * i * x) / (2 * j)
     z = np.sqrt(max(r[0] ** 2 - x**2 - y**2, 0.0))
     roots = [c[:, 0] + x * ex + y * ey + s * z * ez for s in (1.0, -1.0)]
-    return min(roots, key=lambda v: np.linalg.norm(v - near))
+    return min(roots, key=lambda v: vec.lnorm(v - near))
 
 
 def _trilaterate_many(c: np.ndarray, r: np.ndarray) -> np.ndarray:
@@ -658,13 +656,13 @@ def _trilaterate_many(c: np.ndarray, r: np.ndarray) -> np.ndarray:
     centre), as _trilaterate computes them, for F placements of the centres at once."""
     c0, c1, c2 = c[:, 0], c[:, 1], c[:, 2]
     ex = c1 - c0
-    ex = ex / np.linalg.norm(ex, axis=1, keepdims=True)
-    i = np.sum(ex * (c2 - c0), axis=1)
+    ex = ex / vec.lnorm(ex, axis=1, keepdims=True)
+    i = vec.dot(ex, c2 - c0)
     ey = c2 - c0 - i[:, None] * ex
-    ey = ey / np.linalg.norm(ey, axis=1, keepdims=True)
+    ey = ey / vec.lnorm(ey, axis=1, keepdims=True)
     ez = np.cross(ex, ey)
-    d = np.linalg.norm(c1 - c0, axis=1)
-    j = np.sum(ey * (c2 - c0), axis=1)
+    d = vec.lnorm(c1 - c0, axis=1)
+    j = vec.dot(ey, c2 - c0)
     x = (r[0] ** 2 - r[1] ** 2 + d**2) / (2 * d)
     y = (r[0] ** 2 - r[2] ** 2 + i**2 + j**2 - 2 * i * x) / (2 * j)
     z = np.sqrt(np.maximum(r[0] ** 2 - x**2 - y**2, 0.0))
@@ -685,11 +683,11 @@ def _track(start: np.ndarray, roots: np.ndarray) -> list[np.ndarray]:
 
 
 def _track_numpy(start: np.ndarray, roots: np.ndarray) -> list[np.ndarray]:
-    """_track by numpy: each step's nearer root by np.linalg.norm."""
+    """_track by numpy: each step's nearer root by vec.norm."""
     track = [start]
     for both in roots:
         near = track[-1]
-        track.append(both[0] if np.linalg.norm(both[0] - near) <= np.linalg.norm(both[1] - near) else both[1])
+        track.append(both[0] if vec.lnorm(both[0] - near) <= vec.lnorm(both[1] - near) else both[1])
     return track
 
 
@@ -709,20 +707,20 @@ def _petal_poses(sheet: Sheet, g, xp, xq, xb, petal, vb: int, *sides) -> list[np
     verts = lambda faces: sorted({v for f in np.flatnonzero(faces) for v in sheet.faces[f]})
     petal_v = verts(petal)
     axis = unit(xq - xp)
-    sign = 1.0 if np.cross(axis, xb - xp) @ g > 0 else -1.0  # turns B up toward the viewer
+    sign = 1.0 if vec.mm(np.cross(axis, xb - xp), g) > 0 else -1.0  # turns B up toward the viewer
     steps = np.linspace(0.0, max(PETAL_KEYS), 181)[1:]
     turns = rotation_matrices(axis, np.radians(sign * steps))
     info = []
     for wing, leg, x, vp in sides:
         shared = set(verts(wing)) & set(verts(leg))
-        ve = max(shared - {vp}, key=lambda v: np.linalg.norm(pos0[:, v] - x))
-        corner = [v for v in verts(leg) if v != vp and np.linalg.norm(np.cross(pos0[:, v] - x, xb - x)) <= sheet.eps * 10 and v != ve]
-        va = max(corner, key=lambda v: np.linalg.norm(pos0[:, v] - x))
-        dist = np.array([np.linalg.norm(sheet.paper[ve] - sheet.paper[w]) for w in (vp, vb, va)])
+        ve = max(shared - {vp}, key=lambda v: vec.lnorm(pos0[:, v] - x))
+        corner = [v for v in verts(leg) if v != vp and vec.lnorm(np.cross(pos0[:, v] - x, xb - x)) <= sheet.eps * 10 and v != ve]
+        va = max(corner, key=lambda v: vec.lnorm(pos0[:, v] - x))
+        dist = np.array([vec.lnorm(sheet.paper[ve] - sheet.paper[w]) for w in (vp, vb, va)])
         centres = np.repeat(pos0[:, [vp, vb, va]].T[None], len(steps), axis=0)
         for m, v in enumerate((vp, vb, va)):
             if v in petal_v:
-                centres[:, m] = turns @ (pos0[:, v] - xp) + xp
+                centres[:, m] = vec.mm(turns, pos0[:, v] - xp) + xp
         roots = _trilaterate_many(centres, dist)
         info.append((wing, leg, vp, ve, va, dist, _track(pos0[:, ve], roots)))
     # The key poses, all at once: each is built as one step of the walk builds its pose (the
@@ -731,7 +729,7 @@ def _petal_poses(sheet: Sheet, g, xp, xq, xb, petal, vb: int, *sides) -> list[np
     at = [n for n, theta in enumerate(steps) if any(abs(theta - t) < 1e-9 for t in PETAL_KEYS)]
     r = rotation_matrices(axis, np.radians(sign * steps[at]))  # (K, 3, 3)
     pos = np.repeat(pos0[None], len(at), axis=0)
-    pos[:, :, petal_v] = r @ (pos0[:, petal_v] - xp[:, None]) + xp[:, None]
+    pos[:, :, petal_v] = vec.mm(r, pos0[:, petal_v] - xp[:, None]) + xp[:, None]
     for wing, leg, vp, ve, va, dist, track in info:
         e = _trilaterate_keys(pos[:, :, [vp, vb, va]], dist, np.array([track[n] for n in at]))
         for group, ref in ((wing, (vp, vb, ve)), (leg, (vp, va, ve))):
@@ -739,14 +737,14 @@ def _petal_poses(sheet: Sheet, g, xp, xq, xb, petal, vb: int, *sides) -> list[np
             target[:, :, 2 if ref[2] == ve else 0] = e
             rr, tt = _kabsch_keys(pos0[:, list(ref)], target)
             gv = verts(group)
-            pos[:, :, gv] = rr @ pos0[:, gv] + tt
+            pos[:, :, gv] = vec.mm(rr, pos0[:, gv]) + tt
     return list(pos)
 
 
 def _trilaterate_keys(c: np.ndarray, r: np.ndarray, near: np.ndarray) -> np.ndarray:
     """_trilaterate for K placements of the centres at once: c (K, 3, 3) (c[k][:, i] the i-th
     centre), near (K, 3) -> (K, 3), each as _trilaterate computes it (its dot products and norms
-    as stacked (1, 3) @ (3, 1) products, which numpy hands to the BLAS dot np.dot uses)."""
+    vec's, as there)."""
     c0, c1, c2 = c[:, :, 0], c[:, :, 1], c[:, :, 2]
     ex = c1 - c0
     ex = ex / np.sqrt(_dots(ex, ex))[:, None]
@@ -765,14 +763,21 @@ def _trilaterate_keys(c: np.ndarray, r: np.ndarray, near: np.ndarray) -> np.ndar
     return np.where((np.sqrt(_dots(du, du)) <= np.sqrt(_dots(dd, dd)))[:, None], up, down)
 
 
+def _frames(p: np.ndarray) -> np.ndarray:
+    """(..., 3, 3) right-handed orthonormal frames (columns) of the triangles p (..., 3, 3)
+    (corners as columns): the first edge, the second made square to it, their cross product."""
+    e1 = vec.unit(p[..., :, 1] - p[..., :, 0])
+    t = p[..., :, 2] - p[..., :, 0]
+    e2 = vec.unit(t - vec.dot(t, e1)[..., None] * e1)
+    return np.stack([e1, e2, vec.cross(e1, e2)], axis=-1)
+
+
 def _kabsch_keys(src: np.ndarray, dst: np.ndarray):
-    """_kabsch of src (3, k) onto each of dst (K, 3, k): (K, 3, 3), (K, 3, 1), item by item
-    the same numbers (stacked SVDs, determinants and products are numpy's per-item calls)."""
+    """The proper rigid motion taking src (3, 3) (a triangle's corners as columns) onto each
+    of dst (K, 3, 3), the same triangle moved rigidly: (K, 3, 3), (K, 3, 1). The rotation takes
+    the triangle's orthonormal frame onto the moved one's (for congruent triangles the one
+    rigid motion Kabsch's SVD finds; this way every product is vec's, no LAPACK), the
+    translation the centroid onto the moved centroid."""
     sc, dc = src.mean(axis=1, keepdims=True), dst.mean(axis=2, keepdims=True)
-    u, _, vt = np.linalg.svd((src - sc) @ np.swapaxes(dst - dc, 1, 2))
-    ut, v = np.swapaxes(u, 1, 2), np.swapaxes(vt, 1, 2)
-    d = np.sign(np.linalg.det(v @ ut))
-    flip = np.zeros((len(dst), 3, 3))
-    flip[:, 0, 0], flip[:, 1, 1], flip[:, 2, 2] = 1.0, 1.0, d
-    r = v @ flip @ ut
-    return r, dc - r @ sc
+    r = vec.matmul(_frames(dst), np.swapaxes(_frames(src[None]), -1, -2))
+    return r, dc - vec.mm(r, sc)

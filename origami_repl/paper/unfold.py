@@ -11,6 +11,7 @@ from __future__ import annotations
 
 import numpy as np
 
+from . import vec
 from ..errors import FoldError
 from .folds import Crease, turn_faces
 from .geometry import point_in_convex, unit
@@ -37,9 +38,9 @@ def unfold_step(sheet: Sheet, fold: Step, number: int, frames: int, text: str) -
     pts = sheet.positions[:, on_crease]
     # The crease's line now: through its two points farthest apart (a later fold may have laid
     # one part of it on another, so its first edge alone may have no length left).
-    far = np.argmax(np.linalg.norm(pts - pts[:, :1], axis=0))
+    far = np.argmax(vec.lnorm(pts - pts[:, :1], axis=0))
     span = pts[:, far] - pts[:, 0]
-    if np.linalg.norm(span) <= eps:
+    if vec.lnorm(span) <= eps:
         raise FoldError(
             f"step {number} cannot be unfolded: its crease has been folded since; unfold the later folds first",
             subject=str(number),
@@ -78,7 +79,7 @@ def unfold_step(sheet: Sheet, fold: Step, number: int, frames: int, text: str) -
     direction = line.direction
     cut = unit(np.cross(normal, direction))
     centre = sheet.positions[:, list(sheet.faces[still])].mean(axis=1)
-    if cut @ (centre - line.origin) > 0:
+    if vec.mm(cut, centre - line.origin) > 0:
         cut = -cut  # cut_normal must point away from the still side, into where the flap starts flat
     crease = Crease(line.origin, direction, normal)
     # Try both ways; the right one lays the flap back into the still face's plane, beside it.

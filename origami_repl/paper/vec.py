@@ -111,6 +111,35 @@ def transform(r, points, shift=None) -> np.ndarray:
     return out
 
 
+def mm(a, b) -> np.ndarray:
+    """a @ b with np.matmul's shape rules (a 1-D operand is a row on the left, a column on the
+    right, its axis dropped after; leading axes broadcast), each entry summed left to right
+    as matmul sums it: the drop-in for `@` and np.dot of vectors and small matrices."""
+    a = np.asarray(a, dtype=float)
+    b = np.asarray(b, dtype=float)
+    if a.ndim == 0 or b.ndim == 0:
+        raise ValueError("mm: scalar operands are not allowed (as with @)")
+    if a.ndim == 1 and b.ndim == 1:
+        return dot(a, b)
+    if a.ndim == 1:
+        return matmul(a[None, :], b)[..., 0, :]
+    if b.ndim == 1:
+        return matmul(a, b[:, None])[..., 0]
+    return matmul(a, b)
+
+
+def lnorm(x, axis=None, keepdims: bool = False) -> np.ndarray:
+    """np.linalg.norm's 2-norm of vectors, as sqrt(dot(x, x)) along `axis` (None: a 1-D x)."""
+    x = np.asarray(x, dtype=float)
+    if axis is None:
+        if x.ndim != 1:
+            raise ValueError("lnorm: give the axis of a vector norm for an array of ndim > 1")
+        axis = 0
+    moved = np.moveaxis(x, axis, -1)
+    out = norm(moved)
+    return np.expand_dims(out, axis) if keepdims else out
+
+
 def det3(m) -> np.ndarray:
     """Determinant of (..., 3, 3) by the first row's cofactors, left to right."""
     m = np.asarray(m, dtype=float)

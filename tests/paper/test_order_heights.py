@@ -1,6 +1,8 @@
 """order_from_approach's layer offsets with the faces' heights taken all at once (layers._heights)
 are those with each height taken alone (layers._height), on every call every shipped session
-makes: the heights decide which face lands on top when a named fold or collapse folds flat."""
+makes: the heights decide which face lands on top when a named fold or collapse folds flat.
+The heights are vec's fixed-order arithmetic, so the batched, the lone and the compiled
+(heights_jit) heights are the same bits; numpy's BLAS/LAPACK forms agree to rounding."""
 
 from pathlib import Path
 
@@ -8,24 +10,30 @@ import numpy as np
 import pytest
 
 from origami_repl.language.interpreter import Interpreter
-from origami_repl.paper import collapse, compound, heights_jit, keyed, layers
+from origami_repl.paper import collapse, compound, heights_jit, keyed, layers, vec
 
 ROOT = Path(__file__).resolve().parents[2]
 SESSIONS = sorted((ROOT / "sessions").glob("*.ori"))
 
 
 def one_by_one(asks, frames, approach, gn):
+    return np.array([float(vec.dot(vec.matvec(approach[:, frames[h][1]], vec.solve(frames[h][0], np.array([c[0], c[1], 1.0]))), gn))
+                     for h, c in asks])
+
+
+def by_blas(asks, frames, approach, gn):
+    """The heights by numpy's LAPACK solve and BLAS products (equal to rounding only)."""
     return np.array([float((approach[:, frames[h][1]] @ np.linalg.solve(frames[h][0], np.array([c[0], c[1], 1.0]))) @ gn)
                      for h, c in asks])
 
 
 def stacked_ask_by_ask(asks, frames, approach, gn):
-    """_heights as first written: every array built ask by ask."""
+    """_heights with every array built ask by ask."""
     m = np.stack([frames[h][0] for h, _ in asks])
-    rhs = np.array([[c2[0], c2[1], 1.0] for _, c2 in asks])[:, :, None]
-    w = np.linalg.solve(m, rhs)[:, :, 0]
+    rhs = np.array([[c2[0], c2[1], 1.0] for _, c2 in asks])
+    w = vec.solve(m, rhs)
     corners = np.stack([approach[:, frames[h][1]] for h, _ in asks])
-    return np.einsum("nij,nj->ni", corners, w) @ gn
+    return vec.dot(vec.matvec(corners, w), gn)
 
 
 @pytest.mark.parametrize("session", SESSIONS, ids=[p.stem for p in SESSIONS])
@@ -49,20 +57,21 @@ def test_layers_from_heights_at_once_are_those_from_each_height(session, monkeyp
             # in_plane's polygons are the first-written ones (np.cross, np.stack), to the bit.
             o = end[:, sheet.faces[members[0]][0]]
             e1 = end[:, sheet.faces[members[0]][1]] - o
-            e1 = e1 / np.linalg.norm(e1)
+            e1 = e1 / np.sqrt(vec.dot(e1, e1))
             e2 = np.cross(gn, e1)
             for f in members:
                 xyz = end[:, list(sheet.faces[f])] - o[:, None]
-                want = np.stack([e1 @ xyz, e2 @ xyz], axis=1)
+                want = np.stack([vec.dot(e1, xyz.T), vec.dot(e2, xyz.T)], axis=1)
                 assert np.array_equal(flat[int(f)], want) and flat[int(f)].flags["C_CONTIGUOUS"]
             frames = {int(f): layers._affine_frame(sheet, int(f), flat[int(f)]) for f in members}
             asks = [(int(f), flat[int(f)].mean(axis=0)) for f in members]
-            assert np.abs(at_once(asks, frames, approach, gn) - one_by_one(asks, frames, approach, gn)).max() <= 1e-12 * sheet.size
+            assert np.array_equal(at_once(asks, frames, approach, gn), one_by_one(asks, frames, approach, gn))
+            assert np.abs(at_once(asks, frames, approach, gn) - by_blas(asks, frames, approach, gn)).max() <= 1e-12 * sheet.size
             # Each face's frame picked per ask: bit for bit the arrays built ask by ask (a face
             # asked twice, as order_from_approach asks it once per pair it is in).
             twice = asks + asks[::-1]
             assert np.array_equal(at_once(twice, frames, approach, gn), stacked_ask_by_ask(twice, frames, approach, gn))
-    # The compiled heights (heights_jit, where numba is) agree with each height alone.
+    # The compiled heights (heights_jit, where numba is) are each height alone, bit for bit.
     kernel = heights_jit.compiled()
     if kernel is not None:
         for sheet, end, approach, _ in calls:
@@ -84,7 +93,7 @@ def test_layers_from_heights_at_once_are_those_from_each_height(session, monkeyp
                 hf, hg = layers._pair_heights(kernel, sheet, ms, verts, counts, ii, jj,
                                               np.array([c for _, _, c in shared]), approach, gn)
                 want = one_by_one([(h, c) for f, g, c in shared for h in (f, g)], frames, approach, gn)
-                assert np.abs(np.stack([hf, hg], axis=1).ravel() - want).max() <= 1e-12 * sheet.size
+                assert np.array_equal(np.stack([hf, hg], axis=1).ravel(), want)  # bit for bit
     # The layers from each height alone, by numpy (each pair decided in order_from_approach's
     # loop, not on arrays), are the ones every call gave.
     monkeypatch.setattr(heights_jit, "compiled", lambda: None)
