@@ -137,7 +137,7 @@ def _lying_over(sheet: Sheet, chosen: np.ndarray, others: np.ndarray, toward: np
     stack are two chosen faces or two others.
     """
     out = np.zeros(sheet.face_count, dtype=bool)
-    height = sheet.layer * (vec.mm(sheet.face_normals, toward))
+    height = sheet.layer * vec.snap_parallel(vec.mm(sheet.face_normals, toward))
     for members, gn in plane_groups(sheet, sheet.positions, sheet.face_normals):
         if len(members) < 2:
             continue
@@ -206,7 +206,7 @@ def basic_fold(sheet: Sheet, points: Mapping[str, PaperPoint], spec: FoldSpec, f
         seeds = [f for f in faces_holding(trial.sheet, lookup(points, flap_name).uv) if plus[f]]
         if not seeds:
             raise FoldError(f"point {flap_name} is not on the side that moves", subject=flap_name)
-        seeds = [max(seeds, key=lambda f: vec.mm(trial.sheet.layer[f] * trial.sheet.face_normals[f], crease.normal))]
+        seeds = [max(seeds, key=lambda f: trial.sheet.layer[f] * float(vec.snap_parallel(vec.mm(trial.sheet.face_normals[f], crease.normal))))]
         # A flap is what turns about the crease: never what lies beyond its hinge. (Folded over
         # onto the moving side earlier, the rest of the model is on that side too: a wing spread
         # again along the line it was folded down on.)

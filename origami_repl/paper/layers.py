@@ -17,6 +17,16 @@ from .geometry import cross3, overlapping_polygons
 from .sheet import Sheet, face_normals
 
 
+def facing(normals: np.ndarray, gn: np.ndarray) -> np.ndarray:
+    """+1.0 or -1.0 (per row of normals (..., 3)): whether each face's front looks along the
+    plane normal gn or against it. The faces of a plane group are parallel to within 1e-9
+    (plane_groups), so the dot product is within 1e-9 of +1 or -1 and its sign cannot flip on
+    rounding; taking the sign, not the dot itself, keeps a face's layer offset an exact
+    integer level (a dot of 0.9999999999999998 would make two equal levels compare unequal by
+    one ulp, and order them by rounding)."""
+    return np.where(vec.mm(normals, gn) >= 0.0, 1.0, -1.0)
+
+
 def plane_groups(sheet: Sheet, positions: np.ndarray, normals: np.ndarray) -> list[tuple[np.ndarray, np.ndarray]]:
     """Faces grouped by the plane they lie in: [(face ids, shared unit normal (3,))].
 
@@ -52,7 +62,7 @@ def settle(sheet: Sheet, end_positions: np.ndarray, moving: np.ndarray, approach
         still = members[~moving[members]]
         if len(mov) == 0 or len(still) == 0:
             continue
-        orient = vec.mm(normals[members], gn)  # +1 / -1: each face's front along the plane normal
+        orient = facing(normals[members], gn)  # +1 / -1: each face's front along the plane normal
         world = layer[members] * orient
         w_still = world[~moving[members]]
         w_mov = world[moving[members]]
@@ -101,12 +111,12 @@ def overlapping_pairs(sheet: Sheet) -> list[tuple[int, int, int]]:
         if len(members) < 2:
             continue
         flat = in_plane(sheet, pos, members, gn)
-        world = {int(f): sheet.layer[f] * (vec.mm(normals[f], gn)) for f in members}
+        world = {int(f): sheet.layer[f] * facing(normals[f], gn) for f in members}
         ms = [int(f) for f in members]
         for i, j in overlapping_polygons([flat[f] for f in ms], sheet.eps):
             f, g = ms[i], ms[j]
             above = 1 if world[f] > world[g] else -1
-            along_f = above * int(np.sign(vec.mm(normals[f], gn)))
+            along_f = above * int(facing(normals[f], gn))
             out.append((f, g, along_f))
     return out
 
@@ -117,7 +127,7 @@ def ties(sheet: Sheet) -> list[tuple[int, int]]:
     normals = sheet.face_normals
     for f, g, _ in overlapping_pairs(sheet):
         gn = normals[f]
-        if abs(sheet.layer[f] * (vec.mm(normals[f], gn)) - sheet.layer[g] * (vec.mm(normals[g], gn))) < 0.5:
+        if abs(sheet.layer[f] * facing(normals[f], gn) - sheet.layer[g] * facing(normals[g], gn)) < 0.5:
             out.append((f, g))
     return out
 
@@ -225,7 +235,7 @@ def order_from_approach(sheet: Sheet, end_positions: np.ndarray, approach_positi
             continue
         flat = in_plane(sheet, end_positions, members, gn)
         # Offsets turn with their faces: this is the order carried into the end state.
-        old = {int(f): sheet.layer[f] * (vec.mm(normals[f], gn)) for f in members}
+        old = {int(f): sheet.layer[f] * facing(normals[f], gn) for f in members}
         above: dict[int, set[int]] = {int(f): set() for f in members}
         ms = [int(f) for f in members]
         ccw: dict[int, bool] = {}
@@ -245,7 +255,7 @@ def order_from_approach(sheet: Sheet, end_positions: np.ndarray, approach_positi
                 _order_compiled(kernel, sheet, ms, polys, flat, pairs, [ccw.get(f, False) for f in ms], old, above,
                                 approach_positions, gn, eps, margin)
             levels = _levels(above)
-            orient = vec.mm(normals[members], gn)
+            orient = facing(normals[members], gn)
             for f, o in zip(members, orient):
                 layer[f] = levels[int(f)] * o
             continue
@@ -272,7 +282,7 @@ def order_from_approach(sheet: Sheet, end_positions: np.ndarray, approach_positi
                 continue
             above[a].add(b)  # a lies above b along gn
         levels = _levels(above)
-        orient = vec.mm(normals[members], gn)
+        orient = facing(normals[members], gn)
         for f, o in zip(members, orient):
             layer[f] = levels[int(f)] * o
     return layer

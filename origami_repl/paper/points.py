@@ -109,7 +109,7 @@ def _paper_point_at(sheet: Sheet, target3d: np.ndarray, preferred_uv: np.ndarray
         if not point_in_convex(sheet.paper[list(cyc)], uv, sheet.eps):
             continue
         # Heights along the plane's viewer-facing normal: the layer a person looking sees on top.
-        height = sheet.layer[f] * float(vec.mm(n, viewer_facing(n)))
+        height = sheet.layer[f] * float(vec.snap_parallel(vec.mm(n, viewer_facing(n))))
         if best is None or height > best[0]:
             best = (height, uv)
     if best is None:

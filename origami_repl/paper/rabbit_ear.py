@@ -442,7 +442,7 @@ def _refuse_layers_above(start: Sheet, tri: Triangle, moving, what: str) -> None
     """The folding layers must be the top of the stack where they lie: a layer that stays and
     lies over them would be passed through."""
     g = tri.g
-    height = start.layer * (vec.mm(start.face_normals, g))
+    height = start.layer * vec.snap_parallel(vec.mm(start.face_normals, g))
     e1 = unit(np.cross(g, [1.0, 0.0, 0.0]) if abs(g[0]) < 0.9 else np.cross(g, [0.0, 1.0, 0.0]))
     e2 = np.cross(g, e1)
     flat = lambda xyz: np.stack([vec.mm(e1, xyz), vec.mm(e2, xyz)], axis=1)

@@ -163,7 +163,7 @@ def reverse_keys(sheet: Sheet, moving: np.ndarray, held: np.ndarray, corner: Fla
     other_body, other_tip, held_tip = verts(~held & ~moving), verts(~held & moving), verts(held & moving)
     if not other_tip or not held_tip:
         raise FoldError(f"{what}: the crease must cross both layers of the flap")
-    height = sheet.layer * (vec.mm(sheet.face_normals, sheet.face_normals[root]))
+    height = sheet.layer * vec.snap_parallel(vec.mm(sheet.face_normals, sheet.face_normals[root]))
     side = np.sign(height[~held].mean() - height[held].mean())
     if side == 0:
         raise FoldError(f"{what}: the flap's layers lie side by side; there is no flap to open")

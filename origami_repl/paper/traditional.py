@@ -83,7 +83,7 @@ def _split_flap(sheet: Sheet, origin, cut_normal, crease, what: str, span=None):
 
 def _world_height(sheet: Sheet, g: np.ndarray) -> np.ndarray:
     """(f,) each face's stacking offset along the direction g (layers.py keeps it per face)."""
-    return sheet.layer * (vec.mm(sheet.face_normals, g))
+    return sheet.layer * vec.snap_parallel(vec.mm(sheet.face_normals, g))
 
 
 def reverse_fold(

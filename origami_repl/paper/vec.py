@@ -111,6 +111,15 @@ def transform(r, points, shift=None) -> np.ndarray:
     return out
 
 
+def snap_parallel(c, tol: float = 1e-9) -> np.ndarray:
+    """The cosine c between unit vectors (a face normal and a direction), exactly +1.0 or -1.0
+    where it is within tol of it, else c itself. A face's stacking height along a direction it
+    is parallel to is then layer * (+-1) exactly: two faces of the same level compare equal,
+    not by the last bit of their normals (which one ulp of the positions can flip)."""
+    c = np.asarray(c, dtype=float)
+    return np.where(np.abs(c) > 1.0 - tol, np.where(c > 0, 1.0, -1.0), c)
+
+
 def mm(a, b) -> np.ndarray:
     """a @ b with np.matmul's shape rules (a 1-D operand is a row on the left, a column on the
     right, its axis dropped after; leading axes broadcast), each entry summed left to right

@@ -82,7 +82,7 @@ def test_compiled_clip_centres_are_the_python_clips_bit_for_bit(seed):
 
     kernel = clip_jit.compiled()
     if kernel is None:
-        pytest.skip("numba not available (or ORIGAMI_NO_JIT set)")
+        pytest.skip(f"clip_jit is off: {clip_jit.compiled.why_off()}")
     rng = np.random.default_rng(seed)
     polys = [_convex(rng, int(rng.integers(3, 9)), bool(rng.integers(2))) for _ in range(10)]
     polys += [polys[0].copy(), 0.5 * polys[1] + 0.25 * polys[1].mean(axis=0)]

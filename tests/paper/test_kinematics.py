@@ -84,11 +84,11 @@ def test_batched_positions_agree_with_turning_the_faces_one_by_one(monkeypatch, 
                                      "flapping_bird.ori", "preliminary_base_squash.ori"])
 def test_the_compiled_walk_gives_the_numpy_walks_numbers_bit_for_bit(monkeypatch, session):
     # The legs' Newton starts near branch points, where a seed one rounding off can end a
-    # frame 1e-3 away: kinematics_jit must reproduce numpy's (BLAS's) every bit.
+    # frame 1e-3 away: kinematics_jit must reproduce the numpy walk's (vec's) every bit.
     from origami_repl.paper import kinematics_jit
 
     if kinematics_jit.compiled() is None:
-        pytest.skip("numba not available (or ORIGAMI_NO_JIT set)")
+        pytest.skip(f"kinematics_jit is off: {kinematics_jit.compiled.why_off()}")
     made = kinematics_built_by(monkeypatch, session)
     assert made
     t = np.concatenate([np.linspace(0.0, 1.0, 65), FRACTIONS])
