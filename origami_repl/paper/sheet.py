@@ -155,8 +155,10 @@ class Sheet:
         Folded flat, the two faces' normals are opposite and the angle reads +180 or -180 by
         rounding alone. The layer order tells: the fold is a valley when each face lies on the
         other's front side, that is when the second face's offset along the first's normal
-        (minus its own, the normals being opposite) is above the first's. A tie keeps the
-        reading."""
+        (minus its own, the normals being opposite) is above the first's. The offsets are exact
+        levels (layers.facing), so the sum is an exact integer and no rounding decides. A tie
+        (no order between the two faces) keeps the reading, which canonical_angles makes +180
+        for a fold lying flat, never the sign of a zero."""
         return dict(self._settled_fold_angles)
 
     def edge_kind(self, e: tuple[int, int], angle: float | None = None) -> str:
@@ -242,6 +244,23 @@ def _unit_normal(xyz: np.ndarray) -> np.ndarray:
     return n / vec.norm(n)
 
 
+SEAM_DEG = 1e-9  # fold angles this close to 0 or to +-180 degrees read exactly 0 and +180
+
+
+def canonical_angles(deg: np.ndarray) -> np.ndarray:
+    """Fold angles (degrees, from arctan2) with the two readings rounding decides made
+    canonical: within SEAM_DEG of +-180 (two faces folded flat onto each other, where the sine
+    is a rounding residue or a signed zero, and atan2 gives +180 or -180 by its sign) they read
+    +180.0, and within SEAM_DEG of 0 (an unfolded edge) +0.0. A one-ulp, or 1e-12 relative,
+    change of the positions moves a fold angle by ~1e-10 degrees at most, well inside the
+    tolerance, so neither reading can flip on it. A flat fold's sense is then not read off the
+    angle at all but off the layers (settled_fold_angles); the decisions taken on fold angles
+    elsewhere use thresholds of 1e-6 degrees."""
+    deg = np.asarray(deg, dtype=float)
+    out = np.where(np.abs(deg) >= 180.0 - SEAM_DEG, 180.0, deg)
+    return np.where(np.abs(out) <= SEAM_DEG, 0.0, out)
+
+
 def signed_fold_angle(pos: np.ndarray, face_f, face_g, e) -> float:
     """Fold angle (degrees, valley positive) across edge e between faces f and g.
 
@@ -258,7 +277,7 @@ def signed_fold_angle(pos: np.ndarray, face_f, face_g, e) -> float:
     ng = _unit_normal(pos[:, list(face_g)])
     sin = -float(vec.dot(vec.cross(nf, ng), d))
     cos = float(vec.dot(nf, ng))
-    return float(np.degrees(np.arctan2(sin, cos)))
+    return float(canonical_angles(np.degrees(np.arctan2(sin, cos))))
 
 
 class _FoldAngles:
@@ -319,7 +338,7 @@ class _FoldAngles:
             if not (pos.flags.writeable and pos.flags.c_contiguous and pos.dtype == np.float64):
                 pos = np.array(pos, dtype=np.float64, order="C")
             kernel(pos, self.verts, self.starts, self.f, self.g, self.a, self.b, sin, cos)
-            return dict(zip(self.edges, np.degrees(np.arctan2(sin, cos)).tolist()))
+            return dict(zip(self.edges, canonical_angles(np.degrees(np.arctan2(sin, cos))).tolist()))
         return self.angles_numpy(pos)
 
     def angles_numpy(self, pos: np.ndarray) -> dict[tuple[int, int], float]:
@@ -332,7 +351,7 @@ class _FoldAngles:
         nf, ng = normals[self.f], normals[self.g]
         sin = -_dots(np.cross(nf, ng), d)
         cos = _dots(nf, ng)
-        return dict(zip(self.edges, np.degrees(np.arctan2(sin, cos)).tolist()))
+        return dict(zip(self.edges, canonical_angles(np.degrees(np.arctan2(sin, cos))).tolist()))
 
 
 def _dots(x: np.ndarray, y: np.ndarray) -> np.ndarray:

@@ -66,7 +66,7 @@ def unfold_step(sheet: Sheet, fold: Step, number: int, frames: int, text: str) -
     if not hinge:
         raise FoldError(f"step {number} has nothing left to unfold", subject=str(number))
     angles = [signed_fold_angle(sheet.positions, sheet.faces[f], sheet.faces[g], e) for e, (f, g) in hinge]
-    if max(angles) - min(angles) > 1e-6:
+    if max(_world_turns(sheet, hinge, moving, span)) - min(_world_turns(sheet, hinge, moving, span)) > 1e-6:
         raise FoldError(
             f"step {number} cannot be unfolded: its crease has been folded since; unfold the later folds first",
             subject=str(number),
@@ -91,6 +91,23 @@ def unfold_step(sheet: Sheet, fold: Step, number: int, frames: int, text: str) -
             step.info.update(unfolds=number)
             return _keep_senses(sheet, step)
     raise FoldError(f"step {number} cannot be unfolded here", subject=str(number))
+
+
+def _world_turns(sheet: Sheet, hinge, moving, along: np.ndarray) -> list[float]:
+    """For each hinge edge (e, (f, g)), the turn (degrees) about the direction `along` of the
+    crease line that lays its moving face back flat: all the same when the flap can unfold as one
+    rigid piece. The fold angle is measured about the edge as it runs in face f, and its sense
+    where it lies flat is the layers' (settled_fold_angles), not the +-180 of rounding; a valley
+    rho unfolds by turning g by +rho about that direction (f by -rho)."""
+    settled = sheet.settled_fold_angles()
+    out = []
+    for e, (f, g) in hinge:
+        cf = list(sheet.faces[f])
+        i = cf.index(e[0])
+        a, b = (e[0], e[1]) if cf[(i + 1) % len(cf)] == e[1] else (e[1], e[0])
+        runs = 1.0 if vec.dot(sheet.positions[:, b] - sheet.positions[:, a], along) > 0 else -1.0
+        out.append(settled[e] * runs * (1.0 if moving[g] else -1.0))
+    return out
 
 
 def _keep_senses(before: Sheet, step: Step) -> Step:

@@ -18,7 +18,7 @@ import pytest
 
 from origami_repl.language.interpreter import Interpreter
 from origami_repl.paper import angles_jit, lazy_jit, solver, track_jit, traditional, vec
-from origami_repl.paper.sheet import _of_faces
+from origami_repl.paper.sheet import _of_faces, canonical_angles
 
 ROOT = Path(__file__).resolve().parents[2]
 SESSIONS = sorted((ROOT / "sessions").glob("*.ori"))
@@ -128,7 +128,7 @@ def test_angles_jit_gives_the_numpy_sines_and_cosines(session, compiled):
         _same(sin, -vec.dot(np.cross(nf, ng), d))
         _same(cos, vec.dot(nf, ng))
         want = plan.angles_numpy(pos)
-        got = dict(zip(plan.edges, np.degrees(np.arctan2(sin, cos)).tolist()))
+        got = dict(zip(plan.edges, canonical_angles(np.degrees(np.arctan2(sin, cos))).tolist()))
         assert got == want
 
 
