@@ -244,18 +244,20 @@ def _unit_normal(xyz: np.ndarray) -> np.ndarray:
     return n / vec.norm(n)
 
 
-SEAM_DEG = 1e-9  # fold angles this close to 0 or to +-180 degrees read exactly 0 and +180
+SEAM_DEG = 1e-6  # fold angles this close to 0 or to +-180 degrees read exactly 0 and +180
 
 
 def canonical_angles(deg: np.ndarray) -> np.ndarray:
     """Fold angles (degrees, from arctan2) with the two readings rounding decides made
     canonical: within SEAM_DEG of +-180 (two faces folded flat onto each other, where the sine
     is a rounding residue or a signed zero, and atan2 gives +180 or -180 by its sign) they read
-    +180.0, and within SEAM_DEG of 0 (an unfolded edge) +0.0. A one-ulp, or 1e-12 relative,
-    change of the positions moves a fold angle by ~1e-10 degrees at most, well inside the
-    tolerance, so neither reading can flip on it. A flat fold's sense is then not read off the
-    angle at all but off the layers (settled_fold_angles); the decisions taken on fold angles
-    elsewhere use thresholds of 1e-6 degrees."""
+    +180.0, and within SEAM_DEG of 0 (an unfolded edge) +0.0. SEAM_DEG is the engine's own
+    "folded flat" and "not folded" tolerance (settled_fold_angles, edge_kind, Maekawa's count
+    all use 1e-6 degrees), so these readings change nothing those decide; a change of the
+    positions by 1e-12 of the sheet turns the normal of a face w units across by about
+    1e-12 * size / w radians, inside the tolerance for any face wider than 1e-4 of the sheet,
+    so neither reading can flip on it. A flat fold's sense is then not read off the angle at
+    all but off the layers (settled_fold_angles)."""
     deg = np.asarray(deg, dtype=float)
     out = np.where(np.abs(deg) >= 180.0 - SEAM_DEG, 180.0, deg)
     return np.where(np.abs(out) <= SEAM_DEG, 0.0, out)
