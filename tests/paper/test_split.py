@@ -11,7 +11,7 @@ import numpy as np
 import pytest
 
 from origami_repl.language.interpreter import Interpreter
-from origami_repl.paper import split as split_mod
+from origami_repl.paper import split as split_mod, vec
 from origami_repl.paper.sheet import Sheet, edge_key, face_normals
 
 ROOT = Path(__file__).resolve().parents[2]
@@ -20,7 +20,7 @@ ROOT = Path(__file__).resolve().parents[2]
 def reference_split(sheet: Sheet, point: np.ndarray, normal: np.ndarray, only: set[int] | None = None):
     """split_faces as first written: each new vertex placed as its edge is cut."""
     vside = split_mod.classify(sheet, point, normal)
-    dist = normal @ (sheet.positions - point[:, None])
+    dist = vec.mm(normal, sheet.positions - point[:, None])  # fixed-order products, no BLAS
     paper = [row for row in sheet.paper]
     pos = [col for col in sheet.positions.T]
     new_vertex: dict[tuple[int, int], int] = {}
@@ -114,4 +114,4 @@ def test_splits_and_normals_are_the_first_written_ones(session, monkeypatch):
             cross = np.cross(s.positions[:, cur].T, s.positions[:, nxt].T)
             n = np.stack([np.bincount(owner, cross[:, k], minlength=s.face_count) for k in range(3)], axis=1)
             np.testing.assert_array_equal(face_normals(s.faces, s.positions, s.cycles),
-                                          n / np.linalg.norm(n, axis=1, keepdims=True))
+                                          n / np.sqrt(vec.dot(n, n))[:, None])
