@@ -151,7 +151,7 @@ def bent_reverse(start: Sheet, moving: np.ndarray, front: np.ndarray, crease, fi
 
     def at_many(ts: np.ndarray) -> np.ndarray:
         """at(t) for every t of ts at once (T, 3, n): the same operations, the products and dot
-        products stacked (numpy's per-item BLAS calls, each item's memory layout as at's), so
+        products stacked (vec's elementwise products, the same operations item by item), so
         each frame is at's bit for bit (tests/paper/test_reverse_bend.py compares them)."""
         ts = np.asarray(ts, dtype=float).reshape(-1)
         out = np.empty((len(ts),) + base.shape)

@@ -724,7 +724,7 @@ def _petal_poses(sheet: Sheet, g, xp, xq, xb, petal, vb: int, *sides) -> list[np
         roots = _trilaterate_many(centres, dist)
         info.append((wing, leg, vp, ve, va, dist, _track(pos0[:, ve], roots)))
     # The key poses, all at once: each is built as one step of the walk builds its pose (the
-    # stacked products, solves and SVDs are numpy's per-item calls, so each key's numbers are
+    # stacked products and frames are vec's elementwise operations, so each key's numbers are
     # those of building it alone; tests/paper/test_petal_poses.py holds them to the walk).
     at = [n for n, theta in enumerate(steps) if any(abs(theta - t) < 1e-9 for t in PETAL_KEYS)]
     r = rotation_matrices(axis, np.radians(sign * steps[at]))  # (K, 3, 3)
