@@ -16,13 +16,18 @@ from origami_repl import Origami
 from origami_repl.language.interpreter import Interpreter
 from origami_repl.paper import collapse as collapse_mod
 from origami_repl.paper.collapse import FoldKinematics
+from origami_repl.paper import vec
 from origami_repl.paper.geometry import rotation_matrices
 
 ROOT = Path(__file__).resolve().parents[2]
 FRACTIONS = np.concatenate([np.linspace(0.0, 1.0, 17), [0.98, 1.0 / 3.0]])
 
 
-def reference(kin: FoldKinematics, t: float) -> tuple[np.ndarray, float]:
+def reference(kin: FoldKinematics, t: float, mm=None) -> tuple[np.ndarray, float]:
+    """The plain loop; its products by `mm` (numpy's @ by default; vec.mm: the walk's own
+    fixed-order products, with which the walk must give these numbers bit for bit)."""
+    norm = np.linalg.norm if mm is None else vec.norm
+    mm = (lambda a, b: a @ b) if mm is None else mm
     pos = kin.sheet.positions
     motion = {kin.tree[0][0]: (np.eye(3), np.zeros(3))}
     for g, f, e in kin.tree[1:]:
@@ -31,7 +36,7 @@ def reference(kin: FoldKinematics, t: float) -> tuple[np.ndarray, float]:
             axis, angle = kin.turn[(g, e)]
             r = rotation_matrices(axis, np.array([angle * t]))[0]
             p = pos[:, e[0]]
-            motion[g] = (rf @ r, rf @ (p - r @ p) + tf)
+            motion[g] = (mm(rf, r), mm(rf, p - mm(r, p)) + tf)
         else:
             motion[g] = (rf, tf)
     out = np.full(pos.shape, np.nan)
@@ -39,11 +44,11 @@ def reference(kin: FoldKinematics, t: float) -> tuple[np.ndarray, float]:
     for f, cyc in enumerate(kin.sheet.faces):
         r, tr = motion[f]
         for v in cyc:
-            placed = r @ pos[:, v] + tr
+            placed = mm(r, pos[:, v]) + tr
             if np.isnan(out[0, v]):
                 out[:, v] = placed
             else:
-                worst = max(worst, float(np.linalg.norm(out[:, v] - placed)))
+                worst = max(worst, float(norm(out[:, v] - placed)))
     return out, worst
 
 
@@ -74,14 +79,21 @@ def test_batched_positions_agree_with_turning_the_faces_one_by_one(monkeypatch, 
             want, gap = reference(kin, float(t))
             np.testing.assert_allclose(batch[i], want, rtol=0, atol=1e-12 * size)
             assert abs(gaps[i] - gap) <= 1e-12 * size
+            exact, exact_gap = reference(kin, float(t), vec.mm)  # the same products: the same bits
+            np.testing.assert_array_equal(kin.sample_numpy(FRACTIONS)[0][i], exact)
+            assert kin.sample_numpy(FRACTIONS)[1][i] == exact_gap
             one, one_gap = kin.positions_at(float(t))
             np.testing.assert_array_equal(one, batch[i])  # a lone fraction is the same as in a batch
             assert one_gap == gaps[i]
 
 
 
-@pytest.mark.parametrize("session", ["preliminary_base.ori", "bird_base.ori", "inside_reverse.ori", "crane.ori",
-                                     "flapping_bird.ori", "preliminary_base_squash.ori"])
+SESSIONS = sorted(p.name for p in (ROOT / "sessions").glob("*.ori"))
+NO_TREE = {"dart.ori", "fig4_parallel.ori", "fig5_diagonal.ori", "fig6_squash.ori", "fig7_naive.ori",
+           "fish_base.ori", "kite_base.ori", "rabbit_ear.ori"}  # basic, compound and rabbit-ear folds only
+
+
+@pytest.mark.parametrize("session", SESSIONS)
 def test_the_compiled_walk_gives_the_numpy_walks_numbers_bit_for_bit(monkeypatch, session):
     # The legs' Newton starts near branch points, where a seed one rounding off can end a
     # frame 1e-3 away: kinematics_jit must reproduce the numpy walk's (vec's) every bit.
@@ -90,7 +102,8 @@ def test_the_compiled_walk_gives_the_numpy_walks_numbers_bit_for_bit(monkeypatch
     if kinematics_jit.compiled() is None:
         pytest.skip(f"kinematics_jit is off: {kinematics_jit.compiled.why_off()}")
     made = kinematics_built_by(monkeypatch, session)
-    assert made
+    # (the basic folds' sessions build no face tree: nothing to compare there)
+    assert made or session in NO_TREE, "this session's collapses and named folds build no face tree?"
     t = np.concatenate([np.linspace(0.0, 1.0, 65), FRACTIONS])
     for kin in made:
         for got, want in zip(kin.sample(t), kin.sample_numpy(t)):
