@@ -170,7 +170,7 @@ def _gauss(A, n, rhs):
             rhs[piv] = t
         p = A[col * n + col]
         if p == 0.0:
-            return False  # singular: np.linalg.solve would raise; the caller falls back
+            return False  # singular: vec.solve would raise; the caller falls back
         for i in range(col + 1, n):
             l = A[i * n + col] / p
             if l != 0.0:
