@@ -15,7 +15,7 @@ from typing import Mapping
 
 import numpy as np
 
-from . import angles_jit
+from . import angles_jit, vec
 from .bounded import remember
 from .geometry import TOL, newell_normal
 
@@ -116,7 +116,7 @@ class Sheet:
         edge = self.paper[nxt] - a
         rel = uv[None, :] - a
         cross = edge[:, 0] * rel[:, 1] - edge[:, 1] * rel[:, 0]
-        outside = cross < -self.eps * np.hypot(edge[:, 0], edge[:, 1])
+        outside = cross < -self.eps * vec.norm(edge)
         return np.flatnonzero(np.bincount(owner, outside, minlength=self.face_count) == 0)
 
     def fold_angles(self, positions: np.ndarray | None = None) -> dict[tuple[int, int], float]:
@@ -155,8 +155,10 @@ class Sheet:
         Folded flat, the two faces' normals are opposite and the angle reads +180 or -180 by
         rounding alone. The layer order tells: the fold is a valley when each face lies on the
         other's front side, that is when the second face's offset along the first's normal
-        (minus its own, the normals being opposite) is above the first's. A tie keeps the
-        reading."""
+        (minus its own, the normals being opposite) is above the first's. The offsets are exact
+        levels (layers.facing), so the sum is an exact integer and no rounding decides. A tie
+        (no order between the two faces) keeps the reading, which canonical_angles makes +180
+        for a fold lying flat, never the sign of a zero."""
         return dict(self._settled_fold_angles)
 
     def edge_kind(self, e: tuple[int, int], angle: float | None = None) -> str:
@@ -234,12 +236,31 @@ def face_normals(faces, positions: np.ndarray, cycles=None) -> np.ndarray:
     # np.cross(a.T, b.T) written out: its products and differences, without its axis shuffling.
     cross = (a[1] * b[2] - a[2] * b[1], a[2] * b[0] - a[0] * b[2], a[0] * b[1] - a[1] * b[0])
     n = np.stack([np.bincount(owner, c, minlength=len(faces)) for c in cross], axis=1)
-    return n / np.linalg.norm(n, axis=1, keepdims=True)
+    return n / vec.norm(n)[:, None]
 
 
 def _unit_normal(xyz: np.ndarray) -> np.ndarray:
     n = newell_normal(xyz)
-    return n / np.linalg.norm(n)
+    return n / vec.norm(n)
+
+
+SEAM_DEG = 1e-6  # fold angles this close to 0 or to +-180 degrees read exactly 0 and +180
+
+
+def canonical_angles(deg: np.ndarray) -> np.ndarray:
+    """Fold angles (degrees, from arctan2) with the two readings rounding decides made
+    canonical: within SEAM_DEG of +-180 (two faces folded flat onto each other, where the sine
+    is a rounding residue or a signed zero, and atan2 gives +180 or -180 by its sign) they read
+    +180.0, and within SEAM_DEG of 0 (an unfolded edge) +0.0. SEAM_DEG is the engine's own
+    "folded flat" and "not folded" tolerance (settled_fold_angles, edge_kind, Maekawa's count
+    all use 1e-6 degrees), so these readings change nothing those decide; a change of the
+    positions by 1e-12 of the sheet turns the normal of a face w units across by about
+    1e-12 * size / w radians, inside the tolerance for any face wider than 1e-4 of the sheet,
+    so neither reading can flip on it. A flat fold's sense is then not read off the angle at
+    all but off the layers (settled_fold_angles)."""
+    deg = np.asarray(deg, dtype=float)
+    out = np.where(np.abs(deg) >= 180.0 - SEAM_DEG, 180.0, deg)
+    return np.where(np.abs(out) <= SEAM_DEG, 0.0, out)
 
 
 def signed_fold_angle(pos: np.ndarray, face_f, face_g, e) -> float:
@@ -253,12 +274,12 @@ def signed_fold_angle(pos: np.ndarray, face_f, face_g, e) -> float:
     i = cf.index(e[0])
     a, b = (e[0], e[1]) if cf[(i + 1) % len(cf)] == e[1] else (e[1], e[0])
     d = pos[:, b] - pos[:, a]
-    d = d / np.linalg.norm(d)
+    d = d / vec.norm(d)
     nf = _unit_normal(pos[:, cf])
     ng = _unit_normal(pos[:, list(face_g)])
-    sin = -float(np.dot(np.cross(nf, ng), d))
-    cos = float(np.dot(nf, ng))
-    return float(np.degrees(np.arctan2(sin, cos)))
+    sin = -float(vec.dot(vec.cross(nf, ng), d))
+    cos = float(vec.dot(nf, ng))
+    return float(canonical_angles(np.degrees(np.arctan2(sin, cos))))
 
 
 class _FoldAngles:
@@ -266,8 +287,7 @@ class _FoldAngles:
 
     Every step is the one signed_fold_angle takes, done for all faces or edges together:
     np.cross's products row by row, the Newell sum face by face in cycle order (as numpy sums a
-    (k, 3) array's rows), each dot product and squared norm as a stacked (1, 3) @ (3, 1)
-    matmul, which numpy hands to the same BLAS dot as np.dot and np.linalg.norm of a vector
+    (k, 3) array's rows), each dot product and squared norm as vec.dot of the pair
     (tests/paper/test_fold_angles.py compares the two on every shipped session's states).
     """
 
@@ -320,7 +340,7 @@ class _FoldAngles:
             if not (pos.flags.writeable and pos.flags.c_contiguous and pos.dtype == np.float64):
                 pos = np.array(pos, dtype=np.float64, order="C")
             kernel(pos, self.verts, self.starts, self.f, self.g, self.a, self.b, sin, cos)
-            return dict(zip(self.edges, np.degrees(np.arctan2(sin, cos)).tolist()))
+            return dict(zip(self.edges, canonical_angles(np.degrees(np.arctan2(sin, cos))).tolist()))
         return self.angles_numpy(pos)
 
     def angles_numpy(self, pos: np.ndarray) -> dict[tuple[int, int], float]:
@@ -333,12 +353,12 @@ class _FoldAngles:
         nf, ng = normals[self.f], normals[self.g]
         sin = -_dots(np.cross(nf, ng), d)
         cos = _dots(nf, ng)
-        return dict(zip(self.edges, np.degrees(np.arctan2(sin, cos)).tolist()))
+        return dict(zip(self.edges, canonical_angles(np.degrees(np.arctan2(sin, cos))).tolist()))
 
 
 def _dots(x: np.ndarray, y: np.ndarray) -> np.ndarray:
-    """(m,) dot products of the rows of two (m, 3) arrays, each as np.dot of the pair."""
-    return (np.ascontiguousarray(x)[:, None, :] @ np.ascontiguousarray(y)[:, :, None])[:, 0, 0]
+    """(m,) dot products of the rows of two (m, 3) arrays, each as vec.dot of the pair."""
+    return vec.dot(x, y)
 
 
 def new_square(size: float = 200.0) -> Sheet:
