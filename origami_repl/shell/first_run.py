@@ -11,6 +11,9 @@ import importlib.util
 import os
 from pathlib import Path
 
+# The kernel every drawn frame calls (display/_jit.py): its cache index is there once compiled.
+FRAME_KERNEL = "frame_packed"
+
 NOTE = ("origami-repl: compiling the folding and drawing kernels, once (about 15 s); "
         "they are cached for every later run")
 
@@ -29,4 +32,4 @@ def kernels_uncompiled(package: Path | None = None) -> bool:
         package = Path(display.__file__).parent
     if not os.access(package, os.W_OK):
         return False
-    return not any((package / "__pycache__").glob("_jit.frame-*.nbi"))
+    return not any((package / "__pycache__").glob(f"_jit.{FRAME_KERNEL}-*.nbi"))

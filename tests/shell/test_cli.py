@@ -1,6 +1,7 @@
 """The origami-repl command line: replay, check and show, driven by click's CliRunner."""
 
 import json
+import os
 import subprocess
 import sys
 from pathlib import Path
@@ -242,6 +243,25 @@ def test_the_repl_reads_a_pipe_as_a_script(tmp_path):
     assert r.exit_code == 0 and "E " in r.stdout
 
 
+def test_once_a_frame_is_drawn_the_kernels_count_as_compiled():
+    """The note looks for the cache of the kernel every frame calls: after a frame is drawn
+    here it must be there (a renamed kernel once made every run say it was compiling)."""
+    from origami_repl.display import fast
+    from origami_repl.shell import first_run
+
+    if fast.kernels() is None:
+        pytest.skip("the compiled kernels are off (numba does not import, or ORIGAMI_NO_JIT is set)")
+    assert callable(getattr(fast.kernels(), first_run.FRAME_KERNEL))
+    import origami_repl.display as display
+    from origami_repl.language.interpreter import Interpreter
+    from origami_repl.timeline import FrameRef, render_ref
+
+    render_ref(Interpreter().document, FrameRef(-1, 1))  # a frame drawn: the kernels compiled or loaded
+
+    if os.access(Path(display.__file__).parent, os.W_OK):  # where numba caches them
+        assert not first_run.kernels_uncompiled()
+
+
 def test_a_first_run_says_it_is_compiling(tmp_path, monkeypatch):
     """With numba's cache empty a replay spends about 15 s compiling before its first
     frame; it says so on stderr instead of looking hung, and only then."""
@@ -251,7 +271,7 @@ def test_a_first_run_says_it_is_compiling(tmp_path, monkeypatch):
     (package / "__pycache__").mkdir(parents=True)
     monkeypatch.delenv("ORIGAMI_NO_JIT", raising=False)
     assert first_run.kernels_uncompiled(package)
-    (package / "__pycache__" / "_jit.frame-812.py311.nbi").write_bytes(b"")
+    (package / "__pycache__" / f"_jit.{first_run.FRAME_KERNEL}-812.py311.nbi").write_bytes(b"")
     assert not first_run.kernels_uncompiled(package)
     monkeypatch.setenv("ORIGAMI_NO_JIT", "1")
     assert not first_run.kernels_uncompiled(tmp_path / "empty")
