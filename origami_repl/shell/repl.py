@@ -24,6 +24,7 @@ from ..errors import OrigamiError
 from ..language.interpreter import Interpreter
 from . import pictures
 from .autosave import SUFFIX, Autosave, NoAutosave, SessionHeld, states, to_resume
+from .boundary import os_error_text
 from .runner import Shell
 from .state import history_path, log_path, sessions_dir, state_dir
 from .suggest import name_order
@@ -137,22 +138,30 @@ def run_repl(resume: bool | str = False, *, input=None, output=None, stdout: Tex
     """
     env = os.environ if environ is None else environ
     out = sys.stdout if stdout is None else stdout
-    state = state_dir(env)
-    folder = sessions_dir(state)
+    notes: list[tuple[str, bool]] = []
+    try:
+        state = state_dir(env)
+        folder = sessions_dir(state)
+    except OSError as e:
+        # A read-only home, or ORIGAMI_REPL_STATE naming a file: the REPL still runs, without
+        # history, autosave or an error log, and says so once.
+        state = folder = None
+        notes.append((f"cannot keep history or autosaves ({os_error_text(e)}); this session is not autosaved: "
+                      "`save FILE` keeps your work", True))
     # Pictures redirected into a file or a pipe are read as text: no colour escapes there.
     mode = detect_colour_mode(env) if stdout is not None or sys.stdout.isatty() else "plain"
     interp = Interpreter() if interpreter is None else interpreter
     interactive = input is not None or output is not None or sys.stdin.isatty()
 
     # A piped or scripted run autosaves nothing (its input is a file already) unless it resumes.
-    shell = Shell(interp, out, autosave=Autosave(folder) if interactive else NoAutosave(), log=log_path(state),
+    autosave = Autosave(folder) if interactive and folder is not None else NoAutosave()
+    shell = Shell(interp, out, autosave=autosave, log=log_path(state) if state is not None else None,
                   size=lambda: tuple(shutil.get_terminal_size((80, 24))), mode=mode, fps=fps)
-    notes: list[tuple[str, bool]] = []
     if interp.progress is None:
         interp.progress = shell.progress
-    if resume:
+    if resume and folder is not None:
         shell.autosave = _resume(interp, folder, notes, resume if isinstance(resume, str) else None)
-    elif interactive and (hint := _resume_hint(folder)):
+    elif interactive and folder is not None and (hint := _resume_hint(folder)):
         notes.append((hint, False))
     status = None
     try:
@@ -176,14 +185,14 @@ def _run(shell: Shell, interp: Interpreter, notes: list, interactive: bool, stat
 
     from prompt_toolkit import PromptSession
     from prompt_toolkit.auto_suggest import AutoSuggestFromHistory
-    from prompt_toolkit.history import FileHistory
+    from prompt_toolkit.history import FileHistory, InMemoryHistory
 
     from .status import Status
     from .widgets import STYLE, OrigamiCompleter, OrigamiLexer, toolbar
 
     session = PromptSession(
         [("class:prompt", PROMPT)],
-        history=FileHistory(str(history_path(state))),
+        history=FileHistory(str(history_path(state))) if state is not None else InMemoryHistory(),
         completer=OrigamiCompleter(lambda: interp.document, lambda: interp.base_dir),
         lexer=OrigamiLexer(lambda: interp.document.points),
         style=STYLE,

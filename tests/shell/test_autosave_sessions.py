@@ -6,6 +6,7 @@ from __future__ import annotations
 
 import io
 import os
+import re
 import sys
 
 from click.testing import CliRunner
@@ -93,3 +94,16 @@ def test_the_autosaves_are_listed_and_one_is_resumed_by_name(environ, state, mon
     assert listed[2].split()[0] == "20261201-090000" and listed[2].endswith("ended")
     _, out = drive("", environ, resume="20261201-090000")
     assert "resumed 20261201-090000.ori: 1 lines, 1 steps" in out
+
+
+def test_a_state_folder_that_cannot_be_made_still_gives_a_prompt(environ, tmp_path):
+    """ORIGAMI_REPL_STATE naming a file (or a read-only home): the REPL runs without history or
+    autosave, says so once in words, and folds as ever (issue 18)."""
+    blocker = tmp_path / "a-file"
+    blocker.write_text("not a folder")
+    rc, out = drive(typed("diag A C", "steps"), {**environ, "ORIGAMI_REPL_STATE": str(blocker)})
+    assert rc == 0
+    assert "cannot keep history or autosaves" in out and "this session is not autosaved" in out
+    assert "Traceback" not in out
+    assert re.search(r"^\s+1\s+9\s+1-9\s+diag A C$", out, re.M)  # the fold was made: step 1, 9 frames
+    assert blocker.read_text() == "not a folder"
