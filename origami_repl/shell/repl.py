@@ -137,6 +137,10 @@ def run_repl(resume: bool | str = False, *, input=None, output=None, stdout: Tex
     given; see warm_up.py).
     """
     env = os.environ if environ is None else environ
+    if stdout is None and hasattr(sys.stdout, "reconfigure"):
+        # An ASCII terminal or PYTHONIOENCODING=ascii: a point named in another script, echoed
+        # in a message, is shown escaped instead of ending the REPL with an encoding error.
+        sys.stdout.reconfigure(errors="backslashreplace")
     out = sys.stdout if stdout is None else stdout
     notes: list[tuple[str, bool]] = []
     try:
@@ -238,8 +242,17 @@ def _run(shell: Shell, interp: Interpreter, notes: list, interactive: bool, stat
 
 
 def _run_script(shell: Shell) -> int:
-    """Lines from a pipe or file on stdin, run like typed ones (`origami-repl < moves.txt`)."""
-    for line in sys.stdin:
-        if not shell.handle(line.rstrip("\n")):
+    """Lines from a pipe or file on stdin, run like typed ones (`origami-repl < moves.txt`).
+    They are read as UTF-8 whatever the locale says (session files are UTF-8 too); a line that
+    is not is refused in words, as a bad command is."""
+    source = getattr(sys.stdin, "buffer", None)
+    for number, raw in enumerate(source if source is not None else sys.stdin, start=1):
+        try:
+            line = raw.decode("utf-8") if isinstance(raw, bytes) else raw
+        except UnicodeDecodeError as e:
+            shell.warn(f"line {number} is not UTF-8 text (byte 0x{raw[e.start]:02X}); it was not run")
+            shell.failures += 1
+            continue
+        if not shell.handle(line.rstrip("\r\n")):
             break
     return 1 if shell.failures else 0
