@@ -94,22 +94,30 @@ class Shell:
         """Run one line; False when the person asked to leave."""
         if not line.strip():
             return True
-        outcome = self._run(line)
+        interp = self.interp
+        before = (interp.document, list(interp.undo_stack), list(interp.redo_stack), interp.session_path)
+        outcome = self._run(line, before)
         if outcome is None:
             self.failures += 1
             return True
         self._save()
         try:
             self.show(outcome)
-        except KeyboardInterrupt:  # a slow picture cut short; the command itself stands
+        except KeyboardInterrupt:
             self.say("" if self.mode == "plain" else RESET)
+            if outcome.changed:
+                # Ctrl-C before the new state was shown (the first fold of a new REPL waits for
+                # the drawing kernels): the line is cancelled as a whole, not kept unseen.
+                self._restore(before)
+                self._save()
+                self.warn("interrupted; nothing changed")
+            # else a slow picture (`show`, `play`) cut short: the command itself stands
         except Exception as e:  # drawing failed, the command stands: say so, keep going
             self._internal(line, e)
         return not outcome.quit
 
-    def _run(self, line: str) -> Outcome | None:
+    def _run(self, line: str, before) -> Outcome | None:
         interp = self.interp
-        before = (interp.document, list(interp.undo_stack), list(interp.redo_stack), interp.session_path)
         try:
             return interp.run_line(line)
         except OrigamiError as e:  # ParseError and CommandError are OrigamiErrors

@@ -107,3 +107,27 @@ def test_a_state_folder_that_cannot_be_made_still_gives_a_prompt(environ, tmp_pa
     assert "Traceback" not in out
     assert re.search(r"^\s+1\s+9\s+1-9\s+diag A C$", out, re.M)  # the fold was made: step 1, 9 frames
     assert blocker.read_text() == "not a folder"
+
+
+def test_ctrl_c_before_a_fold_is_shown_cancels_the_fold(tmp_path, monkeypatch):
+    """The first fold of a new REPL waits for the drawing kernels; Ctrl-C then cancels the line
+    whole (issue 18), as Ctrl-C during the fold itself does, and the autosave says so too."""
+    from origami_repl.language.interpreter import Interpreter
+    from origami_repl.shell.runner import Shell
+
+    out = io.StringIO()
+    it = Interpreter()
+    autosave = Autosave(tmp_path)
+    shell = Shell(it, out, autosave=autosave, log=tmp_path / "log", size=lambda: (80, 24), mode="plain")
+    shell.handle("diag A C")
+
+    def waiting(outcome):
+        raise KeyboardInterrupt
+
+    monkeypatch.setattr(shell, "show", waiting)
+    shell.handle("diag B D")
+    assert it.document.lines == ("diag A C",) and len(it.undo_stack) == 1
+    assert out.getvalue().rstrip().endswith("interrupted; nothing changed")
+    assert autosave.path.read_text() == "diag A C\n"
+    shell.handle("steps")  # a command that changes nothing keeps standing when its output is cut
+    assert it.document.lines == ("diag A C",)
