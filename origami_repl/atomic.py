@@ -60,18 +60,28 @@ def atomic_path(path, overwrite: bool = False) -> Iterator[Path]:
     folder = path.parent
     if not folder.is_dir():
         raise WriteError(f"cannot write {path}: folder {folder} does not exist", subject=str(path))
-    handle, temporary = tempfile.mkstemp(prefix=_temporary_prefix(path.name), suffix=".part", dir=folder)
+    try:
+        handle, temporary = tempfile.mkstemp(prefix=_temporary_prefix(path.name), suffix=".part", dir=folder)
+    except OSError as e:  # a read-only folder, /proc, a full disk: said of the file asked for
+        raise _cannot_write(path, e) from None
     os.close(handle)
     try:
         yield Path(temporary)
         # mkstemp makes the file private (0600); give it the mode any new file would get.
         os.chmod(temporary, 0o666 & ~_umask())
         os.replace(temporary, path)
-    except BaseException:
+    except BaseException as e:
         # BaseException on purpose: Ctrl-C must not leave the temporary file behind either.
-        with contextlib.suppress(FileNotFoundError):
+        with contextlib.suppress(OSError):
             os.unlink(temporary)
+        if isinstance(e, OSError):  # writing or moving it failed: the disk, not a bug
+            raise _cannot_write(path, e) from None
         raise
+
+
+def _cannot_write(path: Path, error: OSError) -> WriteError:
+    """'cannot write PATH: No space left on device': the final name, never the temporary one."""
+    return WriteError(f"cannot write {path}: {error.strerror or error or type(error).__name__}", subject=str(path))
 
 
 def _umask() -> int:

@@ -16,7 +16,7 @@ import pytest
 
 from origami_repl import fold_export
 from origami_repl.document import Document, Settings
-from origami_repl.errors import OrigamiError
+from origami_repl.errors import OrigamiError, WriteError
 from origami_repl.fold_export import fold_document, write_fold
 from origami_repl.paper.compound import CompoundSpec, Drive, compound_fold
 from origami_repl.paper.folds import FoldSpec, basic_fold, turn_over
@@ -362,12 +362,14 @@ def test_interrupted_write_leaves_no_temporary_file_and_the_old_file_unchanged(t
         raise exc("interrupted")
 
     monkeypatch.setattr(fold_export.json, "dump", boom)
-    with pytest.raises(exc):
+    # A disk's failure is said of the file asked for (WriteError); Ctrl-C stays itself.
+    expected = WriteError if exc is OSError else exc
+    with pytest.raises(expected):
         write_fold(diag_ac(), tmp_path / "new.fold")
     assert os.listdir(tmp_path) == []
     old = tmp_path / "old.fold"
     old.write_text("{}")
-    with pytest.raises(exc):
+    with pytest.raises(expected):
         write_fold(diag_ac(), old, overwrite=True)
     assert os.listdir(tmp_path) == ["old.fold"] and old.read_text() == "{}"
 

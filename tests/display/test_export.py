@@ -1,4 +1,5 @@
 import io
+import re
 """Exports of the frame store (paper section 5's 512-colour display) read back with Pillow."""
 
 import os
@@ -19,7 +20,7 @@ from origami_repl.display.export import (
 )
 from origami_repl.display.framestore import SIZE, FrameStore
 from origami_repl.display.render import render
-from origami_repl.errors import LimitError, OrigamiError
+from origami_repl.errors import LimitError, OrigamiError, WriteError
 from scenes import square_two_faces, view_of
 
 
@@ -163,11 +164,13 @@ def fail_writes_midway(monkeypatch, exception):
 @pytest.mark.parametrize("writer", ["png", "gif", "apng"])
 def test_a_failed_write_leaves_no_file_and_no_temporary(tmp_path, monkeypatch, writer,
                                                         exception):
-    """Atomic writes: nothing under the final name, no temporary left, the error re-raised."""
+    """Atomic writes: nothing under the final name, no temporary left, and the failure said of
+    the file asked for (a disk's failure as a WriteError naming it; Ctrl-C as itself)."""
     fail_writes_midway(monkeypatch, exception)
     frames = folding_frames(2)
     target = tmp_path / f"out.{writer}"
-    with pytest.raises(type(exception)):
+    expected = (WriteError, re.escape(f"cannot write {target}: disk full")) if isinstance(exception, OSError) else (KeyboardInterrupt, None)
+    with pytest.raises(expected[0], match=expected[1]):
         if writer == "png":
             write_png(frames[0], target)
         elif writer == "gif":
@@ -182,7 +185,7 @@ def test_a_failed_overwrite_keeps_the_old_file(tmp_path, monkeypatch):
     path = tmp_path / "anim.gif"
     path.write_bytes(b"the old animation")
     fail_writes_midway(monkeypatch, OSError("disk full"))
-    with pytest.raises(OSError):
+    with pytest.raises(WriteError, match="disk full"):
         write_gif(folding_frames(2), path, overwrite=True)
     assert path.read_bytes() == b"the old animation"
     assert os.listdir(tmp_path) == ["anim.gif"]
