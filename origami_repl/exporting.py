@@ -23,14 +23,17 @@ MAX_EXPORT_FRAMES = 20000  # frames per export: ~12 GB of planes; beyond this re
 MAX_EXPORT_PIXELS = 4096  # scale * 256 at most this wide
 
 
+# The format a file name's suffix asks for (a name without one is a PNG sequence's folder).
+SUFFIX_FORMATS = {".gif": "gif", ".apng": "apng", ".png": "apng", ".fold": "fold", ".txt": "text"}
+
+
 def format_for(path: Path, fmt: str | None) -> str:
     """The export format a path asks for."""
     if fmt is not None:
         return fmt
     suffix = path.suffix.lower()
-    by_suffix = {".gif": "gif", ".apng": "apng", ".png": "apng", ".fold": "fold", ".txt": "text"}
-    if suffix in by_suffix:
-        return by_suffix[suffix]
+    if suffix in SUFFIX_FORMATS:
+        return SUFFIX_FORMATS[suffix]
     if suffix == "" or path.is_dir():
         return "png"
     raise ExportError(

@@ -15,11 +15,19 @@ import numpy as np
 from ..errors import ExportError, HistoryError, StepNotFound
 from ..timeline import resolve
 from . import commands as c
+from .messages import counted
 from .outcome import Outcome
 
 
 def _commands(n: int) -> str:
-    return f"{n} command{'' if n == 1 else 's'}"
+    return counted(n, "command")
+
+
+def _taken_back(before, after) -> str:
+    """The command lines one document has and the other has not: what undo or redo moved."""
+    lines = before.lines[len(after.lines):] if len(before.lines) > len(after.lines) else after.lines[len(before.lines):]
+    shown = [line for line in lines if line.strip() and not line.lstrip().startswith("#")]
+    return ", ".join(f"'{line.strip()}'" for line in shown[-3:]) + (" and more" if len(shown) > 3 else "")
 
 
 def _written_text(paths: list[Path]) -> str:
@@ -35,10 +43,13 @@ def undo(it, cmd: c.Undo, line: str) -> Outcome:
     if n > len(it.undo_stack):
         said = "nothing to undo" if not it.undo_stack else f"only {_commands(len(it.undo_stack))} can be undone"
         raise HistoryError(said, subject=str(n))
+    was = it.document
     for _ in range(n):
         it.redo_stack.append(it.document)
         it.document = it.undo_stack.pop()
-    return Outcome(changed=True, text=f"undid {_commands(n)}", show=resolve(it.document, None, None), command=cmd)
+    what = _taken_back(was, it.document)
+    return Outcome(changed=True, text=f"undid {_commands(n)}" + (f": {what}" if what else ""),
+                   show=resolve(it.document, None, None), command=cmd)
 
 
 def redo(it, cmd: c.Redo, line: str) -> Outcome:
@@ -46,10 +57,13 @@ def redo(it, cmd: c.Redo, line: str) -> Outcome:
     if n > len(it.redo_stack):
         said = "nothing to redo" if not it.redo_stack else f"only {_commands(len(it.redo_stack))} can be redone"
         raise HistoryError(said, subject=str(n))
+    was = it.document
     for _ in range(n):
         it.undo_stack.append(it.document)
         it.document = it.redo_stack.pop()
-    return Outcome(changed=True, text=f"redid {_commands(n)}", show=resolve(it.document, None, None), command=cmd)
+    what = _taken_back(was, it.document)
+    return Outcome(changed=True, text=f"redid {_commands(n)}" + (f": {what}" if what else ""),
+                   show=resolve(it.document, None, None), command=cmd)
 
 
 def show(it, cmd: c.Show, line: str) -> Outcome:
@@ -137,7 +151,7 @@ def save(it, cmd: c.Save, line: str) -> Outcome:
     own = it.session_path is not None and path.resolve() == it.session_path.resolve()
     save_session(doc, path, overwrite=cmd.force or own)
     it.session_path = path
-    return Outcome(text=f"saved {len(doc.lines)} lines to {cmd.path}", written=[path], command=cmd)
+    return Outcome(text=f"saved {counted(len(doc.lines), 'line')} to {cmd.path}", written=[path], command=cmd)
 
 
 def load(it, cmd: c.Load, line: str) -> Outcome:
@@ -145,5 +159,5 @@ def load(it, cmd: c.Load, line: str) -> Outcome:
     new = it.load_file(path)  # a missing file, a folder, a device or a pipe: refused by name
     it.commit(new)
     it.session_path = path
-    return Outcome(changed=True, text=f"loaded {cmd.path}: {len(new.steps)} steps, {new.frame_count} frames",
+    return Outcome(changed=True, text=f"loaded {cmd.path}: {counted(len(new.steps), 'step')}, {counted(new.frame_count, 'frame')}",
                    show=resolve(new, None, None), command=cmd)

@@ -218,3 +218,29 @@ def _colour(text: str):
 def _free_name(doc: d.Document, name: str) -> None:
     if name in doc.points:
         raise NameTakenError(f"point {name} already exists; choose another name", subject=name)
+
+
+# ---- what a setting command says it set (its CommandSpec's `says`) ---------------------------
+def _onoff(value) -> str:
+    return {True: "on", False: "off"}.get(value, str(value))
+
+
+def _code(colour) -> str:
+    return "".join(str(int(c)) for c in colour)
+
+
+SETTING_WORDS = {
+    "frames": lambda s: f"frames: {s.frames} images a step, from the next step on",
+    "view": lambda s: f"view: tilted {s.view:g} degrees about the screen's x axis, for the whole animation",
+    "interp": lambda s: f"interp: {s.interp}, for the whole animation",
+    "colors": lambda s: f"colors: front {_code(s.front)}, back {_code(s.back)}, background {_code(s.background)}",
+    "preview": lambda s: f"preview: {_onoff(s.preview)}",
+    "outlines": lambda s: f"outlines: {_onoff(s.outlines)}",
+    "fit": lambda s: f"fit: {_onoff(s.fit)}",
+}
+
+
+def setting_said(name: str):
+    """The `says` of setting command `name`: (new document, command) -> what it now is."""
+    words = SETTING_WORDS[name]
+    return lambda doc, cmd: words(doc.settings)

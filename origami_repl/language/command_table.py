@@ -318,7 +318,7 @@ SPECS: tuple[CommandSpec, ...] = (
                 doc="images per step, keys included",
             ),
         ),
-        effect=apply.frames,
+        effect=apply.frames, says=apply.setting_said("frames"),
     ),
     CommandSpec(
         "view",
@@ -333,7 +333,7 @@ SPECS: tuple[CommandSpec, ...] = (
                 doc="rotation about x",
             ),
         ),
-        effect=apply.view,
+        effect=apply.view, says=apply.setting_said("view"), shows=True,
     ),
     CommandSpec(
         "interp",
@@ -343,7 +343,7 @@ SPECS: tuple[CommandSpec, ...] = (
         "interp conditional",
         c.Interp,
         (Keyword("mode", ("conditional", "linear"), doc="conditional or linear in-betweening"),),
-        effect=apply.interp,
+        effect=apply.interp, says=apply.setting_said("interp"), shows=True,
     ),
     CommandSpec(
         "colors",
@@ -358,7 +358,7 @@ SPECS: tuple[CommandSpec, ...] = (
             Optional(Colour("background", "BACKGROUND", needs="a background colour", doc="colour behind the model")),
         ),
         aliases=("colours",),
-        effect=apply.colors,
+        effect=apply.colors, says=apply.setting_said("colors"), shows=True,
     ),
     CommandSpec(
         "preview",
@@ -367,7 +367,7 @@ SPECS: tuple[CommandSpec, ...] = (
         "preview on",
         c.Preview,
         (_switch("enabled", "preview after each fold"),),
-        effect=apply.preview,
+        effect=apply.preview, says=apply.setting_said("preview"),
     ),
     CommandSpec(
         "outlines",
@@ -376,7 +376,7 @@ SPECS: tuple[CommandSpec, ...] = (
         "outlines on",
         c.Outlines,
         (_switch("enabled", "draw outlines"),),
-        effect=apply.outlines,
+        effect=apply.outlines, says=apply.setting_said("outlines"), shows=True,
     ),
     CommandSpec(
         "fit",
@@ -391,7 +391,7 @@ SPECS: tuple[CommandSpec, ...] = (
         c.Fit,
         (Keyword("enabled", ("on", "off", "follow"), values={"on": True, "off": False, "follow": "follow"},
                  doc="on: one view for the whole animation; follow: a camera that follows each step"),),
-        effect=apply.fit,
+        effect=apply.fit, says=apply.setting_said("fit"), shows=True,
     ),
     CommandSpec(
         "show",

@@ -128,7 +128,9 @@ class Interpreter:
         self.commit(new)
         grew = len(new.steps) > len(doc.steps)
         note = new.steps[-1].info.get("note", "") if grew else ""
-        return Outcome(changed=True, show=resolve(new, None, None) if spec.shows else None, command=cmd, note=note)
+        text = spec.says(new, cmd) if spec.says is not None else ""
+        return Outcome(changed=True, show=resolve(new, None, None) if spec.shows else None, command=cmd, note=note,
+                       text=text)
 
     def path(self, text: str) -> Path:
         """A path as typed, from this interpreter's folder (~ expanded)."""

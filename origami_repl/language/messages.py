@@ -121,3 +121,19 @@ def format_error(line_text: str, error) -> str:
     suffix = "\u2026" if right < len(line) else ""
     caret_line = (" " if prefix else "") + "".join(pad) + "^" * carets
     return f"{prefix}{shown}{suffix}\n{caret_line}\n{error}"
+
+
+def counted(count: int, noun: str, plural: str | None = None) -> str:
+    """'1 step', '2 steps', '0 steps': a count with its noun in the right number."""
+    return f"{count} {noun if count == 1 else plural or noun + 's'}"
+
+
+def wrapped(text: str, width: int | None = None) -> str:
+    """Paragraphs (lines) wrapped at word boundaries to the terminal's width (at most 100), so
+    a narrow terminal does not break words in two."""
+    import shutil
+    import textwrap
+
+    width = width or min(100, shutil.get_terminal_size((80, 24)).columns)
+    return "\n".join(textwrap.fill(line, width=max(20, width), break_long_words=False, break_on_hyphens=False)
+                     if line else "" for line in text.split("\n"))

@@ -50,6 +50,9 @@ class CommandSpec:
     effect: Callable | None = field(default=None, compare=False)
     action: Callable | None = field(default=None, compare=False)
     shows: bool = False
+    # says(new document, command) -> the words for what the command did (settings: what they
+    # are now), printed after it; None: nothing to say.
+    says: Callable | None = field(default=None, compare=False)
     # What a session file replaying it does: "run" it, "skip" it (views of the model and writes,
     # which a replayed file must not do; the line stays in the session) or "stop" there (quit).
     replayed: str = "run"

@@ -14,6 +14,7 @@ from ..paper.compound import vertex_names
 from ..paper.isometry import face_pairs, relative_errors
 from ..paper.points import position
 from ..timeline import scene_for, steps_table, view_of
+from .messages import counted, wrapped
 from .registry import COMMANDS
 
 
@@ -68,7 +69,7 @@ def check_text(report: dict) -> str:
         )
     pair = "-".join(report["worst_pair"] or [])
     lines.append(
-        f"{report['steps']} steps, {report['frames']} frames, interp {report['interp']}: "
+        f"{counted(report['steps'], 'step')}, {counted(report['frames'], 'frame')}, interp {report['interp']}: "
         f"largest relative distance error {report['max_edge_rel_err']:.2e}" + (f" ({pair}, step {report['worst_step']})" if pair else "")
     )
     return "\n".join(lines)
@@ -80,7 +81,7 @@ def steps_text(doc: Document) -> str:
     lines = [f"{'step':>4}  {'frames':>6}  {'animation frames':<16}  command"]
     for i, text, n, first in steps_table(doc):
         lines.append(f"{i:>4}  {n:>6}  {f'{first}-{first + n - 1}':<16}  {text}")
-    lines.append(f"{len(doc.steps)} steps, {doc.frame_count} frames (steps share their key frames)")
+    lines.append(f"{counted(len(doc.steps), 'step')}, {counted(doc.frame_count, 'frame')} (steps share their key frames)")
     return "\n".join(lines)
 
 
@@ -100,4 +101,4 @@ def help_text(topic: str | None) -> str:
         return "Commands (help NAME for one):\n" + "\n".join(body)
     spec = COMMANDS[topic]
     usage = "\n".join(f"  {u}" for u in spec.usages)
-    return f"{spec.summary}\nusage:\n{usage}\n{spec.help}"
+    return f"{wrapped(spec.summary)}\nusage:\n{usage}\n{wrapped(spec.help)}"

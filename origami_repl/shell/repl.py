@@ -22,6 +22,7 @@ from ..display.preview import detect_colour_mode
 from ..document import Document
 from ..errors import OrigamiError
 from ..language.interpreter import Interpreter
+from ..language.messages import counted
 from . import pictures
 from .autosave import SUFFIX, Autosave, NoAutosave, SessionHeld, states, to_resume
 from .boundary import os_error_text
@@ -39,7 +40,7 @@ def describe(doc: Document) -> str:
     shown = " ".join(names[:16]) + (" …" if len(names) > 16 else "")
     size = f"{doc.sheet.size:g}"
     steps = len(doc.steps)
-    progress = f"{steps} step{'' if steps == 1 else 's'}, {doc.frame_count} frames" if steps else "no steps yet"
+    progress = f"{counted(steps, 'step')}, {counted(doc.frame_count, 'frame')}" if steps else "no steps yet"
     return f"sheet: {size} x {size} square, points {shown}; {progress}"
 
 
@@ -79,7 +80,8 @@ def _resume(interp: Interpreter, folder, notes: list, name: str | None = None) -
         autosave.close(ended=False)
         notes.append((f"cannot resume {path.name}: {e}\nstarting with a fresh sheet; {path.name} is left as it was", True))
         return Autosave(folder)
-    notes.append((f"resumed {path.name}: {len(doc.lines)} lines, {len(doc.steps)} steps, {doc.frame_count} frames", False))
+    notes.append((f"resumed {path.name}: {counted(len(doc.lines), 'line')}, {counted(len(doc.steps), 'step')}, "
+                  f"{counted(doc.frame_count, 'frame')}", False))
     autosave.holds(doc.lines)
     return autosave
 

@@ -53,7 +53,8 @@ def suggestions(document: Document, text_before_cursor: str,
         found += [Suggestion(n, "command", _summary(n)) for n in e.matching()]
     elif e.choices:
         # Keywords lead whenever they are possible at all (see language.grammar.merge).
-        found += [Suggestion(w, "keyword", _keyword_meta(e)) for w in e.matching()]
+        words = _formats_by_path(text_before_cursor, e.matching()) if e.command == "export" else e.matching()
+        found += [Suggestion(w, "keyword", _keyword_meta(e)) for w in words]
     if "point" in kinds:
         found += _points(document, e)
     if "colour" in kinds:
@@ -67,6 +68,19 @@ def suggestions(document: Document, text_before_cursor: str,
             seen.add(s.text)
             unique.append(s)
     return e.prefix, unique
+
+
+def _formats_by_path(text_before_cursor: str, words: list[str]) -> list[str]:
+    """`export anim.gif ` offers gif before png: the format the typed path's suffix asks for
+    comes first (the others stay, as they may still be meant)."""
+    from ..exporting import SUFFIX_FORMATS
+    from ..language.tokens import lex
+
+    tokens = lex(text_before_cursor, lenient=True).tokens
+    if len(tokens) < 2:
+        return list(words)
+    wanted = SUFFIX_FORMATS.get(Path(tokens[1].value if isinstance(tokens[1].value, str) else tokens[1].text).suffix.lower())
+    return sorted(words, key=lambda w: w != wanted)
 
 
 def _summary(name: str) -> str:

@@ -34,7 +34,7 @@ def test_resume_continues_the_session_a_crash_interrupted(environ, state):
     _session(sessions, "20261201-090000", "diag A C\n", ended=False, age=0)  # crashed, older
     _session(sessions, "20261201-100000", "flip\n", ended=True, age=100)  # quit, newer
     _, out = drive("", environ, resume=True)
-    assert "resumed 20261201-090000.ori: 1 lines, 1 steps" in out
+    assert "resumed 20261201-090000.ori: 1 line, 1 step" in out
 
 
 def test_a_session_open_in_another_repl_is_not_resumed(environ, state):
@@ -93,7 +93,7 @@ def test_the_autosaves_are_listed_and_one_is_resumed_by_name(environ, state, mon
     assert listed[1].split()[0] == "20261201-100000" and listed[1].endswith("interrupted")
     assert listed[2].split()[0] == "20261201-090000" and listed[2].endswith("ended")
     _, out = drive("", environ, resume="20261201-090000")
-    assert "resumed 20261201-090000.ori: 1 lines, 1 steps" in out
+    assert "resumed 20261201-090000.ori: 1 line, 1 step" in out
 
 
 def test_a_state_folder_that_cannot_be_made_still_gives_a_prompt(environ, tmp_path):

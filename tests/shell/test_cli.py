@@ -170,7 +170,7 @@ def test_check_json(run):
 def test_check_text(run):
     r = run("check", FIG4)
     assert r.exit_code == 0
-    assert "1 steps, 9 frames, interp conditional" in r.stdout
+    assert "1 step, 9 frames, interp conditional" in r.stdout
 
 
 def test_check_bad_file_exit_2(run, bad_session):
@@ -236,7 +236,7 @@ def test_the_repl_reads_a_pipe_as_a_script(tmp_path):
                           capture_output=True, text=True, env=env, timeout=60)
     assert done.returncode == 1
     assert "diag Q C\n     ^\nunknown point 'Q'" in done.stdout
-    assert "1 steps, 9 frames" in done.stdout
+    assert "1 step, 9 frames" in done.stdout
     assert "\x1b[" not in done.stdout  # redirected: plain pictures, no red
 
     r = CliRunner().invoke(main, [], input="point E mid A B\npoints\n", env=env)

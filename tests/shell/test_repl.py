@@ -75,7 +75,7 @@ def test_an_internal_error_is_one_red_line_and_a_log_entry(environ, state):
     _, out = drive(typed("diag A C", "boom", "steps"), environ, interpreter=i)
     assert "internal error: ZeroDivisionError: the engine divided by zero (traceback in" in out
     assert i.document.lines == ("diag A C",)  # as before the line
-    assert "1 steps, 9 frames" in out  # and the REPL went on
+    assert "1 step, 9 frames" in out  # and the REPL went on
     log = (state / "errors.log").read_text()
     assert "line: 'boom'" in log and "Traceback" in log and "ZeroDivisionError" in log
 

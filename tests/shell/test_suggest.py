@@ -32,7 +32,7 @@ TABLE = [
     ("interp ", ["conditional", "linear"]),
     ("preview o", ["on", "off"]),
     ("point E ", ["on", "mid", "cross", "bisect", "square"]),
-    ("export out.gif ", ["png", "gif", "apng", "fold", "text", "scale", "delay", "hold", "loop", "force"]),
+    ("export out.gif ", ["gif", "png", "apng", "fold", "text", "scale", "delay", "hold", "loop", "force"]),  # its format first
     # points: only those that exist, in name order
     ("diag ", ["A", "B", "C", "D", "E", "E1", "F"]),
     ("diag A ", ["A", "B", "C", "D", "E", "E1", "F"]),

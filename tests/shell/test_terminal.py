@@ -76,7 +76,7 @@ def test_ctrl_c_stops_play_and_the_prompt_comes_back(spawn):
     assert 1 <= stopped < 400 and "played 400 frames" not in child.before
     child.expect_exact(PROMPT)
     child.sendline("steps")
-    child.expect_exact("1 steps, 400 frames")
+    child.expect_exact("1 step, 400 frames")
 
 
 def test_kill_9_loses_nothing(spawn, state):
