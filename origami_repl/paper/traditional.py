@@ -21,6 +21,8 @@ or outside (reverse_path.py).
 
 from __future__ import annotations
 
+from dataclasses import dataclass
+from functools import cached_property
 from typing import Mapping
 
 import numpy as np
@@ -86,13 +88,51 @@ def _world_height(sheet: Sheet, g: np.ndarray) -> np.ndarray:
     return sheet.layer * vec.snap_parallel(vec.mm(sheet.face_normals, g))
 
 
-def reverse_fold(
-    sheet: Sheet, points: Mapping[str, PaperPoint], a: str, b: str, inside: bool, frames: int, text: str = ""
-) -> Step:
-    """`reverse inside|outside A B`: the tip beyond the crease through A and B (on the flap,
-    across both its layers) is reversed into (inside) or around (outside) the flap. The tip is
-    the side of the crease holding less paper."""
-    what = f"the {'inside' if inside else 'outside'} reverse fold along {a}{b}"
+@dataclass
+class _ReverseFlap:
+    """What every reverse-fold strategy works from: the flap split along the crease, the tip's
+    two halves, and the fold angles of the flap opened flat (`opened`) and reversed (`final`)."""
+
+    start: Sheet
+    points: Mapping[str, PaperPoint]
+    crease: object
+    inside: bool
+    what: str
+    moving: np.ndarray  # bool (f,): the tip
+    on_line: np.ndarray  # bool (n,): the vertices on the crease
+    angles: dict
+    half: dict  # face -> the side (+1, -1) of the tip's middle it lies on
+    final: dict
+    opened: dict
+    inner: bool  # folds inside one half of the tip (a narrowed flap's layers)
+    root: int
+    corner: object  # where the crease meets the spine (reverse_path.flap_corner)
+
+    @cached_property
+    def _book(self):
+        """(_book_opening's result, None), or (None, the FoldError it raised)."""
+        try:
+            return _book_opening(self.start, self.moving, self.half, self.on_line, self.angles, self.root, self.what), None
+        except FoldError as e:
+            return None, e
+
+    def book_opening(self):
+        """_book_opening of this flap (computed once), raising what it raised."""
+        result, error = self._book
+        if error is not None:
+            raise error
+        return result
+
+    @property
+    def wrapped_spine(self) -> bool:
+        """The model cannot open about the flap's spine like a book."""
+        return isinstance(self._book[1], _WrappedSpine)
+
+
+def _reverse_flap(sheet: Sheet, points, a: str, b: str, inside: bool, what: str) -> _ReverseFlap:
+    """Split the flap along the crease through A and B and work out the target fold angles of
+    the tip opened flat and reversed, and the corner where the crease meets the spine; refused
+    where the crease crosses no spine."""
     crease, _ = resolve_crease(sheet, points, FoldSpec("parallel", a, b))
     cut = unit(np.cross(crease.normal, crease.direction))
     cut = cut * _lighter_side(sheet, crease, cut)
@@ -113,7 +153,7 @@ def reverse_fold(
     final: dict[tuple[int, int], float] = {}
     opened: dict[tuple[int, int], float] = {}
     crease_vertices = set()
-    inner = False  # folds inside one half of the tip (a narrowed flap's layers)
+    inner = False
     for e, fs in start.edge_faces.items():
         if len(fs) != 2:
             continue
@@ -138,57 +178,131 @@ def reverse_fold(
             crease_vertices.update(e)
     # The flap opens flat where the crease meets its spine, so the tip can turn inside out.
     for e, fs in start.edge_faces.items():
-        if len(fs) == 2 and e not in final and abs(abs(angles[e]) - FLAT) < 1e-6 and (e[0] in crease_vertices or e[1] in crease_vertices):
+        if len(fs) == 2 and e not in final and _is_flat_fold(angles[e]) and (e[0] in crease_vertices or e[1] in crease_vertices):
             opened[e] = 0.0
             final[e] = angles[e]
-    if not any(abs(abs(angles[e]) - FLAT) < 1e-6 for e in opened):
+    if not any(_is_flat_fold(angles[e]) for e in opened):
         raise FoldError(f"{what}: the crease crosses no folded edge; a reverse fold needs a flap with a spine")
     root = _root(start, ~moving)
-    if not inner:
-        # A plain flap: the tip can only go the way the corner where the crease meets the spine
-        # allows (reverse_path.py), and then the motion is known in closed form.
-        corner = flap_corner(start, moving, half, crease, root, what)
-        check_reverse_sense(corner, inside, what, f"{a}{b}")
+    corner = flap_corner(start, moving, half, crease, root, what)
+    return _ReverseFlap(start, points, crease, inside, what, moving, on_line, angles, half, final, opened, inner, root, corner)
+
+
+def _is_flat_fold(angle: float) -> bool:
+    """The edge is folded flat (a fold angle of +-180 degrees)."""
+    return abs(abs(angle) - FLAT) < 1e-6
+
+
+def _check_sense(flap: _ReverseFlap, name: str) -> None:
+    """Refuse a tip that cannot go the way asked: the corner where the crease meets the spine
+    decides whether it goes inside or outside (reverse_path.py)."""
+    if flap.inner and flap.inside and wrong_sense(flap.corner, flap.inside):
+        _refuse_leaning_back_on_a_wrapped_spine(flap.start, flap.moving, flap.half, flap.on_line, flap.angles,
+                                                flap.root, flap.what, flap.corner)
+    check_reverse_sense(flap.corner, flap.inside, flap.what, name)
+
+
+class _ReverseStrategy:
+    """One way to make a reverse fold: `applies(flap)` says whether it fits the flap, `build`
+    makes the Step; `info` is added to the step's info after the crease's name."""
+
+    info: dict = {}
+
+    @staticmethod
+    def applies(flap: _ReverseFlap) -> bool:
+        raise NotImplementedError
+
+    @staticmethod
+    def build(flap: _ReverseFlap, frames: int, text: str) -> Step:
+        raise NotImplementedError
+
+
+class _PlainReverse(_ReverseStrategy):
+    """A plain flap (no folds inside its halves): the tip goes the way the corner allows and the
+    motion is known in closed form (reverse_path.py); where the spine line runs on through the
+    model, Newton's two legs (opened, final) try instead."""
+
+    @staticmethod
+    def applies(flap: _ReverseFlap) -> bool:
+        return not flap.inner
+
+    @staticmethod
+    def build(flap: _ReverseFlap, frames: int, text: str) -> Step:
+        start, what = flap.start, flap.what
         try:
-            held = _book_opening(start, moving, half, on_line, angles, root, what)[1]
+            held = flap.book_opening()[1]
         except FoldError:
             held = None  # the spine line runs on through the model: only Newton's legs can try
-        keys = [opened, final] if held is None else reverse_keys(start, moving, held, corner, inside, opened, final, root, what)
-        step = keyed_fold(start, points, keys, root, frames, text, "reverse", what)
-        check_layers_told(step, corner, what)
-    else:
-        # A narrowed flap: its halves hold folds of their own, and the spine between them runs on
-        # up through the model. Rigid faces open that spine flat only by opening the whole model
-        # about it, like a book, every layer keeping its own folds; the tip, opened with it, turns
-        # over and the book closes on it.
-        corner = flap_corner(start, moving, half, crease, root, what)
-        if inside and wrong_sense(corner, inside):
-            _refuse_leaning_back_on_a_wrapped_spine(start, moving, half, on_line, angles, root, what, corner)
-        check_reverse_sense(corner, inside, what, f"{a}{b}")
-        try:
-            book, part, x0, d = _book_opening(start, moving, half, on_line, angles, root, what)
-        except _WrappedSpine as e:
-            if not inside:
-                raise FoldError(
-                    f"{e}; the paper could bend beside the crease instead, but that is built for inside reverse folds only"
-                ) from None
-            # The model cannot open about the spine: the paper bends beside the crease instead.
-            front = np.array([half[f] < 0 for f in range(start.face_count)])
-            bent, path, tip = bent_reverse(start, moving, front, crease, final, what)
-            step = keyed_fold(bent, points, [path], _root(bent, ~tip), frames, text, "reverse", what)
-            step.info.update(crease=f"{a}{b}", bends=True)
-            return step
-        kin = FoldKinematics(start, root, {e: book[e] - angles[e] for e in book})
+        keys = ([flap.opened, flap.final] if held is None else
+                reverse_keys(start, flap.moving, held, flap.corner, flap.inside, flap.opened, flap.final, flap.root, what))
+        step = keyed_fold(start, flap.points, keys, flap.root, frames, text, "reverse", what)
+        check_layers_told(step, flap.corner, what)
+        return step
+
+
+class _BookReverse(_ReverseStrategy):
+    """A narrowed flap: its halves hold folds of their own, and the spine between them runs on
+    up through the model. Rigid faces open that spine flat only by opening the whole model about
+    it, like a book, every layer keeping its own folds; the tip, opened with it, turns over and
+    the book closes on it."""
+
+    @staticmethod
+    def applies(flap: _ReverseFlap) -> bool:
+        return flap.inner and not flap.wrapped_spine
+
+    @staticmethod
+    def build(flap: _ReverseFlap, frames: int, text: str) -> Step:
+        start, root, final, what = flap.start, flap.root, flap.final, flap.what
+        book, part, x0, d = flap.book_opening()
+        kin = FoldKinematics(start, root, {e: book[e] - flap.angles[e] for e in book})
         opened_at = kin.positions_at(1.0)[0]
         opened_sheet = Sheet(start.size, start.paper, opened_at, start.faces, start.layer, start.creases)
         closed = FoldKinematics(opened_sheet, root, {e: final[e] - v for e, v in opened_sheet.settled_fold_angles().items() if e in final})
         end, disagreement = closed.positions_at(1.0)
         if disagreement > start.eps * 1e3:
             raise FoldError(f"{what}: the paper cannot take the fold angles asked for (it would tear or stretch)")
-        pose = _closing(start, opened_at, kin.positions_at(0.5)[0], moving, part, root, crease, inside, x0, d)
+        pose = _closing(start, opened_at, kin.positions_at(0.5)[0], flap.moving, part, root, flap.crease, flap.inside, x0, d)
         keys = [book, Path(lambda t: end if t >= 1.0 else (opened_at if t <= 0.0 else pose(FLAT * (1.0 - np.cos(np.pi * t)) / 2.0)), final)]
-        step = keyed_fold(start, points, keys, root, frames, text, "reverse", what)
-    step.info.update(crease=f"{a}{b}")
+        return keyed_fold(start, flap.points, keys, root, frames, text, "reverse", what)
+
+
+class _BentReverse(_ReverseStrategy):
+    """A narrowed flap whose model cannot open about the spine (its layers wrap that line): the
+    paper bends beside the crease instead (reverse_bend.py), for inside reverse folds only."""
+
+    info = {"bends": True}
+
+    @staticmethod
+    def applies(flap: _ReverseFlap) -> bool:
+        return flap.inner and flap.wrapped_spine
+
+    @staticmethod
+    def build(flap: _ReverseFlap, frames: int, text: str) -> Step:
+        if not flap.inside:
+            raise FoldError(
+                f"{flap._book[1]}; the paper could bend beside the crease instead, but that is built for inside reverse folds only"
+            ) from None
+        start = flap.start
+        front = np.array([flap.half[f] < 0 for f in range(start.face_count)])
+        bent, path, tip = bent_reverse(start, flap.moving, front, flap.crease, flap.final, flap.what)
+        return keyed_fold(bent, flap.points, [path], _root(bent, ~tip), frames, text, "reverse", flap.what)
+
+
+_REVERSE_STRATEGIES = (_PlainReverse, _BookReverse, _BentReverse)
+
+
+def reverse_fold(
+    sheet: Sheet, points: Mapping[str, PaperPoint], a: str, b: str, inside: bool, frames: int, text: str = ""
+) -> Step:
+    """`reverse inside|outside A B`: the tip beyond the crease through A and B (on the flap,
+    across both its layers) is reversed into (inside) or around (outside) the flap. The tip is
+    the side of the crease holding less paper."""
+    what = f"the {'inside' if inside else 'outside'} reverse fold along {a}{b}"
+    flap = _reverse_flap(sheet, points, a, b, inside, what)
+    _check_sense(flap, f"{a}{b}")
+    strategy = next(s for s in _REVERSE_STRATEGIES if s.applies(flap))
+    step = strategy.build(flap, frames, text)
+    step.info.update(crease=f"{a}{b}", **strategy.info)
     return step
 
 
@@ -222,7 +336,7 @@ def _book_opening(start: Sheet, moving, half, on_line, angles, root: int, what: 
     that line between the tip's two halves (and every layer joined to them across it) open, the
     rest keep theirs. Refused unless the line parts the model in two."""
     spine = [e for e, fs in start.edge_faces.items() if len(fs) == 2 and moving[fs[0]] and moving[fs[1]]
-             and half[fs[0]] != half[fs[1]] and abs(abs(angles[e]) - FLAT) < 1e-6]
+             and half[fs[0]] != half[fs[1]] and _is_flat_fold(angles[e])]
     if not spine:
         raise FoldError(f"{what}: the flap has no spine between its halves")
     i, j = spine[0]
@@ -231,7 +345,7 @@ def _book_opening(start: Sheet, moving, half, on_line, angles, root: int, what: 
     rel = start.positions - x0[:, None]
     on_spine = vec.lnorm(rel - np.outer(d, vec.mm(d, rel)), axis=0) <= start.eps * 10
     hinge = {e for e, fs in start.edge_faces.items() if len(fs) == 2 and on_spine[e[0]] and on_spine[e[1]]
-             and abs(abs(angles[e]) - FLAT) < 1e-6}
+             and _is_flat_fold(angles[e])}
     neighbours: dict[int, list[int]] = {}
     for e, fs in start.edge_faces.items():
         if len(fs) == 2 and e not in hinge:
