@@ -29,6 +29,8 @@ taking (w0, s) to (u, a), and the back half mirrors the front in the model's pla
 
 from __future__ import annotations
 
+from dataclasses import dataclass
+
 import numpy as np
 
 from . import vec
@@ -46,12 +48,24 @@ def _vertices(sheet: Sheet, faces: np.ndarray) -> np.ndarray:
     return np.array(sorted({v for f in np.flatnonzero(faces) for v in sheet.faces[f]}), dtype=int)
 
 
-def bent_reverse(start: Sheet, moving: np.ndarray, front: np.ndarray, crease, final: dict, what: str):
-    """(sheet, Path, tip) for the reverse fold of the tip `moving` (bool (f,), already split along the
-    crease) with the wedges beside the crease bending. `front`: bool (f,), the faces of the half
-    nearer the viewer (along crease.normal). `final`: the end's fold angles on `start`'s edges.
-    The returned sheet is `start` with the wedges cut along their soft lines; the Path's
-    targets are `final` carried over to it; `tip` marks its tip faces."""
+@dataclass(frozen=True)
+class _Bend:
+    """Where the paper bends: V (where the crease meets the spine), the tip's spine direction s
+    from V, the crease's direction w0 into the flap at alpha from s, and the soft line's
+    direction; `turn` is the sign of turning s toward w0 about g, the model's normal."""
+
+    g: np.ndarray
+    v: np.ndarray
+    s: np.ndarray
+    w0: np.ndarray
+    alpha: float
+    turn: float
+    soft: np.ndarray
+
+
+def _bend_geometry(start: Sheet, moving: np.ndarray, front: np.ndarray, crease, what: str) -> _Bend:
+    """Find V, the spine and crease directions and the soft line; refused where the flap has no
+    spine or the crease is square to it."""
     g = crease.normal
     pos = start.positions
     angles = start.settled_fold_angles()
@@ -77,9 +91,15 @@ def bent_reverse(start: Sheet, moving: np.ndarray, front: np.ndarray, crease, fi
         )
     turn = float(np.sign(vec.mm(np.cross(s, w0), g)))  # turning s toward w0 about g has this sign
     soft = vec.mm(rotation_matrices(g, np.array([turn * SOFT_ANGLE]))[0], w0)
+    return _Bend(g, v, s, w0, alpha, turn, soft)
 
-    # The wedges: each half's faces between the crease and the soft line, joined to the tip's
-    # crease (cut along the soft line first, in those faces only).
+
+def _cut_wedges(start: Sheet, moving: np.ndarray, front: np.ndarray, crease, bend: _Bend, what: str):
+    """(sheet, groups, tip): `start` with the wedges (each half's faces between the crease and
+    the soft line, joined to the tip's crease) cut along the soft line, in those faces only;
+    groups are (vertices, "wedge" or "tip", on the back half) as the motion turns them. Refused
+    where a wedge is joined to the rest away from the soft line."""
+    g, v, w0, turn, soft = bend.g, bend.v, bend.w0, bend.turn, bend.soft
     cut = unit(np.cross(g, soft))
     cut = cut if vec.mm(cut, w0) > 0 else -cut
     trial = split_faces(start, v, cut)
@@ -112,83 +132,100 @@ def bent_reverse(start: Sheet, moving: np.ndarray, front: np.ndarray, crease, fi
             )
     groups = [(_vertices(sheet, wedge & near), "wedge", False), (_vertices(sheet, wedge & ~near), "wedge", True),
               (_vertices(sheet, tip & near), "tip", False), (_vertices(sheet, tip & ~near), "tip", True)]
-    mirror = np.eye(3) - 2.0 * np.outer(g, g)
-    base, home = sheet.positions, orthonormal_frame(w0, s)
-    cos_a, cos_d = np.cos(alpha), np.cos(SOFT_ANGLE)
-    w0_off = w0 - (vec.mm(w0, soft)) * soft
+    return sheet, groups, tip
 
-    # The end exactly: the wedges closed, each tip turned over its crease (a half turn about w0;
-    # solving the cones there would leave a square root of rounding, ~1e-8, in the flat result).
-    half_turn = 2.0 * np.outer(w0, w0) - np.eye(3)
 
-    def at(t: float) -> np.ndarray:
-        if t <= 0.0:
-            return base.copy()
-        if t >= 1.0:
-            out = base.copy()
-            for idx, kind, back in groups:
-                if kind == "tip" and len(idx):
-                    r = vec.mm(vec.mm(mirror, half_turn), mirror) if back else half_turn
-                    out[:, idx] = vec.mm(r, base[:, idx] - v[:, None]) + v[:, None]
-            return out
-        phi = 2.0 * alpha * (1.0 - np.cos(np.pi * t)) / 2.0
-        a = vec.mm(rotation_matrices(g, np.array([turn * phi]))[0], s)
-        k = float(vec.mm(a, soft))
-        den = 1.0 - k * k
-        p_, q_ = (cos_a - cos_d * k) / den, (cos_d - cos_a * k) / den
-        r_ = np.sqrt(max(1.0 - (p_ * p_ + q_ * q_ + 2.0 * p_ * q_ * k), 0.0) / den)
-        lift = cross3(a, soft)
-        u = p_ * a + q_ * soft + (r_ if vec.mm(lift, g) >= 0 else -r_) * lift  # the front's crease rises
-        u_off = u - (vec.mm(u, soft)) * soft
-        theta = np.arctan2(vec.mm(cross3(w0_off, u_off), soft), vec.mm(w0_off, u_off))
-        turns = {"wedge": rotation_matrices(soft, np.array([theta]))[0], "tip": vec.mm(orthonormal_frame(u, a), home.T)}
-        out = base.copy()
-        for idx, kind, back in groups:
-            if len(idx):
-                r = vec.mm(vec.mm(mirror, turns[kind]), mirror) if back else turns[kind]
-                out[:, idx] = vec.mm(r, base[:, idx] - v[:, None]) + v[:, None]
+class _BendMotion:
+    """The motion of the cut sheet: at(t) positions (3, n), at_many(ts) the same for many t at once
+    (T, 3, n), bit for bit (tests/paper/test_reverse_bend.py compares them)."""
+
+    def __init__(self, bend: _Bend, base: np.ndarray, groups):
+        self.bend, self.base, self.groups = bend, base, groups
+        self.mirror = np.eye(3) - 2.0 * np.outer(bend.g, bend.g)
+        self.home = orthonormal_frame(bend.w0, bend.s)
+        self.cos_a, self.cos_d = np.cos(bend.alpha), np.cos(SOFT_ANGLE)
+        self.w0_off = bend.w0 - (vec.mm(bend.w0, bend.soft)) * bend.soft
+        # The end exactly: the wedges closed, each tip turned over its crease (a half turn about w0;
+        # solving the cones there would leave a square root of rounding, ~1e-8, in the flat result).
+        self.half_turn = 2.0 * np.outer(bend.w0, bend.w0) - np.eye(3)
+
+    def _place(self, out: np.ndarray, turns: dict) -> np.ndarray:
+        """Turn each group of `out` (its last axis the vertices) about V by turns[its kind] (the
+        back half's mirrored in the model's plane); kinds not in `turns` stay."""
+        v, base = self.bend.v, self.base
+        for idx, kind, back in self.groups:
+            if kind in turns and len(idx):
+                r = vec.mm(vec.mm(self.mirror, turns[kind]), self.mirror) if back else turns[kind]
+                out[..., idx] = vec.mm(r, base[:, idx] - v[:, None]) + v[:, None]
         return out
 
-    def at_many(ts: np.ndarray) -> np.ndarray:
+    def at(self, t: float) -> np.ndarray:
+        """Positions (3, n) at time t in [0, 1]."""
+        b = self.bend
+        if t <= 0.0:
+            return self.base.copy()
+        if t >= 1.0:
+            return self._place(self.base.copy(), {"tip": self.half_turn})
+        phi = 2.0 * b.alpha * (1.0 - np.cos(np.pi * t)) / 2.0
+        a = vec.mm(rotation_matrices(b.g, np.array([b.turn * phi]))[0], b.s)
+        k = float(vec.mm(a, b.soft))
+        den = 1.0 - k * k
+        p_, q_ = (self.cos_a - self.cos_d * k) / den, (self.cos_d - self.cos_a * k) / den
+        r_ = np.sqrt(max(1.0 - (p_ * p_ + q_ * q_ + 2.0 * p_ * q_ * k), 0.0) / den)
+        lift = cross3(a, b.soft)
+        u = p_ * a + q_ * b.soft + (r_ if vec.mm(lift, b.g) >= 0 else -r_) * lift  # the front's crease rises
+        u_off = u - (vec.mm(u, b.soft)) * b.soft
+        theta = np.arctan2(vec.mm(cross3(self.w0_off, u_off), b.soft), vec.mm(self.w0_off, u_off))
+        turns = {"wedge": rotation_matrices(b.soft, np.array([theta]))[0], "tip": vec.mm(orthonormal_frame(u, a), self.home.T)}
+        return self._place(self.base.copy(), turns)
+
+    def at_many(self, ts: np.ndarray) -> np.ndarray:
         """at(t) for every t of ts at once (T, 3, n): the same operations, the products and dot
         products stacked (vec's elementwise products, the same operations item by item), so
         each frame is at's bit for bit (tests/paper/test_reverse_bend.py compares them)."""
+        b, base = self.bend, self.base
         ts = np.asarray(ts, dtype=float).reshape(-1)
         out = np.empty((len(ts),) + base.shape)
         inner = np.flatnonzero((ts > 0.0) & (ts < 1.0))
         for i in np.flatnonzero(~((ts > 0.0) & (ts < 1.0))).tolist():
-            out[i] = at(float(ts[i]))
+            out[i] = self.at(float(ts[i]))
         if not len(inner):
             return out
         t = ts[inner]
-        phi = 2.0 * alpha * (1.0 - np.cos(np.pi * t)) / 2.0
-        a = vec.mm(rotation_matrices(g, turn * phi), s)  # (T, 3)
-        k = _dots(a, np.broadcast_to(soft, a.shape))
+        phi = 2.0 * b.alpha * (1.0 - np.cos(np.pi * t)) / 2.0
+        a = vec.mm(rotation_matrices(b.g, b.turn * phi), b.s)  # (T, 3)
+        soft = np.broadcast_to(b.soft, a.shape)
+        k = _dots(a, soft)
         den = 1.0 - k * k
-        p_, q_ = (cos_a - cos_d * k) / den, (cos_d - cos_a * k) / den
+        p_, q_ = (self.cos_a - self.cos_d * k) / den, (self.cos_d - self.cos_a * k) / den
         r_ = np.sqrt(np.maximum(1.0 - (p_ * p_ + q_ * q_ + 2.0 * p_ * q_ * k), 0.0) / den)
-        lift = _cross_rows(a, np.broadcast_to(soft, a.shape))
-        sr = np.where(_dots(lift, np.broadcast_to(g, a.shape)) >= 0, r_, -r_)
-        u = p_[:, None] * a + q_[:, None] * soft + sr[:, None] * lift
-        u_off = u - _dots(u, np.broadcast_to(soft, a.shape))[:, None] * soft
-        w0b = np.broadcast_to(w0_off, a.shape)
-        theta = np.arctan2(_dots(_cross_rows(w0b, u_off), np.broadcast_to(soft, a.shape)), _dots(w0b, u_off))
+        lift = _cross_rows(a, soft)
+        sr = np.where(_dots(lift, np.broadcast_to(b.g, a.shape)) >= 0, r_, -r_)
+        u = p_[:, None] * a + q_[:, None] * b.soft + sr[:, None] * lift
+        u_off = u - _dots(u, soft)[:, None] * b.soft
+        w0b = np.broadcast_to(self.w0_off, a.shape)
+        theta = np.arctan2(_dots(_cross_rows(w0b, u_off), soft), _dots(w0b, u_off))
         # orthonormal_frame(u, a) stacked: columns u, a made square to u, their cross product,
         # each a transposed (3, 3) view as np.array([...]).T makes it.
         e2 = a - _dots(a, u)[:, None] * u
         e2 = e2 / np.sqrt(_dots(e2, e2))[:, None]
         frame = np.swapaxes(np.stack([u, e2, _cross_rows(u, e2)], axis=1), 1, 2)
-        turns = {"wedge": rotation_matrices(soft, theta), "tip": vec.mm(frame, home.T)}
-        part = np.repeat(base[None], len(t), axis=0)
-        for idx, kind, back in groups:
-            if len(idx):
-                r = vec.mm(vec.mm(mirror, turns[kind]), mirror) if back else turns[kind]
-                part[:, :, idx] = vec.mm(r, base[:, idx] - v[:, None]) + v[:, None]
-        out[inner] = part
+        turns = {"wedge": rotation_matrices(b.soft, theta), "tip": vec.mm(frame, self.home.T)}
+        out[inner] = self._place(np.repeat(base[None], len(t), axis=0), turns)
         return out
 
+
+def bent_reverse(start: Sheet, moving: np.ndarray, front: np.ndarray, crease, final: dict, what: str):
+    """(sheet, Path, tip) for the reverse fold of the tip `moving` (bool (f,), already split along the
+    crease) with the wedges beside the crease bending. `front`: bool (f,), the faces of the half
+    nearer the viewer (along crease.normal). `final`: the end's fold angles on `start`'s edges.
+    The returned sheet is `start` with the wedges cut along their soft lines; the Path's
+    targets are `final` carried over to it; `tip` marks its tip faces."""
+    bend = _bend_geometry(start, moving, front, crease, what)
+    sheet, groups, tip = _cut_wedges(start, moving, front, crease, bend, what)
+    motion = _BendMotion(bend, sheet.positions, groups)
     targets = {e: a for e, a in final.items() if e in sheet.edge_faces}
-    return sheet, Path(at, targets, many=at_many), tip
+    return sheet, Path(motion.at, targets, many=motion.at_many), tip
 
 
 def _cross_rows(a: np.ndarray, b: np.ndarray) -> np.ndarray:
