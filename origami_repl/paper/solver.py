@@ -139,14 +139,17 @@ def _plan(c: Constraints, n: int) -> _Plan:
 
 def _build_kernel(njit):
     """The Newton kernels compiled (or loaded from numba's cache beside this file): plain
-    module functions, _gauss first, which _solve_blocks calls through its global."""
-    global _gauss_jit
-    _gauss_jit = njit(cache=True, nogil=True, error_model="numpy")(_gauss)
-    return njit(cache=True, nogil=True, error_model="numpy")(_solve_blocks)
+    module functions, the helpers first (bound to the module globals _solve_blocks calls them
+    through: numba freezes a global when it compiles the function that names it)."""
+    compile_ = njit(cache=True, nogil=True, error_model="numpy")
+    globals().update({name + "_jit": compile_(globals()[name]) for name in _KERNEL_HELPERS})
+    return compile_(_solve_blocks)
 
 
 _compiled = lazy_kernel(_build_kernel, "The compiled Newton (numba), or None.")
-_gauss_jit = None  # _gauss compiled, which _solve_blocks calls
+# The helpers of _solve_blocks, each compiled into the global NAME_jit that it calls.
+_KERNEL_HELPERS = ("_gauss", "_residuals", "_add_row", "_assemble", "_trace", "_block_steps", "_try_step")
+_gauss_jit = _residuals_jit = _add_row_jit = _assemble_jit = _trace_jit = _block_steps_jit = _try_step_jit = None
 
 
 def _gauss(A, n, rhs):
@@ -185,6 +188,113 @@ def _gauss(A, n, rhs):
     return True
 
 
+def _residuals(pos, a, b, scale, r):
+    """r[j] = the relative error of equation j at positions pos (3, n): (|x_a - x_b|^2 - d^2) / d^2."""
+    for j in range(a.shape[0]):
+        u0 = pos[0, a[j]] - pos[0, b[j]]
+        u1 = pos[1, a[j]] - pos[1, b[j]]
+        u2 = pos[2, a[j]] - pos[2, b[j]]
+        r[j] = ((u0 * u0 + u1 * u1) + u2 * u2 - scale[j]) / scale[j]
+
+
+def _assemble(pos, a, b, scale, r, comp_start, comp_members, local, row_start, rows, block_off, diff, work, g):
+    """Each group's block of J^T J into work (at block_off[q], row-major) and g = J^T r, from
+    its rows' nonzeros only, summed in the order of the equations."""
+    groups = comp_start.shape[0] - 1
+    for j in range(a.shape[0]):
+        for ax in range(3):
+            diff[ax, j] = (pos[ax, a[j]] - pos[ax, b[j]]) / scale[j]
+    for i in range(block_off[groups]):
+        work[i] = 0.0
+    for i in range(g.shape[0]):
+        g[i] = 0.0
+    for q in range(groups):
+        size = 3 * (comp_start[q + 1] - comp_start[q])
+        base = block_off[q]
+        for t in range(row_start[q], row_start[q + 1]):
+            j = rows[t]
+            _add_row_jit(j, local[a[j]], local[b[j]], comp_members[comp_start[q]:], base, size, diff, r, work, g)
+
+
+def _add_row(j, la, lb, members, base, size, diff, r, work, g):
+    """Equation j's part of its group's block (at work[base], size x size) and of g: la, lb
+    the local numbers of its two points in the group (-1: a known point), members the
+    group's solved points."""
+    for p1 in range(2):
+        l1 = la if p1 == 0 else lb
+        if l1 < 0:
+            continue
+        s1 = 2.0 if p1 == 0 else -2.0
+        for ax1 in range(3):
+            v1 = s1 * diff[ax1, j] + 0.0
+            row = 3 * l1 + ax1
+            for p2 in range(2):
+                l2 = la if p2 == 0 else lb
+                if l2 < 0:
+                    continue
+                s2 = 2.0 if p2 == 0 else -2.0
+                for ax2 in range(3):
+                    v2 = s2 * diff[ax2, j] + 0.0
+                    work[base + row * size + 3 * l2 + ax2] += v1 * v2
+            gi = 3 * members[l1] + ax1
+            g[gi] += v1 * r[j]
+
+
+def _trace(work, solved, comp_of, comp_start, local, block_off):
+    """The trace of J^T J: the blocks' diagonals summed in order of the unknowns, as newton_batch."""
+    trace = 0.0
+    for i in range(3 * solved.shape[0]):
+        q = comp_of[i // 3]
+        size = 3 * (comp_start[q + 1] - comp_start[q])
+        li = 3 * local[solved[i // 3]] + i % 3
+        trace += work[block_off[q] + li * size + li]
+    return trace
+
+
+def _block_steps(work, g, damp, comp_start, comp_members, block_off, rhs_buf, step):
+    """The Newton step: each block, damped on its diagonal, solved for -g's part by _gauss;
+    False on a singular block."""
+    for q in range(comp_start.shape[0] - 1):
+        size = 3 * (comp_start[q + 1] - comp_start[q])
+        base = block_off[q]
+        rhs = rhs_buf[:size]
+        for l in range(size // 3):
+            for ax in range(3):
+                rhs[3 * l + ax] = -g[3 * comp_members[comp_start[q] + l] + ax]
+        for i in range(size):
+            work[base + i * size + i] += damp
+        if not _gauss_jit(work[base:base + size * size], size, rhs):
+            return False
+        for l in range(size // 3):
+            for ax in range(3):
+                step[3 * comp_members[comp_start[q] + l] + ax] = rhs[3 * l + ax]
+    return True
+
+
+def _try_step(pos, step, solved, a, b, scale, trial, r, r_new):
+    """Take the step into pos (3, n) and r if it lowers the sum of squared residuals; whether it did."""
+    for ax in range(3):
+        for v in range(pos.shape[1]):
+            trial[ax, v] = pos[ax, v]
+    for i in range(solved.shape[0]):
+        for ax in range(3):
+            trial[ax, solved[i]] += step[3 * i + ax]
+    _residuals_jit(trial, a, b, scale, r_new)
+    s_new = 0.0
+    s_old = 0.0
+    for j in range(a.shape[0]):
+        s_new += r_new[j] * r_new[j]
+        s_old += r[j] * r[j]
+    if not s_new < s_old:
+        return False
+    for i in range(solved.shape[0]):
+        for ax in range(3):
+            pos[ax, solved[i]] = trial[ax, solved[i]]
+    for j in range(a.shape[0]):
+        r[j] = r_new[j]
+    return True
+
+
 def _solve_blocks(x, a, b, d, solved, comp_start, comp_members, comp_of, local, row_start,
                  rows, block_off, tol, max_iter, iterations):
     """newton_batch's iteration for every system of x (F, 3, n), in place.
@@ -192,8 +302,8 @@ def _solve_blocks(x, a, b, d, solved, comp_start, comp_members, comp_of, local, 
     The normal equations J^T J + damp I are block diagonal over the groups of solved
     points that share equations (comp_members[comp_start[g]:comp_start[g+1]], rows the
     equations touching each group): every block is assembled from its rows' nonzeros only
-    and solved by Gaussian elimination with partial pivoting. Damping, acceptance and
-    stopping are as in newton_batch, for the whole system.
+    (_assemble) and solved by Gaussian elimination with partial pivoting (_block_steps).
+    Damping, acceptance (_try_step) and stopping are as in newton_batch, for the whole system.
     """
     F = x.shape[0]
     m = d.shape[0]
@@ -211,90 +321,17 @@ def _solve_blocks(x, a, b, d, solved, comp_start, comp_members, comp_of, local, 
     trial = np.empty((3, x.shape[2]))
     rhs_buf = np.empty(3 * k)
     for f in range(F):
-        for j in range(m):
-            u0 = x[f, 0, a[j]] - x[f, 0, b[j]]
-            u1 = x[f, 1, a[j]] - x[f, 1, b[j]]
-            u2 = x[f, 2, a[j]] - x[f, 2, b[j]]
-            r[j] = ((u0 * u0 + u1 * u1) + u2 * u2 - scale[j]) / scale[j]
+        pos = x[f]
+        _residuals_jit(pos, a, b, scale, r)
         lam = 1e-6
         iterations[f] = 0
         for it in range(1, max_iter + 1):
-            for j in range(m):
-                for ax in range(3):
-                    diff[ax, j] = (x[f, ax, a[j]] - x[f, ax, b[j]]) / scale[j]
-            # assemble each block and its part of g = J^T r
-            for i in range(block_off[groups]):
-                work[i] = 0.0
-            for i in range(3 * k):
-                g[i] = 0.0
-            for q in range(groups):
-                size = 3 * (comp_start[q + 1] - comp_start[q])
-                base = block_off[q]
-                for t in range(row_start[q], row_start[q + 1]):
-                    j = rows[t]
-                    la = local[a[j]]
-                    lb = local[b[j]]
-                    for p1 in range(2):
-                        l1 = la if p1 == 0 else lb
-                        if l1 < 0:
-                            continue
-                        s1 = 2.0 if p1 == 0 else -2.0
-                        for ax1 in range(3):
-                            v1 = s1 * diff[ax1, j] + 0.0
-                            row = 3 * l1 + ax1
-                            for p2 in range(2):
-                                l2 = la if p2 == 0 else lb
-                                if l2 < 0:
-                                    continue
-                                s2 = 2.0 if p2 == 0 else -2.0
-                                for ax2 in range(3):
-                                    v2 = s2 * diff[ax2, j] + 0.0
-                                    work[base + row * size + 3 * l2 + ax2] += v1 * v2
-                            gi = 3 * comp_members[comp_start[q] + l1] + ax1
-                            g[gi] += v1 * r[j]
-            trace = 0.0  # the diagonal summed in order of the unknowns, as newton_batch
-            for i in range(3 * k):
-                q = comp_of[i // 3]
-                size = 3 * (comp_start[q + 1] - comp_start[q])
-                li = 3 * local[solved[i // 3]] + i % 3
-                trace += work[block_off[q] + li * size + li]
+            _assemble_jit(pos, a, b, scale, r, comp_start, comp_members, local, row_start, rows, block_off, diff, work, g)
+            trace = _trace_jit(work, solved, comp_of, comp_start, local, block_off)
             damp = lam * (trace / (3 * k) + 1e-30)
-            for q in range(groups):
-                size = 3 * (comp_start[q + 1] - comp_start[q])
-                base = block_off[q]
-                rhs = rhs_buf[:size]
-                for l in range(size // 3):
-                    for ax in range(3):
-                        rhs[3 * l + ax] = -g[3 * comp_members[comp_start[q] + l] + ax]
-                for i in range(size):
-                    work[base + i * size + i] += damp
-                if not _gauss_jit(work[base:base + size * size], size, rhs):
-                    return False
-                for l in range(size // 3):
-                    for ax in range(3):
-                        step[3 * comp_members[comp_start[q] + l] + ax] = rhs[3 * l + ax]
-            for ax in range(3):
-                for v in range(x.shape[2]):
-                    trial[ax, v] = x[f, ax, v]
-            for i in range(k):
-                for ax in range(3):
-                    trial[ax, solved[i]] += step[3 * i + ax]
-            for j in range(m):
-                u0 = trial[0, a[j]] - trial[0, b[j]]
-                u1 = trial[1, a[j]] - trial[1, b[j]]
-                u2 = trial[2, a[j]] - trial[2, b[j]]
-                r_new[j] = ((u0 * u0 + u1 * u1) + u2 * u2 - scale[j]) / scale[j]
-            s_new = 0.0
-            s_old = 0.0
-            for j in range(m):
-                s_new += r_new[j] * r_new[j]
-                s_old += r[j] * r[j]
-            if s_new < s_old:
-                for i in range(k):
-                    for ax in range(3):
-                        x[f, ax, solved[i]] = trial[ax, solved[i]]
-                for j in range(m):
-                    r[j] = r_new[j]
+            if not _block_steps_jit(work, g, damp, comp_start, comp_members, block_off, rhs_buf, step):
+                return False
+            if _try_step_jit(pos, step, solved, a, b, scale, trial, r, r_new):
                 lam = max(lam * 0.1, 1e-15)
             else:
                 lam = lam * 10.0
