@@ -32,6 +32,7 @@ from .motion import Step
 from .points import PaperPoint, faces_holding, lookup
 from .sheet import Sheet
 from .solver import CompoundPath, Constraints
+from .tolerances import ANGLE_CHANGE_DEG, ON_LINE, SEAM_DEG, STRETCH
 
 
 def crease_edges_on(sheet: Sheet, a: np.ndarray, b: np.ndarray) -> list[tuple[int, int]]:
@@ -39,7 +40,7 @@ def crease_edges_on(sheet: Sheet, a: np.ndarray, b: np.ndarray) -> list[tuple[in
     d = (b - a) / vec.norm(b - a)
     off = sheet.paper - a[None]
     dist = np.abs(off[:, 0] * d[1] - off[:, 1] * d[0])
-    on = dist <= sheet.eps * 10
+    on = dist <= sheet.eps * ON_LINE
     return [e for e, fs in sheet.edge_faces.items() if len(fs) == 2 and on[e[0]] and on[e[1]]]
 
 
@@ -278,7 +279,7 @@ def collapse(
     """Fold edges to target fold angles (degrees, valley positive) at once, the face holding
     `fix` (default: the largest face left flat) staying put."""
     current = sheet.settled_fold_angles()
-    change = {e: targets[e] - current[e] for e in targets if abs(targets[e] - current[e]) > 1e-6}
+    change = {e: targets[e] - current[e] for e in targets if abs(targets[e] - current[e]) > ANGLE_CHANGE_DEG}
     if not change:
         raise FoldError(f"{what} are already folded that way; nothing to collapse")
     root = _root(sheet, points, fix, change)
@@ -321,7 +322,7 @@ def collapse(
 def refuse_stretching(step: Step, names: dict, what: str):
     """The step's isometry report, or a FoldError naming the pair the motion would stretch."""
     rep = report(step.start, step.all_frames())
-    if rep.max_rel_err > 1e-9:
+    if rep.max_rel_err > STRETCH:
         i, j = rep.pair
         raise FoldError(
             f"{what} cannot fold without stretching the paper between {names.get(i, i)} and {names.get(j, j)} "
@@ -338,7 +339,7 @@ def _check_maekawa(sheet: Sheet, current, targets, names) -> None:
     boundary = {v for e, fs in sheet.edge_faces.items() if len(fs) == 1 for v in e}
     count: dict[int, list[int]] = {}
     for e, a in angle.items():
-        if abs(abs(a) - 180.0) < 1e-6:
+        if abs(abs(a) - 180.0) < SEAM_DEG:
             for v in e:
                 count.setdefault(v, [0, 0])[0 if a > 0 else 1] += 1
     for v, (valleys, mountains) in count.items():

@@ -27,6 +27,7 @@ from .motion import Step, Turn
 from .points import PaperPoint, lookup, position
 from .sheet import Sheet
 from .solver import CompoundPath, Constraints
+from .tolerances import ON_LINE, SEAM_DEG, STRETCH
 
 
 @dataclass(frozen=True)
@@ -50,7 +51,7 @@ def vertex_of(sheet: Sheet, points: Mapping[str, PaperPoint], name: str) -> int:
     p = lookup(points, name)
     d = vec.lnorm(sheet.paper - p.uv[None], axis=1)
     k = int(np.argmin(d))
-    if d[k] > sheet.eps * 10:
+    if d[k] > sheet.eps * ON_LINE:
         raise FoldError(
             f"point {name} is not a corner of any face yet; crease through it first "
             f"(for example with a fold-and-unfold: 'parallel {name}X unfold')",
@@ -65,7 +66,7 @@ def vertex_names(sheet: Sheet, points: Mapping[str, PaperPoint]) -> dict[int, st
     for name, p in points.items():
         d = vec.lnorm(sheet.paper - p.uv[None], axis=1)
         k = int(np.argmin(d))
-        if d[k] <= sheet.eps * 10 and k not in out:
+        if d[k] <= sheet.eps * ON_LINE and k not in out:
             out[k] = name
     return out
 
@@ -171,7 +172,7 @@ def compound_fold(sheet: Sheet, points: Mapping[str, PaperPoint], spec: Compound
     # At +-180 degrees the sign of a fold angle is rounding; just before the end it is not.
     near_end = sheet.fold_angles(approach)
     for e, ang in end_angles.items():
-        if abs(ang) > 1e-6:
+        if abs(ang) > SEAM_DEG:
             creases[e] = "V" if near_end[e] > 0 else "M"
     end = Sheet(sheet.size, sheet.paper, end_pos, sheet.faces, layer, creases)
     step = Step("compound", text, sheet, end, tuple(turns), frames, solver=solver if path is not None else None)
@@ -179,7 +180,7 @@ def compound_fold(sheet: Sheet, points: Mapping[str, PaperPoint], spec: Compound
     step.info.update(isometry=rep, naive=not solved, names=names)
     if path is not None:
         step.info["residual"] = path.worst_residual
-        if rep.max_rel_err > 1e-9:
+        if rep.max_rel_err > STRETCH:
             a, b = rep.pair
             raise FoldError(
                 f"this compound fold stretches the paper between {names.get(a, a)} and {names.get(b, b)} "

@@ -32,6 +32,7 @@ from .motion import Step, Turn
 from .points import PaperPoint, faces_holding, lookup, position
 from .sheet import Sheet, edge_key
 from .split import split_faces
+from .tolerances import ON_LINE
 
 VALLEY_SENSE, MOUNTAIN_SENSE = "valley", "mountain"
 
@@ -75,7 +76,7 @@ def _paper_plane_normal(sheet: Sheet, held: PaperPoint, others: list[np.ndarray]
     """Normal of a face holding `held` whose plane also contains `others`: first of a face
     holding `also` too (the crease's other end), since a line can lie in two planes of paper
     (a dart's wing lifted about the line its other wing hinges on)."""
-    eps = sheet.eps * 10
+    eps = sheet.eps * ON_LINE
     normals = sheet.face_normals
     candidates = faces_holding(sheet, held.uv)
     both = [f for f in faces_holding(sheet, also.uv) if f in candidates] if also is not None else []
@@ -167,7 +168,7 @@ def _with_layers_over(sheet: Sheet, chosen: np.ndarray, plus: np.ndarray, toward
 
 def _touching(sheet: Sheet, crease: Crease) -> np.ndarray:
     """bool (f,): faces with an edge lying on the crease line."""
-    on_line = crease.distance(sheet.positions) <= sheet.eps * 10
+    on_line = crease.distance(sheet.positions) <= sheet.eps * ON_LINE
     out = np.zeros(sheet.face_count, dtype=bool)
     for (i, j), fs in sheet.edge_faces.items():
         if on_line[i] and on_line[j]:
@@ -210,7 +211,7 @@ def basic_fold(sheet: Sheet, points: Mapping[str, PaperPoint], spec: FoldSpec, f
         # A flap is what turns about the crease: never what lies beyond its hinge. (Folded over
         # onto the moving side earlier, the rest of the model is on that side too: a wing spread
         # again along the line it was folded down on.)
-        on_line = crease.distance(trial.sheet.positions) <= trial.sheet.eps * 10
+        on_line = crease.distance(trial.sheet.positions) <= trial.sheet.eps * ON_LINE
         hinge = frozenset(e for e in trial.sheet.edge_faces if on_line[e[0]] and on_line[e[1]])
     else:
         seeds = list(np.flatnonzero(_touching(trial.sheet, crease) & plus))
@@ -292,7 +293,7 @@ def turn_faces(
     end_pos, layer = (start.positions, start.layer) if there_and_back else (folded, folded_layer)
     creases = dict(start.creases)
     normals = start.face_normals
-    on_line = crease.distance(start.positions) <= start.eps * 10
+    on_line = crease.distance(start.positions) <= start.eps * ON_LINE
     crease_edges = []
     for e, fs in start.edge_faces.items():
         if len(fs) == 2 and moving[fs[0]] != moving[fs[1]] and on_line[e[0]] and on_line[e[1]]:
@@ -313,7 +314,7 @@ def _crease_words(spec: FoldSpec) -> str:
 def _side(sheet: Sheet, points, name: str, crease: Crease, cut_normal: np.ndarray) -> float:
     x = position(sheet, lookup(points, name))
     s = vec.mm(cut_normal, x - crease.origin)
-    if abs(s) <= sheet.eps * 10:
+    if abs(s) <= sheet.eps * ON_LINE:
         raise FoldError(f"point {name} is on the crease; name a point on the side that should move", subject=name)
     return 1.0 if s > 0 else -1.0
 
@@ -327,7 +328,7 @@ def _lighter_side(sheet: Sheet, crease: Crease, cut_normal: np.ndarray) -> float
 
 
 def _refuse_tears(sheet: Sheet, moving: np.ndarray, crease: Crease, spec: FoldSpec) -> None:
-    on_line = crease.distance(sheet.positions) <= sheet.eps * 10
+    on_line = crease.distance(sheet.positions) <= sheet.eps * ON_LINE
     for (i, j), fs in sheet.edge_faces.items():
         if len(fs) == 2 and moving[fs[0]] != moving[fs[1]] and not (on_line[i] and on_line[j]):
             hint = " fold one flap with 'flap P'," if not spec.flap else ""

@@ -11,17 +11,18 @@ from dataclasses import dataclass
 import numpy as np
 
 from . import overlap_jit, vec
+from .tolerances import EPS_RELATIVE, EPS_SCALE
 
 
 @dataclass(frozen=True)
 class Tolerance:
     """One place for the engine's epsilons, relative to the sheet's side length."""
 
-    relative: float = 1e-9
+    relative: float = EPS_RELATIVE
 
     def length(self, size: float) -> float:
         """Distances below this (in model units) count as zero on a sheet of side `size`."""
-        return self.relative * max(size, 1.0) * 10.0
+        return self.relative * max(size, 1.0) * EPS_SCALE
 
 
 TOL = Tolerance()

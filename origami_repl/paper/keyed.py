@@ -26,6 +26,7 @@ from .motion import Step
 from .points import PaperPoint
 from .sheet import Sheet
 from .solver import Constraints, newton_batch
+from .tolerances import ANGLE_CHANGE_DEG, GRID_HIT, GRID_ROUND, SEAM_DEG, SOLVED_RESIDUAL
 
 GRID = 64  # solved points per leg, as solver.py's continuation uses
 
@@ -37,7 +38,7 @@ class _Leg:
 
     def __init__(self, sheet: Sheet, root: int, targets: dict, names: dict, what: str, current: dict | None = None):
         current = sheet.settled_fold_angles() if current is None else current
-        change = {e: targets[e] - current[e] for e in targets if abs(targets[e] - current[e]) > 1e-6}
+        change = {e: targets[e] - current[e] for e in targets if abs(targets[e] - current[e]) > ANGLE_CHANGE_DEG}
         self.kin = FoldKinematics(sheet, root, change)
         # The kinematics on the leg's grid, once: its end (t = 1), the rigidity test (on every
         # other grid point, 33 fractions), the faces left still (t = 1/2 and 1), the seeds.
@@ -89,7 +90,7 @@ class _Leg:
         inner = slice(1, len(self.grid_t) - 1)
         solved, _, residual = newton_batch(seeds[inner], c)
         for i, r in enumerate(residual, start=1):
-            if r > 1e-10:
+            if r > SOLVED_RESIDUAL:
                 raise SolveError(
                     f"{what}: no unstretched position of the paper near the interpolated fold angles "
                     f"at {self.grid_t[i]:.0%} of the fold (residual {r:.2g})"
@@ -110,7 +111,7 @@ class _Leg:
     def seeded(self, t: np.ndarray) -> np.ndarray:
         t = np.asarray(t, dtype=float).reshape(-1)
         n = len(self.grid_t) - 1
-        g = np.clip(np.floor(t * n + 1e-12).astype(int), 0, n)
+        g = np.clip(np.floor(t * n + GRID_ROUND).astype(int), 0, n)
         on = self.grid_t[g] == t  # exactly a grid point: its seed is at hand
         out = np.empty((len(t),) + self.placed.shape[1:])
         out[on] = self.placed[g[on]]
@@ -131,8 +132,8 @@ class _Leg:
         t = np.asarray(t, dtype=float)
         polish = []
         for i, ti in enumerate(t):
-            g = min(int(np.floor(ti * n + 1e-12)), n)
-            if abs(self.grid_t[g] - ti) < 1e-15:
+            g = min(int(np.floor(ti * n + GRID_ROUND)), n)
+            if abs(self.grid_t[g] - ti) < GRID_HIT:
                 out[i][:, c.solved] = self.path[g]
                 continue
             w = (ti - self.grid_t[g]) / (self.grid_t[g + 1] - self.grid_t[g])
@@ -142,7 +143,7 @@ class _Leg:
             # One batch: each frame's Newton runs alone inside it, so the answer is the same.
             solved, _, residual = newton_batch(out[polish], c)
             for i, r in zip(polish, residual):
-                if r > 1e-10:
+                if r > SOLVED_RESIDUAL:
                     raise SolveError(f"no unstretched frame at {t[i]:.0%} of the fold (residual {r:.2g})")
             out[polish] = solved
         return out
@@ -225,7 +226,7 @@ def keyed_fold(
         here = Sheet(sheet.size, sheet.paper, leg.end, sheet.faces, layer, sheet.creases)
     creases = dict(sheet.creases)
     for e, a in last.items():
-        if abs(a) > 1e-6:
+        if abs(a) > SEAM_DEG:
             creases[e] = "V" if a > 0 else "M"
     if crease_senses:
         creases.update(crease_senses)

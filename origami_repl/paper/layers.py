@@ -15,6 +15,7 @@ import numpy as np
 from . import clip_jit, heights_jit, vec
 from .geometry import cross3, overlapping_polygons
 from .sheet import Sheet, face_normals
+from .tolerances import ON_LINE, PARALLEL
 
 
 def facing(normals: np.ndarray, gn: np.ndarray) -> np.ndarray:
@@ -32,7 +33,7 @@ def plane_groups(sheet: Sheet, positions: np.ndarray, normals: np.ndarray) -> li
 
     The shared normal is the first face's normal; faces facing the other way are in the group too.
     """
-    eps = sheet.eps * 10
+    eps = sheet.eps * ON_LINE
     n = len(sheet.faces)
     taken = np.zeros(n, dtype=bool)
     anchor_pts = np.array([positions[:, c[0]] for c in sheet.faces]).reshape(-1, 3)
@@ -41,7 +42,7 @@ def plane_groups(sheet: Sheet, positions: np.ndarray, normals: np.ndarray) -> li
         if taken[f]:
             continue
         nf = normals[f]
-        parallel = np.abs(vec.mm(normals, nf)) > 1.0 - 1e-9
+        parallel = np.abs(vec.mm(normals, nf)) > 1.0 - PARALLEL
         same_plane = np.abs(vec.mm(anchor_pts - anchor_pts[f], nf)) <= eps
         members = np.flatnonzero(parallel & same_plane & ~taken)
         taken[members] = True
@@ -229,7 +230,7 @@ def order_from_approach(sheet: Sheet, end_positions: np.ndarray, approach_positi
     """
     layer = sheet.layer.copy()
     normals = face_normals(sheet.faces, end_positions, sheet.cycles)
-    eps = sheet.eps * 10
+    eps = sheet.eps * ON_LINE
     for members, gn in plane_groups(sheet, end_positions, normals):
         if len(members) < 2:
             continue

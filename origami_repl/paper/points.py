@@ -17,6 +17,7 @@ from . import vec
 from ..errors import FoldError, UnknownPointError
 from .geometry import line_intersection_2d, point_in_convex, viewer_facing
 from .sheet import Sheet
+from .tolerances import ON_LINE
 
 
 @dataclass(frozen=True)
@@ -86,7 +87,7 @@ def _nearest(name: str, points: Mapping[str, PaperPoint]) -> str | None:
 def _paper_point_at(sheet: Sheet, target3d: np.ndarray, preferred_uv: np.ndarray, name: str) -> PaperPoint:
     """The paper point at `target3d`: `preferred_uv` if it is there (the same layer as the points
     it was made from), else the point of the topmost layer lying there."""
-    eps = sheet.eps * 10
+    eps = sheet.eps * ON_LINE
     if faces_holding(sheet, preferred_uv):
         here = position(sheet, PaperPoint(*preferred_uv))
         if vec.lnorm(here - target3d) <= eps:
@@ -160,7 +161,7 @@ def point_cross(sheet: Sheet, points, name: str, a: str, b: str, c: str, d: str)
     normal = np.cross(d1, d2)
     if vec.lnorm(normal) <= sheet.eps * vec.lnorm(d1) * vec.lnorm(d2) / sheet.size:
         raise FoldError(f"lines {a}{b} and {c}{d} are parallel; they do not cross", subject=c)
-    if abs(vec.mm(normal / vec.lnorm(normal), xs[2] - xs[0])) > sheet.eps * 10:
+    if abs(vec.mm(normal / vec.lnorm(normal), xs[2] - xs[0])) > sheet.eps * ON_LINE:
         raise FoldError(f"lines {a}{b} and {c}{d} do not meet (they lie in different planes)", subject=c)
     # Solve x0 + s d1 = x2 + t d2 by least squares in 3-D (the lines are coplanar).
     m = np.stack([d1, -d2], axis=1)
@@ -210,11 +211,11 @@ def point_bisect(sheet: Sheet, points, name: str, a: str, v: str, b: str,
     normal = np.cross(direction, along)
     if vec.lnorm(normal) <= sheet.eps * vec.lnorm(direction) * vec.lnorm(along) / sheet.size:
         off = np.cross(direction / vec.lnorm(direction), xc - xv)
-        if vec.lnorm(off) <= sheet.eps * 10:
+        if vec.lnorm(off) <= sheet.eps * ON_LINE:
             raise FoldError(f"the bisector of {a}{v}{b} is the line {c}{d} itself; name a line that crosses it",
                             **_typed(typed, 4))
         raise FoldError(f"the bisector of {a}{v}{b} runs parallel to {c}{d}; they do not cross", **_typed(typed, 4))
-    if abs(vec.mm(normal / vec.lnorm(normal), xc - xv)) > sheet.eps * 10:
+    if abs(vec.mm(normal / vec.lnorm(normal), xc - xv)) > sheet.eps * ON_LINE:
         raise FoldError(f"the bisector of {a}{v}{b} and line {c}{d} do not meet (they lie in different planes)",
                         **_typed(typed, 4))
     s, u = vec.lstsq2(np.stack([direction, -along], axis=1), xc - xv)
@@ -256,15 +257,15 @@ def point_square(sheet: Sheet, points, name: str, to: tuple[str, str], through: 
     # The square line lies in the plane through `through` normal to ab; cd crosses it there.
     rate = float(vec.mm(other, n))
     if abs(rate) <= sheet.eps / sheet.size * vec.lnorm(other):
-        if abs(float(vec.mm(xc - xt, n))) <= sheet.eps * 10 and (plane is None or max(
-                abs(float(vec.mm(xc - xa, plane))), abs(float(vec.mm(xd - xa, plane)))) <= sheet.eps * 10):
+        if abs(float(vec.mm(xc - xt, n))) <= sheet.eps * ON_LINE and (plane is None or max(
+                abs(float(vec.mm(xc - xa, plane))), abs(float(vec.mm(xd - xa, plane)))) <= sheet.eps * ON_LINE):
             raise FoldError(f"line {c}{d} is the square line through {through} itself; name a line that "
                             "crosses it", **_typed(typed, 4))
         raise FoldError(f"line {c}{d} runs square to {a}{b} too: it never crosses the square "
                         f"line through {through}", **_typed(typed, 4))
     u = float(vec.mm(xt - xc, n)) / rate
     target = xc + u * other
-    if plane is not None and abs(float(vec.mm(target - xa, plane))) > sheet.eps * 10:
+    if plane is not None and abs(float(vec.mm(target - xa, plane))) > sheet.eps * ON_LINE:
         raise FoldError(f"line {c}{d} and the square line through {through} do not meet "
                         "(they lie in different planes)", **_typed(typed, 4))
     return _paper_point_at(sheet, target, pc.uv + u * (pd.uv - pc.uv), name)

@@ -46,6 +46,7 @@ from .motion import Step
 from .points import PaperPoint, lookup, position
 from .sheet import Sheet
 from .split import split_faces
+from .tolerances import ON_LINE, PARALLEL, SEAM_DEG
 
 FLAT = 180.0
 
@@ -131,8 +132,8 @@ def _inside_test(tri, g: np.ndarray, tol: float):
 def _in_plane(sheet: Sheet, origin: np.ndarray, g: np.ndarray) -> np.ndarray:
     """bool (f,): faces lying in the plane through origin with normal g."""
     off = np.abs(vec.mm(g, sheet.positions - origin[:, None]))
-    flat = np.abs(vec.mm(sheet.face_normals, g)) > 1.0 - 1e-9
-    return np.array([flat[f] and off[list(c)].max() <= sheet.eps * 10 for f, c in enumerate(sheet.faces)])
+    flat = np.abs(vec.mm(sheet.face_normals, g)) > 1.0 - PARALLEL
+    return np.array([flat[f] and off[list(c)].max() <= sheet.eps * ON_LINE for f, c in enumerate(sheet.faces)])
 
 
 def _crossed_along(sheet: Sheet, faces, p: np.ndarray, q: np.ndarray, g: np.ndarray) -> set[int]:
@@ -141,7 +142,7 @@ def _crossed_along(sheet: Sheet, faces, p: np.ndarray, q: np.ndarray, g: np.ndar
     u = unit(q - p)
     w = np.cross(g, u)
     length = float(vec.lnorm(q - p))
-    tol = sheet.eps * 10
+    tol = sheet.eps * ON_LINE
     out = set()
     for f in faces:
         cyc = list(sheet.faces[f])
@@ -185,7 +186,7 @@ def _inside_face(sheet: Sheet, f: int, x: np.ndarray) -> bool:
     cyc = list(sheet.faces[f])
     pos = sheet.positions[:, cyc]
     n = sheet.face_normals[f]
-    tol = sheet.eps * 10
+    tol = sheet.eps * ON_LINE
     for k in range(len(cyc)):
         d = pos[:, (k + 1) % len(cyc)] - pos[:, k]
         if vec.mm(_cross3(d, x - pos[:, k]), n) < -tol * vec.lnorm(d):
@@ -196,7 +197,7 @@ def _inside_face(sheet: Sheet, f: int, x: np.ndarray) -> bool:
 def _classify(sheet: Sheet, tri: Triangle) -> tuple[list, np.ndarray]:
     """Each face's region (FIXED, NEAR, EAR, FAR: the angle at I its centre lies in, or None off
     the plane), and whether it lies wholly in the closed triangle."""
-    tol = sheet.eps * 10
+    tol = sheet.eps * ON_LINE
     plane = _in_plane(sheet, tri.i, tri.g)
     inside = _inside_test((tri.near, tri.b, tri.far), tri.g, tol)
     known: dict[int, bool] = {}  # vertex -> inside: a vertex is a corner of several faces
@@ -249,7 +250,7 @@ def _moving(sheet: Sheet, kinds, within) -> np.ndarray:
 
 def _sides_overrun(sheet: Sheet, kinds, tri: Triangle, corners, b: str) -> list[str]:
     """The triangle's sides at the ear (as 'BA') beyond which paper of the ear's regions lies."""
-    tol = sheet.eps * 10
+    tol = sheet.eps * ON_LINE
     out = []
     for name, x in corners:
         inward = np.cross(tri.g, x - tri.b)
@@ -280,7 +281,7 @@ def rabbit_fold(
         )
     for k, (n1, x1) in enumerate(zip(names, xs)):
         for n2, x2 in list(zip(names, xs))[k + 1 :]:
-            if vec.lnorm(x1 - x2) <= sheet.eps * 10:
+            if vec.lnorm(x1 - x2) <= sheet.eps * ON_LINE:
                 raise FoldError(f"{what}: {n1} and {n2} lie on each other; a rabbit ear needs a triangle", subject=n2)
     normal = np.cross(xs[1] - xs[0], xs[2] - xs[0])
     scale = vec.lnorm(xs[1] - xs[0]) * vec.lnorm(xs[2] - xs[0])
@@ -403,7 +404,7 @@ def _rigid_path(start: Sheet, tri: Triangle, region, targets: dict, what: str) -
         return out
 
     got = start.fold_angles(positions(1.0))
-    if any(abs(abs(got[e]) - FLAT) > 1e-6 for e in targets):
+    if any(abs(abs(got[e]) - FLAT) > SEAM_DEG for e in targets):
         raise FoldError(f"{what}: the creases at the incenter do not fold flat together")
     return Path(positions, targets), float(k)
 
@@ -426,7 +427,7 @@ def _targets(start: Sheet, tri: Triangle, moving, region, kinds, what: str, corn
         if pair not in SENSES or any(kinds[k] != FIXED for k in staying):
             torn.extend(staying)
             continue
-        if abs(angles[e]) > 1e-6:
+        if abs(angles[e]) > SEAM_DEG:
             raise FoldError(f"{what}: a crease of the ear runs along a fold already made; unfold it first", subject=b)
         out[e] = FLAT * SENSES[pair] * np.sign(vec.mm(normals[fs[0]], tri.g))
     if torn:

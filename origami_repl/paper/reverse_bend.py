@@ -40,6 +40,7 @@ from .geometry import cross3, orthonormal_frame, rotation_matrices, unit
 from .keyed import Path
 from .sheet import Sheet, _dots, edge_key
 from .split import split_faces
+from .tolerances import ON_LINE, SEAM_DEG
 
 SOFT_ANGLE = np.pi / 2  # the soft line's angle from the crease, always inside (alpha, 180 - alpha)
 
@@ -70,7 +71,7 @@ def _bend_geometry(start: Sheet, moving: np.ndarray, front: np.ndarray, crease, 
     pos = start.positions
     angles = start.settled_fold_angles()
     spine = [e for e, fs in start.edge_faces.items() if len(fs) == 2 and moving[fs[0]] and moving[fs[1]]
-             and front[fs[0]] != front[fs[1]] and abs(abs(angles[e]) - 180.0) < 1e-6]
+             and front[fs[0]] != front[fs[1]] and abs(abs(angles[e]) - 180.0) < SEAM_DEG]
     if not spine:
         raise FoldError(f"{what}: the flap has no spine between its halves")
     i, j = spine[0]
@@ -79,7 +80,7 @@ def _bend_geometry(start: Sheet, moving: np.ndarray, front: np.ndarray, crease, 
     tau = vec.lstsq2(np.array([crease.direction, -d]).T, pos[:, i] - crease.origin)
     v = crease.origin + tau[0] * crease.direction
     s = d if vec.mm(pos[:, _vertices(start, moving)].mean(axis=1) - v, d) > 0 else -d
-    on_crease = crease.distance(pos) <= start.eps * 10
+    on_crease = crease.distance(pos) <= start.eps * ON_LINE
     crossed = [f for f in range(start.face_count) if moving[f] and sum(on_crease[k] for k in start.faces[f]) >= 2]
     toward = pos[:, _vertices(start, np.isin(np.arange(start.face_count), crossed))].mean(axis=1) - v
     w0 = crease.direction if vec.mm(toward, crease.direction) > 0 else -crease.direction
@@ -113,7 +114,7 @@ def _cut_wedges(start: Sheet, moving: np.ndarray, front: np.ndarray, crease, ben
         return -1e-9 <= ang <= SOFT_ANGLE + 1e-9
 
     allowed = np.array([not tmoving[f] and trial.side[f] >= 0 and in_wedge(f) for f in range(ts.face_count)])
-    t_on = crease.distance(ts.positions) <= ts.eps * 10
+    t_on = crease.distance(ts.positions) <= ts.eps * ON_LINE
     seeds = [f for (p, q), fs in ts.edge_faces.items() if len(fs) == 2 and t_on[p] and t_on[q]
              and tmoving[fs[0]] != tmoving[fs[1]] for f in fs if not tmoving[f]]
     wedge_trial = _components(ts, allowed, seeds)
@@ -123,7 +124,7 @@ def _cut_wedges(start: Sheet, moving: np.ndarray, front: np.ndarray, crease, ben
     tip = moving[result.origin]
     near = front[result.origin]
     wedge = np.array([int(o) in keys and int(sd) > 0 for o, sd in zip(result.origin, result.side)])
-    on_soft = np.abs(vec.mm(cut, sheet.positions - v[:, None])) <= sheet.eps * 10
+    on_soft = np.abs(vec.mm(cut, sheet.positions - v[:, None])) <= sheet.eps * ON_LINE
     for (p, q), fs in sheet.edge_faces.items():
         if len(fs) == 2 and not (tip[fs[0]] or tip[fs[1]]) and wedge[fs[0]] != wedge[fs[1]] and not (on_soft[p] and on_soft[q]):
             raise FoldError(

@@ -35,6 +35,7 @@ from .keyed import Path
 from .layers import ties
 from .motion import Step
 from .sheet import Sheet
+from .tolerances import SEAM_DEG
 
 FLAT = 180.0
 SQUARE = 1e-12  # |cos(beta)| below this: the crease is square to the spine (as typed fractions give)
@@ -60,7 +61,7 @@ def flap_corner(sheet: Sheet, moving: np.ndarray, half: dict, crease, root: int,
     """The crease's meeting point with the spine (the flat fold between the tip's two layers)."""
     angles = sheet.settled_fold_angles()
     spine = [e for e, fs in sheet.edge_faces.items() if len(fs) == 2 and moving[fs[0]] and moving[fs[1]]
-             and half[fs[0]] != half[fs[1]] and abs(abs(angles[e]) - FLAT) < 1e-6]
+             and half[fs[0]] != half[fs[1]] and abs(abs(angles[e]) - FLAT) < SEAM_DEG]
     if not spine:
         raise FoldError(f"{what}: the tip has no folded edge between its layers; a reverse fold needs a flap with a spine")
     i, j = spine[0]

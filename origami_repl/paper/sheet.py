@@ -18,6 +18,7 @@ import numpy as np
 from . import angles_jit, vec
 from .bounded import remember
 from .geometry import TOL, newell_normal
+from .tolerances import SEAM_DEG
 
 # Edge kinds as the FOLD format spells them: Boundary, Mountain, Valley, Flat (a remembered
 # crease lying unfolded) and Unassigned (a split through a face that was never folded).
@@ -142,7 +143,7 @@ class Sheet:
     def _settled_fold_angles(self) -> Mapping[tuple[int, int], float]:
         out = self.fold_angles()
         for e, a in out.items():
-            if abs(abs(a) - 180.0) < 1e-6:
+            if abs(abs(a) - 180.0) < SEAM_DEG:
                 f, g = self.edge_faces[e]
                 s = float(self.layer[f] + self.layer[g])
                 if s != 0.0:
@@ -169,7 +170,7 @@ class Sheet:
         if len(fs) == 1:
             return BOUNDARY
         a = self._settled_fold_angles[e] if angle is None else angle
-        if abs(a) > 1e-6:
+        if abs(a) > SEAM_DEG:
             return VALLEY if a > 0 else MOUNTAIN
         return FLAT if e in self.creases else UNCREASED
 
@@ -244,16 +245,13 @@ def _unit_normal(xyz: np.ndarray) -> np.ndarray:
     return n / vec.norm(n)
 
 
-SEAM_DEG = 1e-6  # fold angles this close to 0 or to +-180 degrees read exactly 0 and +180
-
-
 def canonical_angles(deg: np.ndarray) -> np.ndarray:
     """Fold angles (degrees, from arctan2) with the two readings rounding decides made
     canonical: within SEAM_DEG of +-180 (two faces folded flat onto each other, where the sine
     is a rounding residue or a signed zero, and atan2 gives +180 or -180 by its sign) they read
-    +180.0, and within SEAM_DEG of 0 (an unfolded edge) +0.0. SEAM_DEG is the engine's own
-    "folded flat" and "not folded" tolerance (settled_fold_angles, edge_kind, Maekawa's count
-    all use 1e-6 degrees), so these readings change nothing those decide; a change of the
+    +180.0, and within SEAM_DEG of 0 (an unfolded edge) +0.0. SEAM_DEG (tolerances.py) is the
+    engine's own "folded flat" and "not folded" tolerance (settled_fold_angles, edge_kind,
+    Maekawa's count all use it), so these readings change nothing those decide; a change of the
     positions by 1e-12 of the sheet turns the normal of a face w units across by about
     1e-12 * size / w radians, inside the tolerance for any face wider than 1e-4 of the sheet,
     so neither reading can flip on it. A flat fold's sense is then not read off the angle at

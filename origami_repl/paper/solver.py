@@ -16,9 +16,12 @@ from dataclasses import dataclass
 
 import numpy as np
 
-from . import vec
+from . import tolerances, vec
 from ..errors import SolveError
 from .lazy_jit import lazy_kernel
+# Frozen into the compiled Newton as it compiles (tolerances_seen reports them; _build_kernel checks).
+from .tolerances import (DAMPING_FLOOR, DAMPING_GUARD, DAMPING_START, GRID_HIT, GRID_ROUND, JUMP_SLACK, NEWTON_TOL,
+                         SOLVED_RESIDUAL)
 
 GRID = 64  # continuation points per step; fine enough that no frame is far from one
 MAX_ITER = 30  # Newton iterations per point of the path; quadratic convergence needs ~4-6
@@ -141,9 +144,23 @@ def _build_kernel(njit):
     """The Newton kernels compiled (or loaded from numba's cache beside this file): plain
     module functions, the helpers first (bound to the module globals _solve_blocks calls them
     through: numba freezes a global when it compiles the function that names it)."""
+    global tolerances_seen
     compile_ = njit(cache=True, nogil=True, error_model="numpy")
     globals().update({name + "_jit": compile_(globals()[name]) for name in _KERNEL_HELPERS})
+    tolerances_seen = compile_(_tolerances_seen)
+    if tolerances_seen() != tolerances.kernel_tolerances():
+        # numba's cache keys on this file, not on tolerances.py: the numpy Newton stays.
+        raise RuntimeError("the compiled Newton was built with other tolerances than tolerances.py (a stale "
+                           "cache in origami_repl/paper/__pycache__: delete its solver.*.nbi and *.nbc files)")
     return compile_(_solve_blocks)
+
+
+def _tolerances_seen():
+    """The tolerances as the compiled Newton has them (tolerances.KERNEL_TOLERANCES' order)."""
+    return (DAMPING_START, DAMPING_FLOOR, DAMPING_GUARD)
+
+
+tolerances_seen = None  # _tolerances_seen compiled along with the kernel
 
 
 _compiled = lazy_kernel(_build_kernel, "The compiled Newton (numba), or None.")
@@ -323,16 +340,16 @@ def _solve_blocks(x, a, b, d, solved, comp_start, comp_members, comp_of, local, 
     for f in range(F):
         pos = x[f]
         _residuals_jit(pos, a, b, scale, r)
-        lam = 1e-6
+        lam = DAMPING_START
         iterations[f] = 0
         for it in range(1, max_iter + 1):
             _assemble_jit(pos, a, b, scale, r, comp_start, comp_members, local, row_start, rows, block_off, diff, work, g)
             trace = _trace_jit(work, solved, comp_of, comp_start, local, block_off)
-            damp = lam * (trace / (3 * k) + 1e-30)
+            damp = lam * (trace / (3 * k) + DAMPING_GUARD)
             if not _block_steps_jit(work, g, damp, comp_start, comp_members, block_off, rhs_buf, step):
                 return False
             if _try_step_jit(pos, step, solved, a, b, scale, trial, r, r_new):
-                lam = max(lam * 0.1, 1e-15)
+                lam = max(lam * 0.1, DAMPING_FLOOR)
             else:
                 lam = lam * 10.0
             iterations[f] = it
@@ -345,7 +362,7 @@ def _solve_blocks(x, a, b, d, solved, comp_start, comp_members, comp_of, local, 
 
 
 def newton_batch(x: np.ndarray, c: Constraints,
-                 tol: float = 1e-13) -> tuple[np.ndarray, np.ndarray, np.ndarray]:
+                 tol: float = NEWTON_TOL) -> tuple[np.ndarray, np.ndarray, np.ndarray]:
     """`newton` for F independent systems at once: (F, 3, n) starts -> (F, 3, n) solutions,
     iterations (F,), residuals (F,) (largest relative distance error, as SolveStats).
 
@@ -369,7 +386,7 @@ def newton_batch(x: np.ndarray, c: Constraints,
         x = start  # a singular block: numpy's solve says what happens
     k, m = plan.k, plan.m
     scale = c.d**2
-    lam = np.full(F, 1e-6)
+    lam = np.full(F, DAMPING_START)
     r = _residual(x, c) / scale
     iterations = np.zeros(F, dtype=int)
     done = np.zeros(F, dtype=bool)
@@ -394,7 +411,7 @@ def newton_batch(x: np.ndarray, c: Constraints,
         trace = jtj[:, 0, 0].copy()
         for i in range(1, 3 * k):  # the diagonal summed in order, elementwise
             trace += jtj[:, i, i]
-        damp = la * (trace / (3 * k) + 1e-30)
+        damp = la * (trace / (3 * k) + DAMPING_GUARD)
         # _gauss's elimination (vec.solve takes its steps in its order): on the block diagonal
         # J^T J it does what _gauss does block by block, so both paths give the same step.
         step = vec.solve(jtj + damp[:, None, None] * plan.eye, -g)
@@ -404,7 +421,7 @@ def newton_batch(x: np.ndarray, c: Constraints,
         better = _batch_dot(r_new, r_new) < _batch_dot(ra, ra)
         x[act[better]] = trial[better]
         r[act[better]] = r_new[better]
-        lam[act] = np.where(better, np.maximum(la * 0.1, 1e-15), la * 10.0)
+        lam[act] = np.where(better, np.maximum(la * 0.1, DAMPING_FLOOR), la * 10.0)
         iterations[act] = it
         done[act] = np.abs(r[act]).max(axis=1) < tol
     return x, iterations, _relative_batch(x, c)
@@ -427,7 +444,7 @@ def _int_arrays(c: Constraints) -> tuple:
     return arrays
 
 
-def newton(x: np.ndarray, c: Constraints, tol: float = 1e-13) -> tuple[np.ndarray, SolveStats]:
+def newton(x: np.ndarray, c: Constraints, tol: float = NEWTON_TOL) -> tuple[np.ndarray, SolveStats]:
     """Solve the solved columns of (3, n) positions `x` in place of a copy; others are known.
 
     Levenberg-Marquardt damped Gauss-Newton on r_j = |x_a - x_b|^2 - d^2, with the damping
@@ -528,7 +545,7 @@ class CompoundPath:
                 y = guesses[i].copy()
                 y[:, c.solved] = 2 * prev - before
                 y, stats_y = newton(y, c)
-                if stats_y.residual <= stats.residual or stats.residual > 1e-10:
+                if stats_y.residual <= stats.residual or stats.residual > SOLVED_RESIDUAL:
                     x, stats = y, stats_y
             self._check(stats, self.grid_t[i], x)
             self.worst = max(self.worst, stats.residual)
@@ -540,7 +557,7 @@ class CompoundPath:
         c = self.constraints
         seed_move = vec.lnorm(guesses[i][:, c.solved] - guesses[i - 1][:, c.solved], axis=0)
         move = vec.lnorm(b - a, axis=0)
-        return bool(np.any(move > 3.0 * seed_move + 1e-3 * (1.0 + np.abs(a).max())))
+        return bool(np.any(move > 3.0 * seed_move + JUMP_SLACK * (1.0 + np.abs(a).max())))
 
     def _jumps_batch(self, a: np.ndarray, b: np.ndarray, guesses: np.ndarray,
                      idx: np.ndarray) -> np.ndarray:
@@ -549,7 +566,7 @@ class CompoundPath:
         seeds = guesses[:, :, c.solved]
         seed_move = vec.lnorm(seeds[idx] - seeds[idx - 1], axis=1)
         move = vec.lnorm(b - a, axis=1)
-        slack = 1e-3 * (1.0 + np.abs(a).max(axis=(1, 2)))
+        slack = JUMP_SLACK * (1.0 + np.abs(a).max(axis=(1, 2)))
         return np.any(move > 3.0 * seed_move + slack[:, None], axis=1)
 
     def _continuous(self, path: np.ndarray, guesses: np.ndarray, grid: int) -> None:
@@ -568,7 +585,7 @@ class CompoundPath:
                 )
 
     def _check(self, stats: SolveStats, t: float, x: np.ndarray) -> None:
-        if stats.residual <= 1e-10:
+        if stats.residual <= SOLVED_RESIDUAL:
             return
         c = self.constraints
         diff = x[:, c.a] - x[:, c.b]
@@ -594,8 +611,8 @@ class CompoundPath:
         t = np.asarray(t, dtype=float)
         polish = []
         for i, ti in enumerate(t):
-            g = min(int(np.floor(ti * (len(self.grid_t) - 1) + 1e-12)), len(self.grid_t) - 1)
-            if abs(self.grid_t[g] - ti) < 1e-15:
+            g = min(int(np.floor(ti * (len(self.grid_t) - 1) + GRID_ROUND)), len(self.grid_t) - 1)
+            if abs(self.grid_t[g] - ti) < GRID_HIT:
                 out[i][:, c.solved] = self.path[g]
                 continue
             # Predict by the secant through the grid points around t, then polish.

@@ -40,6 +40,7 @@ from .reverse_bend import bent_reverse
 from .reverse_path import check_layers_told, check_reverse_sense, flap_corner, reverse_keys, wrong_sense
 from .sheet import Sheet, _dots, edge_key
 from .split import split_faces
+from .tolerances import ON_LINE, SEAM_DEG
 
 FLAT = 180.0
 
@@ -47,10 +48,10 @@ FLAT = 180.0
 def _touching_span(sheet: Sheet, crease, span) -> np.ndarray:
     """bool (f,): faces with an edge on the crease line between the two points of `span` (3,)
     each: the flap the crease is drawn across, not every flap its line runs on into."""
-    on_line = crease.distance(sheet.positions) <= sheet.eps * 10
+    on_line = crease.distance(sheet.positions) <= sheet.eps * ON_LINE
     along = vec.mm(crease.direction, sheet.positions - crease.origin[:, None])
     lo, hi = sorted(float(vec.mm(crease.direction, x - crease.origin)) for x in span)
-    tol = sheet.eps * 10
+    tol = sheet.eps * ON_LINE
     inside = (along >= lo - tol) & (along <= hi + tol)
     out = np.zeros(sheet.face_count, dtype=bool)
     for (i, j), fs in sheet.edge_faces.items():
@@ -74,7 +75,7 @@ def _split_flap(sheet: Sheet, origin, cut_normal, crease, what: str, span=None):
     result = split_faces(sheet, origin, cut_normal, only=keys)
     start = result.sheet
     moving = np.array([int(o) in keys and int(s) > 0 for o, s in zip(result.origin, result.side)])
-    on_line = crease.distance(start.positions) <= start.eps * 10
+    on_line = crease.distance(start.positions) <= start.eps * ON_LINE
     for (i, j), fs in start.edge_faces.items():
         if len(fs) == 2 and moving[fs[0]] != moving[fs[1]] and not (on_line[i] and on_line[j]):
             raise FoldError(
@@ -158,7 +159,7 @@ def _reverse_flap(sheet: Sheet, points, a: str, b: str, inside: bool, what: str)
         if len(fs) != 2:
             continue
         m0, m1 = moving[fs[0]], moving[fs[1]]
-        if m0 and m1 and abs(angles[e]) > 1e-6:
+        if m0 and m1 and abs(angles[e]) > SEAM_DEG:
             if half[fs[0]] != half[fs[1]]:
                 final[e] = -angles[e]  # the spine: the halves' tips pass each other, it changes sense
                 opened[e] = 0.0
@@ -190,7 +191,7 @@ def _reverse_flap(sheet: Sheet, points, a: str, b: str, inside: bool, what: str)
 
 def _is_flat_fold(angle: float) -> bool:
     """The edge is folded flat (a fold angle of +-180 degrees)."""
-    return abs(abs(angle) - FLAT) < 1e-6
+    return abs(abs(angle) - FLAT) < SEAM_DEG
 
 
 def _check_sense(flap: _ReverseFlap, name: str) -> None:
@@ -343,7 +344,7 @@ def _book_opening(start: Sheet, moving, half, on_line, angles, root: int, what: 
     x0 = start.positions[:, i]
     d = unit(start.positions[:, j] - x0)
     rel = start.positions - x0[:, None]
-    on_spine = vec.lnorm(rel - np.outer(d, vec.mm(d, rel)), axis=0) <= start.eps * 10
+    on_spine = vec.lnorm(rel - np.outer(d, vec.mm(d, rel)), axis=0) <= start.eps * ON_LINE
     hinge = {e for e, fs in start.edge_faces.items() if len(fs) == 2 and on_spine[e[0]] and on_spine[e[1]]
              and _is_flat_fold(angles[e])}
     neighbours: dict[int, list[int]] = {}
@@ -371,7 +372,7 @@ def _book_opening(start: Sheet, moving, half, on_line, angles, root: int, what: 
     n = start.face_normals[root]
     across = vec.mm(np.cross(n, d), rel)
     turning = sorted({v for f in np.flatnonzero(~held) for v in start.faces[f]})
-    if across[turning].min() < -start.eps * 10 and across[turning].max() > start.eps * 10:
+    if across[turning].min() < -start.eps * ON_LINE and across[turning].max() > start.eps * ON_LINE:
         raise _WrappedSpine(
             f"{what}: the flap's spine runs on through the model, whose layers wrap that line on both sides; "
             "rigid paper cannot open there to let the tip through"
@@ -455,7 +456,7 @@ def _flat_layer(sheet: Sheet, seed: int) -> np.ndarray:
         out[f] = True
         for e in zip(sheet.faces[f], sheet.faces[f][1:] + sheet.faces[f][:1]):
             fs = sheet.edge_faces[edge_key(*e)]
-            if len(fs) == 2 and abs(angles[edge_key(*e)]) < 1e-6:
+            if len(fs) == 2 and abs(angles[edge_key(*e)]) < SEAM_DEG:
                 stack.extend(g for g in fs if not out[g])
     return out
 
@@ -483,7 +484,7 @@ def squash_fold(sheet: Sheet, points: Mapping[str, PaperPoint], p: str, q: str, 
     xp, xq = position(sheet, lookup(points, p)), position(sheet, lookup(points, q))
     vp = vertex_of(sheet, points, p)
     angles = sheet.settled_fold_angles()
-    spines = [e for e in sheet.edge_faces if vp in e and len(sheet.edge_faces[e]) == 2 and abs(abs(angles[e]) - FLAT) < 1e-6]
+    spines = [e for e in sheet.edge_faces if vp in e and len(sheet.edge_faces[e]) == 2 and abs(abs(angles[e]) - FLAT) < SEAM_DEG]
     if len(spines) != 1:
         raise FoldError(f"{what}: {p} must be the end of a flap's folded edge (its spine)", subject=p)
     (spine,) = spines
@@ -512,14 +513,14 @@ def squash_fold(sheet: Sheet, points: Mapping[str, PaperPoint], p: str, q: str, 
     w1_low = _wedge(start, low_layer, c, rs, rb, g)
     ang = start.settled_fold_angles()
     normals = start.face_normals
-    on = lambda e, ray: all(vec.lnorm(np.cross(start.positions[:, v] - c, ray)) <= start.eps * 10 and vec.mm(start.positions[:, v] - c, ray) >= -start.eps for v in e)
+    on = lambda e, ray: all(vec.lnorm(np.cross(start.positions[:, v] - c, ray)) <= start.eps * ON_LINE and vec.mm(start.positions[:, v] - c, ray) >= -start.eps for v in e)
     final: dict = {}
     b_up = []
     for e, fs in start.edge_faces.items():
         if len(fs) != 2:
             continue
         f0, f1 = fs
-        if on(e, rs) and abs(abs(ang[e]) - FLAT) < 1e-6 and {bool(up_layer[f0]), bool(up_layer[f1])} == {True, False}:
+        if on(e, rs) and abs(abs(ang[e]) - FLAT) < SEAM_DEG and {bool(up_layer[f0]), bool(up_layer[f1])} == {True, False}:
             final[e] = 0.0  # the spine opens
         elif on(e, rb) and low_layer[f0] and low_layer[f1] and w1_low[f0] != w1_low[f1]:
             still = f0 if not w1_low[f0] else f1
@@ -527,7 +528,7 @@ def squash_fold(sheet: Sheet, points: Mapping[str, PaperPoint], p: str, q: str, 
         elif on(e, rh) and up_layer[f0] and up_layer[f1] and w2_up[f0] != w2_up[f1]:
             still = f0 if not w2_up[f0] else f1
             final[e] = FLAT if vec.mm(normals[still], u) > 0 else -FLAT
-        elif on(e, rh) and w2_up[f0] != w2_up[f1] and abs(abs(ang[e]) - FLAT) < 1e-6:
+        elif on(e, rh) and w2_up[f0] != w2_up[f1] and abs(abs(ang[e]) - FLAT) < SEAM_DEG:
             # The flap is hinged here (it was folded over along h): its upper layer's wedge
             # turns back over the hinge and lies flat beside the paper it was folded from.
             final[e] = 0.0
@@ -536,11 +537,11 @@ def squash_fold(sheet: Sheet, points: Mapping[str, PaperPoint], p: str, q: str, 
     if not b_up or not any(v == 0.0 for v in final.values()):
         raise FoldError(f"{what}: the creases do not cross the flap's two layers")
     # The upper layer's bisector crease takes the sense that lets the creases at C lie flat.
-    vc = [v for v in range(start.vertex_count) if vec.lnorm(start.positions[:, v] - c) <= start.eps * 10]
+    vc = [v for v in range(start.vertex_count) if vec.lnorm(start.positions[:, v] - c) <= start.eps * ON_LINE]
     for sense in (FLAT, -FLAT):
         trial = {**final, **{e: sense for e in b_up}}
         merged = {**ang, **trial}
-        at_c = [a for e, a in merged.items() if vc and vc[0] in e and abs(abs(a) - FLAT) < 1e-6]
+        at_c = [a for e, a in merged.items() if vc and vc[0] in e and abs(abs(a) - FLAT) < SEAM_DEG]
         if abs(sum(1 for a in at_c if a > 0) - sum(1 for a in at_c if a < 0)) == 2:
             final = trial
             break
@@ -583,7 +584,7 @@ def _split_ray(sheet: Sheet, c, ray, g, layer: np.ndarray) -> Sheet:
     only = set()
     for f in np.flatnonzero(layer):
         ahead = [vec.mm(sheet.positions[:, v] - c, ray) for v in sheet.faces[f]]
-        if min(ahead) >= -sheet.eps * 10:
+        if min(ahead) >= -sheet.eps * ON_LINE:
             only.add(int(f))
     return split_faces(sheet, c, normal, only=only).sheet
 
@@ -662,19 +663,19 @@ def petal_fold(sheet: Sheet, points: Mapping[str, PaperPoint], corner: str, p: s
     front = _flat_layer(sheet, front_face)
     angles = sheet.settled_fold_angles()
     npq = _in_plane_normal(g, xp, xq, xb)
-    if vec.mm(xb - xp, npq) <= sheet.eps * 10:
+    if vec.mm(xb - xp, npq) <= sheet.eps * ON_LINE:
         raise FoldError(f"{what}: {corner} must lie beyond the crease {p}{q}", subject=corner)
 
     def side_layer(x: np.ndarray, name: str) -> np.ndarray:
         # The layer behind the front one across its folded edge through x, on B's side of PQ.
         for e, fs in sheet.edge_faces.items():
-            if len(fs) != 2 or abs(abs(angles[e]) - FLAT) > 1e-6 or front[fs[0]] == front[fs[1]]:
+            if len(fs) != 2 or abs(abs(angles[e]) - FLAT) > SEAM_DEG or front[fs[0]] == front[fs[1]]:
                 continue
             a, b = sheet.positions[:, e[0]], sheet.positions[:, e[1]]
             d = b - a
             t = float(vec.mm(x - a, d)) / float(vec.mm(d, d))
-            if -1e-9 <= t <= 1 + 1e-9 and vec.lnorm(a + t * d - x) <= sheet.eps * 10:
-                if max(vec.mm(a - xp, npq), vec.mm(b - xp, npq)) > sheet.eps * 10:
+            if -1e-9 <= t <= 1 + 1e-9 and vec.lnorm(a + t * d - x) <= sheet.eps * ON_LINE:
+                if max(vec.mm(a - xp, npq), vec.mm(b - xp, npq)) > sheet.eps * ON_LINE:
                     other = fs[0] if not front[fs[0]] else fs[1]
                     return _flat_layer(sheet, other)
         raise FoldError(f"{what}: {name} must lie on a folded edge of the flap with B", subject=name)
@@ -694,9 +695,9 @@ def petal_fold(sheet: Sheet, points: Mapping[str, PaperPoint], corner: str, p: s
     start = _merge_coincident(start)
     centre = np.array([start.positions[:, list(c)].mean(axis=1) for c in start.faces])
     in_front, in_p, in_q = front[origin_of], side_p[origin_of], side_q[origin_of]
-    beyond = vec.mm(centre - xp, npq) > sheet.eps * 10
-    out_p = vec.mm(centre - xp, _in_plane_normal(g, xp, xb, 2 * xp - xq)) > sheet.eps * 10
-    out_q = vec.mm(centre - xq, _in_plane_normal(g, xq, xb, 2 * xq - xp)) > sheet.eps * 10
+    beyond = vec.mm(centre - xp, npq) > sheet.eps * ON_LINE
+    out_p = vec.mm(centre - xp, _in_plane_normal(g, xp, xb, 2 * xp - xq)) > sheet.eps * ON_LINE
+    out_q = vec.mm(centre - xq, _in_plane_normal(g, xq, xb, 2 * xq - xp)) > sheet.eps * ON_LINE
     petal = in_front & beyond & ~out_p & ~out_q
     wing_p, wing_q = in_front & beyond & out_p, in_front & beyond & out_q
     leg_p, leg_q = in_p & out_p, in_q & out_q
@@ -734,7 +735,7 @@ def petal_fold(sheet: Sheet, points: Mapping[str, PaperPoint], corner: str, p: s
     for pose in _petal_poses(start, g, xp, xq, xb, petal, ids[0], (wing_p, leg_p, xp, ids[1]), (wing_q, leg_q, xq, ids[2])):
         key = start.fold_angles(pose)
         # A fold lying flat reads as +-180 either way: one the petal leaves alone keeps its sense.
-        keys.append({e: (now[e] if abs(abs(a) - FLAT) < 1e-6 and abs(abs(now[e]) - FLAT) < 1e-6 else a) for e, a in key.items()})
+        keys.append({e: (now[e] if abs(abs(a) - FLAT) < SEAM_DEG and abs(abs(now[e]) - FLAT) < SEAM_DEG else a) for e, a in key.items()})
     step = keyed_fold(start, points, keys + [final], root, frames, text, "petal", what)
     step.info.update(crease=f"{p}{q}")
     return step
@@ -828,7 +829,7 @@ def _petal_poses(sheet: Sheet, g, xp, xq, xb, petal, vb: int, *sides) -> list[np
     for wing, leg, x, vp in sides:
         shared = set(verts(wing)) & set(verts(leg))
         ve = max(shared - {vp}, key=lambda v: vec.lnorm(pos0[:, v] - x))
-        corner = [v for v in verts(leg) if v != vp and vec.lnorm(np.cross(pos0[:, v] - x, xb - x)) <= sheet.eps * 10 and v != ve]
+        corner = [v for v in verts(leg) if v != vp and vec.lnorm(np.cross(pos0[:, v] - x, xb - x)) <= sheet.eps * ON_LINE and v != ve]
         va = max(corner, key=lambda v: vec.lnorm(pos0[:, v] - x))
         dist = np.array([vec.lnorm(sheet.paper[ve] - sheet.paper[w]) for w in (vp, vb, va)])
         centres = np.repeat(pos0[:, [vp, vb, va]].T[None], len(steps), axis=0)

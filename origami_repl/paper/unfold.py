@@ -17,6 +17,7 @@ from .folds import Crease, turn_faces
 from .geometry import point_in_convex, unit
 from .motion import Step
 from .sheet import Sheet, signed_fold_angle
+from .tolerances import ON_LINE, SEAM_DEG
 
 
 def _on_paper_segment(paper: np.ndarray, a: np.ndarray, b: np.ndarray, eps: float) -> np.ndarray:
@@ -32,7 +33,7 @@ def unfold_step(sheet: Sheet, fold: Step, number: int, frames: int, text: str) -
     region = fold.info.get("moving_region")
     if fold.kind != "fold" or not edges or region is None:
         raise FoldError(f"step {number} is not a fold; only folds can be unfolded", subject=str(number))
-    eps = sheet.eps * 10
+    eps = sheet.eps * ON_LINE
     a, b = sheet.paper[edges[0][0]], sheet.paper[edges[0][1]]
     on_crease = _on_paper_segment(sheet.paper, a, b, eps)
     pts = sheet.positions[:, on_crease]
@@ -87,7 +88,7 @@ def unfold_step(sheet: Sheet, fold: Step, number: int, frames: int, text: str) -
         angle = sign * np.radians(abs(angles[0]))
         step = turn_faces(sheet, moving, crease, cut, angle, frames, text, kind="unfold")
         e, (f, g) = hinge[0]
-        if abs(signed_fold_angle(step.end.positions, sheet.faces[f], sheet.faces[g], e)) < 1e-6:
+        if abs(signed_fold_angle(step.end.positions, sheet.faces[f], sheet.faces[g], e)) < SEAM_DEG:
             step.info.update(unfolds=number)
             return _keep_senses(sheet, step)
     raise FoldError(f"step {number} cannot be unfolded here", subject=str(number))
