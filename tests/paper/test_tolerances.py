@@ -6,7 +6,7 @@ does not notice a change in another module, so the Newton kernel reports what it
 
 from __future__ import annotations
 
-import ast
+import re
 from pathlib import Path
 
 import pytest
@@ -49,15 +49,10 @@ def test_the_values_are_the_ones_the_engine_always_had():
 
 
 def test_no_paper_module_defines_a_tolerance_again():
-    """Each name in tolerances.py is assigned there and nowhere else in the paper package."""
-    shared = {n for n in vars(tolerances) if n.isupper()}
-    again = []
-    for path in sorted(PAPER.glob("*.py")):
-        if path.name == "tolerances.py":
-            continue
-        for node in ast.parse(path.read_text(encoding="utf-8")).body:
-            targets = node.targets if isinstance(node, ast.Assign) else [node.target] if isinstance(node, ast.AnnAssign) else []
-            for target in targets:
-                if isinstance(target, ast.Name) and target.id in shared:
-                    again.append(f"{path.name}:{node.lineno} {target.id}")
+    """Each name in tolerances.py is assigned there and nowhere else in the paper package (at
+    a module's top level, where a shared threshold would be kept)."""
+    shared = sorted(n for n in vars(tolerances) if n.isupper())
+    assigned = re.compile(rf"^({'|'.join(shared)})\s*(:[^=]*)?=[^=]", re.MULTILINE)
+    again = [f"{path.name} {m.group(1)}" for path in sorted(PAPER.glob("*.py")) if path.name != "tolerances.py"
+             for m in assigned.finditer(path.read_text(encoding="utf-8"))]
     assert again == []
