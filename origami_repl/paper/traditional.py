@@ -23,7 +23,7 @@ from __future__ import annotations
 
 from dataclasses import dataclass
 from functools import cached_property
-from typing import Mapping
+from typing import Mapping, NamedTuple
 
 import numpy as np
 
@@ -641,18 +641,40 @@ def _in_plane_normal(g: np.ndarray, a: np.ndarray, b: np.ndarray, toward: np.nda
     return n if vec.mm(toward - a, n) > 0 else -n
 
 
-def petal_fold(sheet: Sheet, points: Mapping[str, PaperPoint], corner: str, p: str, q: str, frames: int, text: str = "") -> Step:
-    """`petal B P Q`: the petal fold of the front flap whose bottom corner is B (a preliminary
-    base's front layer): B is lifted up over the crease PQ while the flap's sides come in along
-    the creases PB and QB and the side corners meet on the middle line. P and Q lie on the flap's
-    two folded edges; in the layer behind each side the crease runs from P (or Q) to the corner
-    lying under B, and the part of that layer beyond it comes forward with the side.
+class _PetalFlap(NamedTuple):
+    """The front flap a petal fold is made on: the viewer's side g of its layers, the front
+    layer and the layers behind it at P and Q (bool (f,) each), the places of B, P and Q, and
+    npq, the in-plane normal of PQ toward B."""
 
-    Where the flap ends: the petal (triangle PBQ of the front layer) turned over about PQ, B on
-    the far side of it; each side triangle of the front layer on top of the petal, its raw edge on
-    the middle line; the folded edge between P and the side corner opened flat; the side layer's
-    part beyond the crease from P folded forward onto the rest of that layer."""
-    what = f"the petal fold of {corner} along {p}{q}"
+    g: np.ndarray
+    front: np.ndarray
+    side_p: np.ndarray
+    side_q: np.ndarray
+    xb: np.ndarray
+    xp: np.ndarray
+    xq: np.ndarray
+    npq: np.ndarray
+
+
+class _PetalParts(NamedTuple):
+    """The cut flap's faces by the part of the petal fold they belong to (bool (f,) each)."""
+
+    in_front: np.ndarray  # the front layer
+    beyond: np.ndarray  # beyond PQ, on B's side
+    in_p: np.ndarray  # the layer behind at P
+    out_p: np.ndarray  # beyond the crease PB, away from Q
+    in_q: np.ndarray
+    out_q: np.ndarray
+    petal: np.ndarray  # triangle PBQ of the front layer
+    wing_p: np.ndarray  # the front layer's side beyond PB
+    wing_q: np.ndarray
+    leg_p: np.ndarray  # the layer behind's part beyond PB
+    leg_q: np.ndarray
+
+
+def _petal_flap(sheet: Sheet, points, corner: str, p: str, q: str, what: str) -> _PetalFlap:
+    """Find the flap whose bottom corner is B, its front layer and the layers behind it at P
+    and Q; refused unless B lies beyond PQ and P, Q lie on the flap's folded edges."""
     xb = position(sheet, lookup(points, corner))
     xp, xq = position(sheet, lookup(points, p)), position(sheet, lookup(points, q))
     vb = vertex_of(sheet, points, corner)
@@ -665,22 +687,30 @@ def petal_fold(sheet: Sheet, points: Mapping[str, PaperPoint], corner: str, p: s
     npq = _in_plane_normal(g, xp, xq, xb)
     if vec.mm(xb - xp, npq) <= sheet.eps * ON_LINE:
         raise FoldError(f"{what}: {corner} must lie beyond the crease {p}{q}", subject=corner)
+    side_p = _side_layer(sheet, front, angles, xp, xp, npq, p, what)
+    side_q = _side_layer(sheet, front, angles, xq, xp, npq, q, what)
+    return _PetalFlap(g, front, side_p, side_q, xb, xp, xq, npq)
 
-    def side_layer(x: np.ndarray, name: str) -> np.ndarray:
-        # The layer behind the front one across its folded edge through x, on B's side of PQ.
-        for e, fs in sheet.edge_faces.items():
-            if len(fs) != 2 or abs(abs(angles[e]) - FLAT) > SEAM_DEG or front[fs[0]] == front[fs[1]]:
-                continue
-            a, b = sheet.positions[:, e[0]], sheet.positions[:, e[1]]
-            d = b - a
-            t = float(vec.mm(x - a, d)) / float(vec.mm(d, d))
-            if -1e-9 <= t <= 1 + 1e-9 and vec.lnorm(a + t * d - x) <= sheet.eps * ON_LINE:
-                if max(vec.mm(a - xp, npq), vec.mm(b - xp, npq)) > sheet.eps * ON_LINE:
-                    other = fs[0] if not front[fs[0]] else fs[1]
-                    return _flat_layer(sheet, other)
-        raise FoldError(f"{what}: {name} must lie on a folded edge of the flap with B", subject=name)
 
-    side_p, side_q = side_layer(xp, p), side_layer(xq, q)
+def _side_layer(sheet: Sheet, front, angles, x: np.ndarray, xp, npq, name: str, what: str) -> np.ndarray:
+    """The layer behind the front one across its folded edge through x, on B's side of PQ."""
+    for e, fs in sheet.edge_faces.items():
+        if len(fs) != 2 or abs(abs(angles[e]) - FLAT) > SEAM_DEG or front[fs[0]] == front[fs[1]]:
+            continue
+        a, b = sheet.positions[:, e[0]], sheet.positions[:, e[1]]
+        d = b - a
+        t = float(vec.mm(x - a, d)) / float(vec.mm(d, d))
+        if -1e-9 <= t <= 1 + 1e-9 and vec.lnorm(a + t * d - x) <= sheet.eps * ON_LINE:
+            if max(vec.mm(a - xp, npq), vec.mm(b - xp, npq)) > sheet.eps * ON_LINE:
+                other = fs[0] if not front[fs[0]] else fs[1]
+                return _flat_layer(sheet, other)
+    raise FoldError(f"{what}: {name} must lie on a folded edge of the flap with B", subject=name)
+
+
+def _cut_petal(sheet: Sheet, flap: _PetalFlap) -> tuple[Sheet, _PetalParts]:
+    """Split the front layer along PQ, PB and QB and the layers behind along PB and QB, merge
+    the vertices that land together, and sort the faces into the fold's parts."""
+    g, xp, xq, xb = flap.g, flap.xp, flap.xq, flap.xb
     start = sheet
     origin_of = np.arange(sheet.face_count)
 
@@ -690,25 +720,35 @@ def petal_fold(sheet: Sheet, points: Mapping[str, PaperPoint], corner: str, p: s
         res = split_faces(s, a, normal, only=only)
         return res.sheet, orig[res.origin]
 
+    front, side_p, side_q = flap.front, flap.side_p, flap.side_q
     for layer_old, a, b in ((front, xp, xq), (front, xp, xb), (front, xq, xb), (side_p, xp, xb), (side_q, xq, xb)):
         start, origin_of = split(start, origin_of, layer_old, a, b)
     start = _merge_coincident(start)
     centre = np.array([start.positions[:, list(c)].mean(axis=1) for c in start.faces])
     in_front, in_p, in_q = front[origin_of], side_p[origin_of], side_q[origin_of]
-    beyond = vec.mm(centre - xp, npq) > sheet.eps * ON_LINE
+    beyond = vec.mm(centre - xp, flap.npq) > sheet.eps * ON_LINE
     out_p = vec.mm(centre - xp, _in_plane_normal(g, xp, xb, 2 * xp - xq)) > sheet.eps * ON_LINE
     out_q = vec.mm(centre - xq, _in_plane_normal(g, xq, xb, 2 * xq - xp)) > sheet.eps * ON_LINE
     petal = in_front & beyond & ~out_p & ~out_q
     wing_p, wing_q = in_front & beyond & out_p, in_front & beyond & out_q
     leg_p, leg_q = in_p & out_p, in_q & out_q
+    return start, _PetalParts(in_front, beyond, in_p, out_p, in_q, out_q, petal, wing_p, wing_q, leg_p, leg_q)
+
+
+def _petal_targets(start: Sheet, parts: _PetalParts, g: np.ndarray, what: str) -> dict:
+    """The end's fold angles: the petal turned up about PQ, the sides on top of it, the folded
+    edges below P and Q opened flat, the layers behind come forward; refused unless the creases
+    cut the flap into a petal and two sides."""
     normals = start.face_normals
+    petal, wing_p, wing_q, leg_p, leg_q = parts.petal, parts.wing_p, parts.wing_q, parts.leg_p, parts.leg_q
+    in_p, out_p, in_q, out_q = parts.in_p, parts.out_p, parts.in_q, parts.out_q
     final: dict = {}
     for e, fs in start.edge_faces.items():
         if len(fs) != 2:
             continue
         f0, f1 = fs
         pair = lambda a, b: (a[f0] and b[f1]) or (a[f1] and b[f0])
-        rest = in_front & ~beyond
+        rest = parts.in_front & ~parts.beyond
         if pair(petal, rest):
             s = f0 if rest[f0] else f1
             final[e] = FLAT if vec.mm(normals[s], g) > 0 else -FLAT  # the petal turns up toward the viewer
@@ -722,20 +762,45 @@ def petal_fold(sheet: Sheet, points: Mapping[str, PaperPoint], corner: str, p: s
             final[e] = FLAT if vec.mm(normals[s], g) > 0 else -FLAT  # the layer behind comes forward
     if not petal.any() or not (wing_p.any() and wing_q.any() and leg_p.any() and leg_q.any()):
         raise FoldError(f"{what}: the creases do not cut the flap into a petal and two sides")
-    moving = petal | wing_p | wing_q | leg_p | leg_q
-    root = _root(start, ~moving)
-    # Rigid paper has one way there: the petal turns up about PQ and at P (and Q) the four
-    # creases round the folded pair OPQ|OAP flex as a spherical rhombus, the side corner found
-    # from its distances to P, B and the corner behind. Keys along that motion keep Newton on it.
+    return final
+
+
+def _petal_keys(start: Sheet, points, names: tuple[str, str, str], flap: _PetalFlap, parts: _PetalParts) -> list[dict]:
+    """The key fold angles along the one rigid way there: the petal turns up about PQ and at P
+    (and Q) the four creases round the folded pair OPQ|OAP flex as a spherical rhombus, the side
+    corner found from its distances to P, B and the corner behind. Keys along that motion keep
+    Newton on it."""
     now = start.settled_fold_angles()
     keys = []
     # The corners by their paper points, not their places: folded flat, several vertices lie at
     # B's place (the other flap's corners) and at P's (the other flap's crease ends).
-    ids = [vertex_of(start, points, n) for n in (corner, p, q)]
-    for pose in _petal_poses(start, g, xp, xq, xb, petal, ids[0], (wing_p, leg_p, xp, ids[1]), (wing_q, leg_q, xq, ids[2])):
+    ids = [vertex_of(start, points, n) for n in names]
+    for pose in _petal_poses(start, flap.g, flap.xp, flap.xq, flap.xb, parts.petal, ids[0],
+                             (parts.wing_p, parts.leg_p, flap.xp, ids[1]), (parts.wing_q, parts.leg_q, flap.xq, ids[2])):
         key = start.fold_angles(pose)
         # A fold lying flat reads as +-180 either way: one the petal leaves alone keeps its sense.
         keys.append({e: (now[e] if abs(abs(a) - FLAT) < SEAM_DEG and abs(abs(now[e]) - FLAT) < SEAM_DEG else a) for e, a in key.items()})
+    return keys
+
+
+def petal_fold(sheet: Sheet, points: Mapping[str, PaperPoint], corner: str, p: str, q: str, frames: int, text: str = "") -> Step:
+    """`petal B P Q`: the petal fold of the front flap whose bottom corner is B (a preliminary
+    base's front layer): B is lifted up over the crease PQ while the flap's sides come in along
+    the creases PB and QB and the side corners meet on the middle line. P and Q lie on the flap's
+    two folded edges; in the layer behind each side the crease runs from P (or Q) to the corner
+    lying under B, and the part of that layer beyond it comes forward with the side.
+
+    Where the flap ends: the petal (triangle PBQ of the front layer) turned over about PQ, B on
+    the far side of it; each side triangle of the front layer on top of the petal, its raw edge on
+    the middle line; the folded edge between P and the side corner opened flat; the side layer's
+    part beyond the crease from P folded forward onto the rest of that layer."""
+    what = f"the petal fold of {corner} along {p}{q}"
+    flap = _petal_flap(sheet, points, corner, p, q, what)
+    start, parts = _cut_petal(sheet, flap)
+    final = _petal_targets(start, parts, flap.g, what)
+    moving = parts.petal | parts.wing_p | parts.wing_q | parts.leg_p | parts.leg_q
+    root = _root(start, ~moving)
+    keys = _petal_keys(start, points, (corner, p, q), flap, parts)
     step = keyed_fold(start, points, keys + [final], root, frames, text, "petal", what)
     step.info.update(crease=f"{p}{q}")
     return step
