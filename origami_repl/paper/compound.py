@@ -90,8 +90,8 @@ def _arc(start: np.ndarray, end: np.ndarray, up: np.ndarray, t: np.ndarray) -> n
     return m[None] + c * (start - m)[None] + s * r * up[None]
 
 
-def compound_fold(sheet: Sheet, points: Mapping[str, PaperPoint], spec: CompoundSpec, frames: int, text: str = "") -> Step:
-    """The step of a compound fold; raises FoldError or SolveError and changes nothing if it can't."""
+def _claim_points(sheet: Sheet, points, spec: CompoundSpec) -> tuple[list[Turn], list[int]]:
+    """(the drives' turns, the solved vertices): each named point a vertex, given once only."""
     used: dict[int, str] = {}
 
     def claim(name: str) -> int:
@@ -113,59 +113,62 @@ def compound_fold(sheet: Sheet, points: Mapping[str, PaperPoint], spec: Compound
         v = claim(name)
         used[v] = "is solved"
         solved.append(v)
-    names = vertex_names(sheet, points)
-    start = sheet.positions
+    return turns, solved
 
-    def known(t: np.ndarray) -> np.ndarray:
-        out = np.repeat(start[None], len(t), axis=0)
-        for turn in turns:
-            r = rotation_matrices(turn.axis, turn.angles(t))
-            rel = out[:, :, turn.vertices] - turn.origin[None, :, None]
-            out[:, :, turn.vertices] = vec.mm(r, rel) + turn.origin[None, :, None]
+
+def _turned(start: np.ndarray, turns: list[Turn], t: np.ndarray) -> np.ndarray:
+    """(F, 3, n) positions at the fractions t with only the drives' points moved, by their turns."""
+    out = np.repeat(start[None], len(t), axis=0)
+    for turn in turns:
+        r = rotation_matrices(turn.axis, turn.angles(t))
+        rel = out[:, :, turn.vertices] - turn.origin[None, :, None]
+        out[:, :, turn.vertices] = vec.mm(r, rel) + turn.origin[None, :, None]
+    return out
+
+
+def _solved_path(sheet: Sheet, points, spec: CompoundSpec, solved: list[int], names: dict, known) -> CompoundPath:
+    """The solved points' path: their distances to every point sharing a face with them kept,
+    seeded on half circles from the start to where each ends (its `onto` point, else where its
+    drives would take it); refused for a point with fewer than three neighbours."""
+    start = sheet.positions
+    pairs = face_pairs(sheet)
+    sset = set(solved)
+    rows = [(a, b) for a, b in pairs.tolist() if a in sset or b in sset]
+    for v in solved:
+        k = sum(1 for a, b in rows if v in (a, b))
+        if k < 3:
+            raise FoldError(
+                f"point {names.get(v, v)} has only {k} neighbours; it needs three to be solved", subject=names.get(v)
+            )
+    a = np.array([r[0] for r in rows])
+    b = np.array([r[1] for r in rows])
+    d = vec.lnorm(sheet.paper[a] - sheet.paper[b], axis=1)
+    constraints = Constraints(a, b, d, np.array(solved))
+    up = np.array([0.0, 0.0, 1.0 if spec.sense == VALLEY_SENSE else -1.0])
+    onto = list(spec.onto) + [None] * (len(solved) - len(spec.onto))
+    end_known = known(np.array([1.0]))[0]
+    targets = {}
+    seeds = {}
+    for v, target in zip(solved, onto):
+        if target is not None:
+            targets[v] = position(sheet, lookup(points, target))
+            seeds[v] = targets[v]
+        else:
+            seeds[v] = end_known[:, v]
+
+    def seeded(t: np.ndarray) -> np.ndarray:
+        out = known(t)
+        for v in solved:
+            out[:, :, v] = _arc(start[:, v], seeds[v], up, t) if vec.lnorm(seeds[v] - start[:, v]) > sheet.eps else start[:, v]
         return out
 
-    path = None
-    targets = {}
-    if solved:
-        pairs = face_pairs(sheet)
-        sset = set(solved)
-        rows = [(a, b) for a, b in pairs.tolist() if a in sset or b in sset]
-        for v in solved:
-            k = sum(1 for a, b in rows if v in (a, b))
-            if k < 3:
-                raise FoldError(
-                    f"point {names.get(v, v)} has only {k} neighbours; it needs three to be solved", subject=names.get(v)
-                )
-        a = np.array([r[0] for r in rows])
-        b = np.array([r[1] for r in rows])
-        d = vec.lnorm(sheet.paper[a] - sheet.paper[b], axis=1)
-        constraints = Constraints(a, b, d, np.array(solved))
-        up = np.array([0.0, 0.0, 1.0 if spec.sense == VALLEY_SENSE else -1.0])
-        onto = list(spec.onto) + [None] * (len(solved) - len(spec.onto))
-        end_known = known(np.array([1.0]))[0]
-        seeds = {}
-        for v, target in zip(solved, onto):
-            if target is not None:
-                targets[v] = position(sheet, lookup(points, target))
-                seeds[v] = targets[v]
-            else:
-                seeds[v] = end_known[:, v]
+    end = np.stack([targets[v] for v in solved], axis=1) if len(targets) == len(solved) else None
+    return CompoundPath(start, seeded, constraints, names, end=end)
 
-        def seeded(t: np.ndarray) -> np.ndarray:
-            out = known(t)
-            for v in solved:
-                out[:, :, v] = _arc(start[:, v], seeds[v], up, t) if vec.lnorm(seeds[v] - start[:, v]) > sheet.eps else start[:, v]
-            return out
 
-        end = np.stack([targets[v] for v in solved], axis=1) if len(targets) == len(solved) else None
-        path = CompoundPath(start, seeded, constraints, names, end=end)
-
-    def solver(_a, posed, t):
-        return path.at(t, posed) if path is not None else posed
-
-    end_pos = solver(None, known(np.array([1.0])), np.array([1.0]))[0]
-    # Just before the end: which way each face arrives (layer order) and each crease's sense.
-    approach = solver(None, known(np.array([0.99])), np.array([0.99]))[0]
+def _end_state(sheet: Sheet, end_pos: np.ndarray, approach: np.ndarray) -> Sheet:
+    """The end's sheet: its layer order and each crease's sense read off `approach`, the
+    positions just before the end (which way each face arrives)."""
     layer = order_from_approach(sheet, end_pos, approach)
     creases = dict(sheet.creases)
     end_angles = sheet.fold_angles(end_pos)
@@ -174,7 +177,26 @@ def compound_fold(sheet: Sheet, points: Mapping[str, PaperPoint], spec: Compound
     for e, ang in end_angles.items():
         if abs(ang) > SEAM_DEG:
             creases[e] = "V" if near_end[e] > 0 else "M"
-    end = Sheet(sheet.size, sheet.paper, end_pos, sheet.faces, layer, creases)
+    return Sheet(sheet.size, sheet.paper, end_pos, sheet.faces, layer, creases)
+
+
+def compound_fold(sheet: Sheet, points: Mapping[str, PaperPoint], spec: CompoundSpec, frames: int, text: str = "") -> Step:
+    """The step of a compound fold; raises FoldError or SolveError and changes nothing if it can't."""
+    turns, solved = _claim_points(sheet, points, spec)
+    names = vertex_names(sheet, points)
+    start = sheet.positions
+
+    def known(t: np.ndarray) -> np.ndarray:
+        return _turned(start, turns, t)
+
+    path = _solved_path(sheet, points, spec, solved, names, known) if solved else None
+
+    def solver(_a, posed, t):
+        return path.at(t, posed) if path is not None else posed
+
+    end_pos = solver(None, known(np.array([1.0])), np.array([1.0]))[0]
+    approach = solver(None, known(np.array([0.99])), np.array([0.99]))[0]
+    end = _end_state(sheet, end_pos, approach)
     step = Step("compound", text, sheet, end, tuple(turns), frames, solver=solver if path is not None else None)
     rep = report(sheet, step.all_frames())
     step.info.update(isometry=rep, naive=not solved, names=names)
