@@ -32,7 +32,7 @@ from .motion import Step
 from .points import PaperPoint, faces_holding, lookup
 from .sheet import Sheet
 from .solver import CompoundPath, Constraints
-from .tolerances import ANGLE_CHANGE_DEG, ON_LINE, SEAM_DEG, STRETCH
+from .tolerances import ANGLE_CHANGE_DEG, APPROACH_LEG, ON_LINE, SEAM_DEG, STRETCH
 
 
 def crease_edges_on(sheet: Sheet, a: np.ndarray, b: np.ndarray) -> list[tuple[int, int]]:
@@ -307,7 +307,7 @@ def collapse(
     def solver(_a, posed, t):
         return path.at(t, posed)
 
-    approach = solver(None, seeded(np.array([0.98])), np.array([0.98]))[0]
+    approach = solver(None, seeded(np.array([APPROACH_LEG])), np.array([APPROACH_LEG]))[0]
     layer = order_from_approach(sheet, end, approach)
     creases = dict(sheet.creases)
     for e in change:

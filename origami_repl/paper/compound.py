@@ -27,7 +27,7 @@ from .motion import Step, Turn
 from .points import PaperPoint, lookup, position
 from .sheet import Sheet
 from .solver import CompoundPath, Constraints
-from .tolerances import ON_LINE, SEAM_DEG, STRETCH
+from .tolerances import APPROACH_TURN, ON_LINE, SEAM_DEG, STRETCH
 
 
 @dataclass(frozen=True)
@@ -195,7 +195,7 @@ def compound_fold(sheet: Sheet, points: Mapping[str, PaperPoint], spec: Compound
         return path.at(t, posed) if path is not None else posed
 
     end_pos = solver(None, known(np.array([1.0])), np.array([1.0]))[0]
-    approach = solver(None, known(np.array([0.99])), np.array([0.99]))[0]
+    approach = solver(None, known(np.array([APPROACH_TURN])), np.array([APPROACH_TURN]))[0]
     end = _end_state(sheet, end_pos, approach)
     step = Step("compound", text, sheet, end, tuple(turns), frames, solver=solver if path is not None else None)
     rep = report(sheet, step.all_frames())

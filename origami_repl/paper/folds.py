@@ -32,7 +32,7 @@ from .motion import Step, Turn
 from .points import PaperPoint, faces_holding, lookup, position
 from .sheet import Sheet, edge_key
 from .split import split_faces
-from .tolerances import ON_LINE
+from .tolerances import APPROACH_TURN, ON_LINE
 
 VALLEY_SENSE, MOUNTAIN_SENSE = "valley", "mountain"
 
@@ -287,7 +287,7 @@ def turn_faces(
     folded = start.positions.copy()
     folded[:, turning] = rotate(start.positions[:, turning], crease.origin, axis, angle)
     approach = start.positions.copy()
-    approach[:, turning] = rotate(start.positions[:, turning], crease.origin, axis, angle * 0.99)
+    approach[:, turning] = rotate(start.positions[:, turning], crease.origin, axis, angle * APPROACH_TURN)
     folded_layer = settle(start, folded, moving, approach)
     # A fold-and-unfold passes through the folded state and ends where it began.
     end_pos, layer = (start.positions, start.layer) if there_and_back else (folded, folded_layer)

@@ -26,11 +26,11 @@ from .motion import Step
 from .points import PaperPoint
 from .sheet import Sheet
 from .solver import Constraints, newton_batch
-from .tolerances import ANGLE_CHANGE_DEG, GRID_HIT, GRID_ROUND, SEAM_DEG, SOLVED_RESIDUAL
+from .tolerances import (ANGLE_CHANGE_DEG, APPROACH_LEG, GRID_HIT, GRID_ROUND, SEAM_DEG, SOLVED_RESIDUAL,
+                         STRIDE_JUMP, STRIDE_SLACK)
 
 GRID = 64  # solved points per leg, as solver.py's continuation uses
 
-APPROACH = 0.98  # the fraction of the last leg whose frame tells the layer order
 
 
 class _Leg:
@@ -100,7 +100,7 @@ class _Leg:
         strides = np.max(vec.lnorm(np.diff(path, axis=0), axis=1), axis=1)
         typical = float(np.median(strides))
         k = int(np.argmax(strides))
-        if strides[k] > 4.0 * typical + sheet.eps * 10:
+        if strides[k] > STRIDE_JUMP * typical + sheet.eps * STRIDE_SLACK:
             raise SolveError(
                 f"{what}: the solved motion jumps between {self.grid_t[k]:.0%} and {self.grid_t[k + 1]:.0%} "
                 f"of the fold ({strides[k]:.3g} units against a typical {typical:.3g}): "
@@ -220,7 +220,7 @@ def keyed_fold(
         current = now if here is sheet else None
         leg = _PathLeg(targets) if isinstance(targets, Path) else _Leg(here, root, targets, names, what, current)
         # Every key's order is read off its own approach: the next leg starts from it.
-        approach = leg.frames(np.array([APPROACH]))[0]
+        approach = leg.frames(np.array([APPROACH_LEG]))[0]
         layer = order_from_approach(here, leg.end, approach)
         legs.append(leg)
         here = Sheet(sheet.size, sheet.paper, leg.end, sheet.faces, layer, sheet.creases)

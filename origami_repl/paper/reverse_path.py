@@ -212,7 +212,7 @@ def reverse_keys(sheet: Sheet, moving: np.ndarray, held: np.ndarray, corner: Fla
 def check_layers_told(step: Step, corner: FlapCorner, what: str) -> None:
     """Refuse a crease all but square to the spine (not exactly): its tip comes to rest within a
     hair of flat on its layer while the flap is still closing, and the frame read for the layer
-    order (keyed.APPROACH) cannot show which side of its layer it came from. Creases closer to
+    order (tolerances.APPROACH_LEG) cannot show which side of its layer it came from. Creases closer to
     square than NEAR_SQUARE are refused before folding; this catches what is left (on the square
     folded in half, creases 0.0057 degrees off square left faces unordered, 0.057 did not)."""
     if SQUARE < abs(corner.cos_beta) < 1e-2 and ties(step.end):

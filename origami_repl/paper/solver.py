@@ -19,9 +19,10 @@ import numpy as np
 from . import tolerances, vec
 from ..errors import SolveError
 from .lazy_jit import lazy_kernel
-# Frozen into the compiled Newton as it compiles (tolerances_seen reports them; _build_kernel checks).
+# The damping values are frozen into the compiled Newton as it compiles (tolerances_seen reports
+# them; _build_kernel checks them against tolerances.py).
 from .tolerances import (DAMPING_FLOOR, DAMPING_GUARD, DAMPING_START, GRID_HIT, GRID_ROUND, JUMP_SLACK, NEWTON_TOL,
-                         SOLVED_RESIDUAL)
+                         SEED_JUMP, SOLVED_RESIDUAL)
 
 GRID = 64  # continuation points per step; fine enough that no frame is far from one
 MAX_ITER = 30  # Newton iterations per point of the path; quadratic convergence needs ~4-6
@@ -557,7 +558,7 @@ class CompoundPath:
         c = self.constraints
         seed_move = vec.lnorm(guesses[i][:, c.solved] - guesses[i - 1][:, c.solved], axis=0)
         move = vec.lnorm(b - a, axis=0)
-        return bool(np.any(move > 3.0 * seed_move + JUMP_SLACK * (1.0 + np.abs(a).max())))
+        return bool(np.any(move > SEED_JUMP * seed_move + JUMP_SLACK * (1.0 + np.abs(a).max())))
 
     def _jumps_batch(self, a: np.ndarray, b: np.ndarray, guesses: np.ndarray,
                      idx: np.ndarray) -> np.ndarray:
@@ -567,7 +568,7 @@ class CompoundPath:
         seed_move = vec.lnorm(seeds[idx] - seeds[idx - 1], axis=1)
         move = vec.lnorm(b - a, axis=1)
         slack = JUMP_SLACK * (1.0 + np.abs(a).max(axis=(1, 2)))
-        return np.any(move > 3.0 * seed_move + slack[:, None], axis=1)
+        return np.any(move > SEED_JUMP * seed_move + slack[:, None], axis=1)
 
     def _continuous(self, path: np.ndarray, guesses: np.ndarray, grid: int) -> None:
         """Refuse a path that jumps (to a mirror root) anywhere between the keys."""

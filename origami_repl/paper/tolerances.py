@@ -46,9 +46,24 @@ NEWTON_TOL = 1e-13
 DAMPING_START = 1e-6
 DAMPING_FLOOR = 1e-15
 DAMPING_GUARD = 1e-30
-# A solved point "jumps" (to the mirror root) between grid points when it moves more than three
-# times its seed does plus JUMP_SLACK times the scale of the positions.
+# A solved point "jumps" (to the mirror root) between grid points when it moves more than
+# SEED_JUMP times its seed does plus JUMP_SLACK times the scale of the positions.
+SEED_JUMP = 3.0
 JUMP_SLACK = 1e-3
+# A keyed leg's solved path jumps where its largest stride between grid points is more than
+# STRIDE_JUMP times the median stride plus STRIDE_SLACK sheet eps (a path at rest has strides
+# of rounding only): a separate test from the one above, on the whole path once solved.
+STRIDE_JUMP = 4.0
+STRIDE_SLACK = 10
+
+# The layer order at a fold's end is read off a frame just before it (order_from_approach):
+# close enough that no face passes another after it, far enough that which way each face
+# arrives is not rounding. Two values, kept as they were chosen: APPROACH_TURN for the folds
+# whose motion is turns about creases (a basic fold at that fraction of its angle, a compound
+# fold at that fraction of its path), APPROACH_LEG for the Newton-solved legs of keyed folds
+# and collapses.
+APPROACH_TURN = 0.99
+APPROACH_LEG = 0.98
 
 # The path's grid. A fraction t lies on grid point floor(t n + GRID_ROUND) (so k / n computed
 # in floating point finds point k), and is that grid point when within GRID_HIT of it.

@@ -43,6 +43,8 @@ def test_the_values_are_the_ones_the_engine_always_had():
     assert (t.EPS_RELATIVE, t.EPS_SCALE, t.ON_LINE) == (1e-9, 10.0, 10)
     assert (t.SEAM_DEG, t.ANGLE_CHANGE_DEG, t.PARALLEL) == (1e-6, 1e-6, 1e-9)
     assert (t.STRETCH, t.SOLVED_RESIDUAL, t.NEWTON_TOL, t.JUMP_SLACK) == (1e-9, 1e-10, 1e-13, 1e-3)
+    assert (t.SEED_JUMP, t.STRIDE_JUMP, t.STRIDE_SLACK) == (3.0, 4.0, 10)
+    assert (t.APPROACH_TURN, t.APPROACH_LEG) == (0.99, 0.98)
     assert (t.GRID_ROUND, t.GRID_HIT) == (1e-12, 1e-15)
     assert geometry.TOL.length(2.0) == 1e-9 * 2.0 * 10.0
     assert sheet.SEAM_DEG is t.SEAM_DEG
