@@ -11,7 +11,7 @@ from dataclasses import dataclass
 import numpy as np
 
 from . import overlap_jit, vec
-from .tolerances import EPS_RELATIVE, EPS_SCALE
+from .tolerances import EPS_RELATIVE, EPS_SCALE, FACING, UNSURE_MARGIN
 
 
 @dataclass(frozen=True)
@@ -36,7 +36,7 @@ def unit(v: np.ndarray) -> np.ndarray:
 def viewer_facing(n: np.ndarray) -> np.ndarray:
     """Orient a plane normal toward the viewer (+z), or +y / +x when the plane is edge-on."""
     for k in (2, 1, 0):
-        if abs(n[k]) > 1e-9:
+        if abs(n[k]) > FACING:
             return n if n[k] > 0 else -n
     return n
 
@@ -143,7 +143,7 @@ def overlapping_polygons(polys: list[np.ndarray], eps: float, wanted: np.ndarray
         verts[i, len(p) :] = p[-1]
     kernel = overlap_jit.compiled()
     if kernel is not None:  # the same tests pair by pair, compiled (bit for bit these numbers)
-        margin = 1e-12 * max(1.0, float(np.abs(verts).max()))
+        margin = UNSURE_MARGIN * max(1.0, float(np.abs(verts).max()))
         cap = n * (n - 1) // 2
         ii, jj = np.empty(cap, dtype=np.int64), np.empty(cap, dtype=np.int64)
         unsure = np.empty(cap, dtype=np.bool_)
@@ -179,7 +179,7 @@ def _overlapping_numpy(polys, verts, eps, wanted) -> list[tuple[int, int]]:
     own_min, own_max = extent(verts, normals)  # each polygon on its own normals
     # convex_overlap projects by vec.dot (the same x nx + y ny); a comparison this close to its
     # threshold is left to convex_overlap itself, all the same.
-    margin = 1e-12 * max(1.0, float(np.abs(verts).max()))
+    margin = UNSURE_MARGIN * max(1.0, float(np.abs(verts).max()))
     apart = np.zeros(len(ii), dtype=bool)
     unsure = np.zeros(len(ii), dtype=bool)
     for a, b in ((ii, jj), (jj, ii)):  # the normals of polygon a, then of polygon b

@@ -15,7 +15,7 @@ import numpy as np
 from . import clip_jit, heights_jit, vec
 from .geometry import cross3, overlapping_polygons
 from .sheet import Sheet, face_normals
-from .tolerances import ON_LINE, PARALLEL
+from .tolerances import HEIGHT_MARGIN, ON_LINE, PARALLEL
 
 
 def facing(normals: np.ndarray, gn: np.ndarray) -> np.ndarray:
@@ -248,7 +248,7 @@ def order_from_approach(sheet: Sheet, end_positions: np.ndarray, approach_positi
             if ms[j] not in ccw:
                 ccw[ms[j]] = _ccw(flat[ms[j]])
         kernel = heights_jit.compiled()
-        margin = 1e-10 * max(sheet.size, 1.0)
+        margin = HEIGHT_MARGIN * max(sheet.size, 1.0)
         if kernel is not None and clip_jit.compiled() is not None:
             # The regions, heights and decisions on arrays, compiled: the same pairs added to
             # `above` in the same order as the loop below (tests/paper/test_order_heights.py).

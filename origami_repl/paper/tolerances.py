@@ -32,6 +32,18 @@ ANGLE_CHANGE_DEG = 1e-6
 # plane groups, rabbit_ear's flat faces): the faces of one plane agree to ~1e-12.
 PARALLEL = 1e-9
 
+# A normal's component of at most FACING (in size) is taken as zero when orienting a plane
+# toward the viewer (geometry.viewer_facing): +z, else +y, else +x. Unit normals of faces in
+# the table's plane have |n_z| = 1; structurally zero components come out near 1e-16.
+FACING = 1e-9
+# Overlap tests between faces' polygons (geometry.overlapping_polygons): a projection within
+# UNSURE_MARGIN times the coordinates' scale of its threshold is left to the exact test
+# (convex_overlap), so the fast pass never decides a comparison rounding could flip.
+UNSURE_MARGIN = 1e-12
+# The layer order's heights (layers.order_from_approach): a pair whose heights are within
+# HEIGHT_MARGIN of the sheet's side of its threshold is decided again by layers._height itself.
+HEIGHT_MARGIN = 1e-10
+
 # Solving. The motion stretches the paper (a refusal) when some pair of points changes its
 # distance by more than STRETCH relative in some frame (isometry.report).
 STRETCH = 1e-9

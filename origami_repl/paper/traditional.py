@@ -31,7 +31,7 @@ from ..errors import FoldError
 from . import track_jit, vec
 from .folds import FoldSpec, _components, _lighter_side, _touching, resolve_crease
 from .compound import vertex_of
-from .geometry import orthonormal_frame, unit
+from .geometry import orthonormal_frame, unit, viewer_facing
 from .collapse import FoldKinematics
 from .keyed import Path, keyed_fold
 from .motion import Step
@@ -495,7 +495,7 @@ def squash_fold(sheet: Sheet, points: Mapping[str, PaperPoint], p: str, q: str, 
         raise FoldError(f"{what}: {q} is not on the side the spine runs to; P cannot land there", subject=q)
     c = xp + d * (vec.mm(pq, pq)) / (2.0 * (vec.mm(d, pq)))
     fa, fb = sheet.edge_faces[spine]
-    g = _viewer(sheet.face_normals[fa])
+    g = viewer_facing(sheet.face_normals[fa])
     height = _world_height(sheet, g)
     top, bottom = (fa, fb) if height[fa] > height[fb] else (fb, fa)
     u = g if height[top] > height[bottom] else -g  # from the lower layer toward the upper
@@ -552,13 +552,6 @@ def squash_fold(sheet: Sheet, points: Mapping[str, PaperPoint], p: str, q: str, 
     step = keyed_fold(start, points, [final], root, frames, text, "squash", what)
     step.info.update(crease=f"{p}{q}")
     return step
-
-
-def _viewer(n: np.ndarray) -> np.ndarray:
-    for k in (2, 1, 0):
-        if abs(n[k]) > 1e-9:
-            return n if n[k] > 0 else -n
-    return n
 
 
 def _face_at(new: Sheet, old: Sheet, f: int) -> int:
@@ -679,7 +672,7 @@ def _petal_flap(sheet: Sheet, points, corner: str, p: str, q: str, what: str) ->
     xp, xq = position(sheet, lookup(points, p)), position(sheet, lookup(points, q))
     vb = vertex_of(sheet, points, corner)
     faces_b = [f for f, cyc in enumerate(sheet.faces) if vb in cyc]
-    g = _viewer(sheet.face_normals[faces_b[0]])
+    g = viewer_facing(sheet.face_normals[faces_b[0]])
     height = _world_height(sheet, g)
     front_face = max(faces_b, key=lambda f: height[f])
     front = _flat_layer(sheet, front_face)

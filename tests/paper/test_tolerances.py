@@ -46,6 +46,7 @@ def test_the_values_are_the_ones_the_engine_always_had():
     assert (t.SEED_JUMP, t.STRIDE_JUMP, t.STRIDE_SLACK) == (3.0, 4.0, 10)
     assert (t.APPROACH_TURN, t.APPROACH_LEG) == (0.99, 0.98)
     assert (t.GRID_ROUND, t.GRID_HIT) == (1e-12, 1e-15)
+    assert (t.FACING, t.UNSURE_MARGIN, t.HEIGHT_MARGIN) == (1e-9, 1e-12, 1e-10)
     assert geometry.TOL.length(2.0) == 1e-9 * 2.0 * 10.0
     assert sheet.SEAM_DEG is t.SEAM_DEG
 
