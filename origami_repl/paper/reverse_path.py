@@ -35,6 +35,7 @@ from .keyed import Path
 from .layers import ties
 from .motion import Step
 from .sheet import Sheet
+from .tolerances import SEAM_DEG
 
 FLAT = 180.0
 SQUARE = 1e-12  # |cos(beta)| below this: the crease is square to the spine (as typed fractions give)
@@ -60,7 +61,7 @@ def flap_corner(sheet: Sheet, moving: np.ndarray, half: dict, crease, root: int,
     """The crease's meeting point with the spine (the flat fold between the tip's two layers)."""
     angles = sheet.settled_fold_angles()
     spine = [e for e, fs in sheet.edge_faces.items() if len(fs) == 2 and moving[fs[0]] and moving[fs[1]]
-             and half[fs[0]] != half[fs[1]] and abs(abs(angles[e]) - FLAT) < 1e-6]
+             and half[fs[0]] != half[fs[1]] and abs(abs(angles[e]) - FLAT) < SEAM_DEG]
     if not spine:
         raise FoldError(f"{what}: the tip has no folded edge between its layers; a reverse fold needs a flap with a spine")
     i, j = spine[0]
@@ -211,7 +212,7 @@ def reverse_keys(sheet: Sheet, moving: np.ndarray, held: np.ndarray, corner: Fla
 def check_layers_told(step: Step, corner: FlapCorner, what: str) -> None:
     """Refuse a crease all but square to the spine (not exactly): its tip comes to rest within a
     hair of flat on its layer while the flap is still closing, and the frame read for the layer
-    order (keyed.APPROACH) cannot show which side of its layer it came from. Creases closer to
+    order (tolerances.APPROACH_LEG) cannot show which side of its layer it came from. Creases closer to
     square than NEAR_SQUARE are refused before folding; this catches what is left (on the square
     folded in half, creases 0.0057 degrees off square left faces unordered, 0.057 did not)."""
     if SQUARE < abs(corner.cos_beta) < 1e-2 and ties(step.end):

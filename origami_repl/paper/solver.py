@@ -16,9 +16,13 @@ from dataclasses import dataclass
 
 import numpy as np
 
-from . import vec
+from . import tolerances, vec
 from ..errors import SolveError
 from .lazy_jit import lazy_kernel
+# The damping values are frozen into the compiled Newton as it compiles (tolerances_seen reports
+# them; _build_kernel checks them against tolerances.py).
+from .tolerances import (DAMPING_FLOOR, DAMPING_GUARD, DAMPING_START, GRID_HIT, GRID_ROUND, JUMP_SLACK, NEWTON_TOL,
+                         SEED_JUMP, SOLVED_RESIDUAL)
 
 GRID = 64  # continuation points per step; fine enough that no frame is far from one
 MAX_ITER = 30  # Newton iterations per point of the path; quadratic convergence needs ~4-6
@@ -139,14 +143,31 @@ def _plan(c: Constraints, n: int) -> _Plan:
 
 def _build_kernel(njit):
     """The Newton kernels compiled (or loaded from numba's cache beside this file): plain
-    module functions, _gauss first, which _solve_blocks calls through its global."""
-    global _gauss_jit
-    _gauss_jit = njit(cache=True, nogil=True, error_model="numpy")(_gauss)
-    return njit(cache=True, nogil=True, error_model="numpy")(_solve_blocks)
+    module functions, the helpers first (bound to the module globals _solve_blocks calls them
+    through: numba freezes a global when it compiles the function that names it)."""
+    global tolerances_seen
+    compile_ = njit(cache=True, nogil=True, error_model="numpy")
+    globals().update({name + "_jit": compile_(globals()[name]) for name in _KERNEL_HELPERS})
+    tolerances_seen = compile_(_tolerances_seen)
+    if tolerances_seen() != tolerances.kernel_tolerances():
+        # numba's cache keys on this file, not on tolerances.py: the numpy Newton stays.
+        raise RuntimeError("the compiled Newton was built with other tolerances than tolerances.py (a stale "
+                           "cache in origami_repl/paper/__pycache__: delete its solver.*.nbi and *.nbc files)")
+    return compile_(_solve_blocks)
+
+
+def _tolerances_seen():
+    """The tolerances as the compiled Newton has them (tolerances.KERNEL_TOLERANCES' order)."""
+    return (DAMPING_START, DAMPING_FLOOR, DAMPING_GUARD)
+
+
+tolerances_seen = None  # _tolerances_seen compiled along with the kernel
 
 
 _compiled = lazy_kernel(_build_kernel, "The compiled Newton (numba), or None.")
-_gauss_jit = None  # _gauss compiled, which _solve_blocks calls
+# The helpers of _solve_blocks, each compiled into the global NAME_jit that it calls.
+_KERNEL_HELPERS = ("_gauss", "_residuals", "_add_row", "_assemble", "_trace", "_block_steps", "_try_step")
+_gauss_jit = _residuals_jit = _add_row_jit = _assemble_jit = _trace_jit = _block_steps_jit = _try_step_jit = None
 
 
 def _gauss(A, n, rhs):
@@ -185,6 +206,113 @@ def _gauss(A, n, rhs):
     return True
 
 
+def _residuals(pos, a, b, scale, r):
+    """r[j] = the relative error of equation j at positions pos (3, n): (|x_a - x_b|^2 - d^2) / d^2."""
+    for j in range(a.shape[0]):
+        u0 = pos[0, a[j]] - pos[0, b[j]]
+        u1 = pos[1, a[j]] - pos[1, b[j]]
+        u2 = pos[2, a[j]] - pos[2, b[j]]
+        r[j] = ((u0 * u0 + u1 * u1) + u2 * u2 - scale[j]) / scale[j]
+
+
+def _assemble(pos, a, b, scale, r, comp_start, comp_members, local, row_start, rows, block_off, diff, work, g):
+    """Each group's block of J^T J into work (at block_off[q], row-major) and g = J^T r, from
+    its rows' nonzeros only, summed in the order of the equations."""
+    groups = comp_start.shape[0] - 1
+    for j in range(a.shape[0]):
+        for ax in range(3):
+            diff[ax, j] = (pos[ax, a[j]] - pos[ax, b[j]]) / scale[j]
+    for i in range(block_off[groups]):
+        work[i] = 0.0
+    for i in range(g.shape[0]):
+        g[i] = 0.0
+    for q in range(groups):
+        size = 3 * (comp_start[q + 1] - comp_start[q])
+        base = block_off[q]
+        for t in range(row_start[q], row_start[q + 1]):
+            j = rows[t]
+            _add_row_jit(j, local[a[j]], local[b[j]], comp_members[comp_start[q]:], base, size, diff, r, work, g)
+
+
+def _add_row(j, la, lb, members, base, size, diff, r, work, g):
+    """Equation j's part of its group's block (at work[base], size x size) and of g: la, lb
+    the local numbers of its two points in the group (-1: a known point), members the
+    group's solved points."""
+    for p1 in range(2):
+        l1 = la if p1 == 0 else lb
+        if l1 < 0:
+            continue
+        s1 = 2.0 if p1 == 0 else -2.0
+        for ax1 in range(3):
+            v1 = s1 * diff[ax1, j] + 0.0
+            row = 3 * l1 + ax1
+            for p2 in range(2):
+                l2 = la if p2 == 0 else lb
+                if l2 < 0:
+                    continue
+                s2 = 2.0 if p2 == 0 else -2.0
+                for ax2 in range(3):
+                    v2 = s2 * diff[ax2, j] + 0.0
+                    work[base + row * size + 3 * l2 + ax2] += v1 * v2
+            gi = 3 * members[l1] + ax1
+            g[gi] += v1 * r[j]
+
+
+def _trace(work, solved, comp_of, comp_start, local, block_off):
+    """The trace of J^T J: the blocks' diagonals summed in order of the unknowns, as newton_batch."""
+    trace = 0.0
+    for i in range(3 * solved.shape[0]):
+        q = comp_of[i // 3]
+        size = 3 * (comp_start[q + 1] - comp_start[q])
+        li = 3 * local[solved[i // 3]] + i % 3
+        trace += work[block_off[q] + li * size + li]
+    return trace
+
+
+def _block_steps(work, g, damp, comp_start, comp_members, block_off, rhs_buf, step):
+    """The Newton step: each block, damped on its diagonal, solved for -g's part by _gauss;
+    False on a singular block."""
+    for q in range(comp_start.shape[0] - 1):
+        size = 3 * (comp_start[q + 1] - comp_start[q])
+        base = block_off[q]
+        rhs = rhs_buf[:size]
+        for l in range(size // 3):
+            for ax in range(3):
+                rhs[3 * l + ax] = -g[3 * comp_members[comp_start[q] + l] + ax]
+        for i in range(size):
+            work[base + i * size + i] += damp
+        if not _gauss_jit(work[base:base + size * size], size, rhs):
+            return False
+        for l in range(size // 3):
+            for ax in range(3):
+                step[3 * comp_members[comp_start[q] + l] + ax] = rhs[3 * l + ax]
+    return True
+
+
+def _try_step(pos, step, solved, a, b, scale, trial, r, r_new):
+    """Take the step into pos (3, n) and r if it lowers the sum of squared residuals; whether it did."""
+    for ax in range(3):
+        for v in range(pos.shape[1]):
+            trial[ax, v] = pos[ax, v]
+    for i in range(solved.shape[0]):
+        for ax in range(3):
+            trial[ax, solved[i]] += step[3 * i + ax]
+    _residuals_jit(trial, a, b, scale, r_new)
+    s_new = 0.0
+    s_old = 0.0
+    for j in range(a.shape[0]):
+        s_new += r_new[j] * r_new[j]
+        s_old += r[j] * r[j]
+    if not s_new < s_old:
+        return False
+    for i in range(solved.shape[0]):
+        for ax in range(3):
+            pos[ax, solved[i]] = trial[ax, solved[i]]
+    for j in range(a.shape[0]):
+        r[j] = r_new[j]
+    return True
+
+
 def _solve_blocks(x, a, b, d, solved, comp_start, comp_members, comp_of, local, row_start,
                  rows, block_off, tol, max_iter, iterations):
     """newton_batch's iteration for every system of x (F, 3, n), in place.
@@ -192,8 +320,8 @@ def _solve_blocks(x, a, b, d, solved, comp_start, comp_members, comp_of, local, 
     The normal equations J^T J + damp I are block diagonal over the groups of solved
     points that share equations (comp_members[comp_start[g]:comp_start[g+1]], rows the
     equations touching each group): every block is assembled from its rows' nonzeros only
-    and solved by Gaussian elimination with partial pivoting. Damping, acceptance and
-    stopping are as in newton_batch, for the whole system.
+    (_assemble) and solved by Gaussian elimination with partial pivoting (_block_steps).
+    Damping, acceptance (_try_step) and stopping are as in newton_batch, for the whole system.
     """
     F = x.shape[0]
     m = d.shape[0]
@@ -211,91 +339,18 @@ def _solve_blocks(x, a, b, d, solved, comp_start, comp_members, comp_of, local, 
     trial = np.empty((3, x.shape[2]))
     rhs_buf = np.empty(3 * k)
     for f in range(F):
-        for j in range(m):
-            u0 = x[f, 0, a[j]] - x[f, 0, b[j]]
-            u1 = x[f, 1, a[j]] - x[f, 1, b[j]]
-            u2 = x[f, 2, a[j]] - x[f, 2, b[j]]
-            r[j] = ((u0 * u0 + u1 * u1) + u2 * u2 - scale[j]) / scale[j]
-        lam = 1e-6
+        pos = x[f]
+        _residuals_jit(pos, a, b, scale, r)
+        lam = DAMPING_START
         iterations[f] = 0
         for it in range(1, max_iter + 1):
-            for j in range(m):
-                for ax in range(3):
-                    diff[ax, j] = (x[f, ax, a[j]] - x[f, ax, b[j]]) / scale[j]
-            # assemble each block and its part of g = J^T r
-            for i in range(block_off[groups]):
-                work[i] = 0.0
-            for i in range(3 * k):
-                g[i] = 0.0
-            for q in range(groups):
-                size = 3 * (comp_start[q + 1] - comp_start[q])
-                base = block_off[q]
-                for t in range(row_start[q], row_start[q + 1]):
-                    j = rows[t]
-                    la = local[a[j]]
-                    lb = local[b[j]]
-                    for p1 in range(2):
-                        l1 = la if p1 == 0 else lb
-                        if l1 < 0:
-                            continue
-                        s1 = 2.0 if p1 == 0 else -2.0
-                        for ax1 in range(3):
-                            v1 = s1 * diff[ax1, j] + 0.0
-                            row = 3 * l1 + ax1
-                            for p2 in range(2):
-                                l2 = la if p2 == 0 else lb
-                                if l2 < 0:
-                                    continue
-                                s2 = 2.0 if p2 == 0 else -2.0
-                                for ax2 in range(3):
-                                    v2 = s2 * diff[ax2, j] + 0.0
-                                    work[base + row * size + 3 * l2 + ax2] += v1 * v2
-                            gi = 3 * comp_members[comp_start[q] + l1] + ax1
-                            g[gi] += v1 * r[j]
-            trace = 0.0  # the diagonal summed in order of the unknowns, as newton_batch
-            for i in range(3 * k):
-                q = comp_of[i // 3]
-                size = 3 * (comp_start[q + 1] - comp_start[q])
-                li = 3 * local[solved[i // 3]] + i % 3
-                trace += work[block_off[q] + li * size + li]
-            damp = lam * (trace / (3 * k) + 1e-30)
-            for q in range(groups):
-                size = 3 * (comp_start[q + 1] - comp_start[q])
-                base = block_off[q]
-                rhs = rhs_buf[:size]
-                for l in range(size // 3):
-                    for ax in range(3):
-                        rhs[3 * l + ax] = -g[3 * comp_members[comp_start[q] + l] + ax]
-                for i in range(size):
-                    work[base + i * size + i] += damp
-                if not _gauss_jit(work[base:base + size * size], size, rhs):
-                    return False
-                for l in range(size // 3):
-                    for ax in range(3):
-                        step[3 * comp_members[comp_start[q] + l] + ax] = rhs[3 * l + ax]
-            for ax in range(3):
-                for v in range(x.shape[2]):
-                    trial[ax, v] = x[f, ax, v]
-            for i in range(k):
-                for ax in range(3):
-                    trial[ax, solved[i]] += step[3 * i + ax]
-            for j in range(m):
-                u0 = trial[0, a[j]] - trial[0, b[j]]
-                u1 = trial[1, a[j]] - trial[1, b[j]]
-                u2 = trial[2, a[j]] - trial[2, b[j]]
-                r_new[j] = ((u0 * u0 + u1 * u1) + u2 * u2 - scale[j]) / scale[j]
-            s_new = 0.0
-            s_old = 0.0
-            for j in range(m):
-                s_new += r_new[j] * r_new[j]
-                s_old += r[j] * r[j]
-            if s_new < s_old:
-                for i in range(k):
-                    for ax in range(3):
-                        x[f, ax, solved[i]] = trial[ax, solved[i]]
-                for j in range(m):
-                    r[j] = r_new[j]
-                lam = max(lam * 0.1, 1e-15)
+            _assemble_jit(pos, a, b, scale, r, comp_start, comp_members, local, row_start, rows, block_off, diff, work, g)
+            trace = _trace_jit(work, solved, comp_of, comp_start, local, block_off)
+            damp = lam * (trace / (3 * k) + DAMPING_GUARD)
+            if not _block_steps_jit(work, g, damp, comp_start, comp_members, block_off, rhs_buf, step):
+                return False
+            if _try_step_jit(pos, step, solved, a, b, scale, trial, r, r_new):
+                lam = max(lam * 0.1, DAMPING_FLOOR)
             else:
                 lam = lam * 10.0
             iterations[f] = it
@@ -308,7 +363,7 @@ def _solve_blocks(x, a, b, d, solved, comp_start, comp_members, comp_of, local, 
 
 
 def newton_batch(x: np.ndarray, c: Constraints,
-                 tol: float = 1e-13) -> tuple[np.ndarray, np.ndarray, np.ndarray]:
+                 tol: float = NEWTON_TOL) -> tuple[np.ndarray, np.ndarray, np.ndarray]:
     """`newton` for F independent systems at once: (F, 3, n) starts -> (F, 3, n) solutions,
     iterations (F,), residuals (F,) (largest relative distance error, as SolveStats).
 
@@ -332,7 +387,7 @@ def newton_batch(x: np.ndarray, c: Constraints,
         x = start  # a singular block: numpy's solve says what happens
     k, m = plan.k, plan.m
     scale = c.d**2
-    lam = np.full(F, 1e-6)
+    lam = np.full(F, DAMPING_START)
     r = _residual(x, c) / scale
     iterations = np.zeros(F, dtype=int)
     done = np.zeros(F, dtype=bool)
@@ -357,7 +412,7 @@ def newton_batch(x: np.ndarray, c: Constraints,
         trace = jtj[:, 0, 0].copy()
         for i in range(1, 3 * k):  # the diagonal summed in order, elementwise
             trace += jtj[:, i, i]
-        damp = la * (trace / (3 * k) + 1e-30)
+        damp = la * (trace / (3 * k) + DAMPING_GUARD)
         # _gauss's elimination (vec.solve takes its steps in its order): on the block diagonal
         # J^T J it does what _gauss does block by block, so both paths give the same step.
         step = vec.solve(jtj + damp[:, None, None] * plan.eye, -g)
@@ -367,7 +422,7 @@ def newton_batch(x: np.ndarray, c: Constraints,
         better = _batch_dot(r_new, r_new) < _batch_dot(ra, ra)
         x[act[better]] = trial[better]
         r[act[better]] = r_new[better]
-        lam[act] = np.where(better, np.maximum(la * 0.1, 1e-15), la * 10.0)
+        lam[act] = np.where(better, np.maximum(la * 0.1, DAMPING_FLOOR), la * 10.0)
         iterations[act] = it
         done[act] = np.abs(r[act]).max(axis=1) < tol
     return x, iterations, _relative_batch(x, c)
@@ -390,7 +445,7 @@ def _int_arrays(c: Constraints) -> tuple:
     return arrays
 
 
-def newton(x: np.ndarray, c: Constraints, tol: float = 1e-13) -> tuple[np.ndarray, SolveStats]:
+def newton(x: np.ndarray, c: Constraints, tol: float = NEWTON_TOL) -> tuple[np.ndarray, SolveStats]:
     """Solve the solved columns of (3, n) positions `x` in place of a copy; others are known.
 
     Levenberg-Marquardt damped Gauss-Newton on r_j = |x_a - x_b|^2 - d^2, with the damping
@@ -491,7 +546,7 @@ class CompoundPath:
                 y = guesses[i].copy()
                 y[:, c.solved] = 2 * prev - before
                 y, stats_y = newton(y, c)
-                if stats_y.residual <= stats.residual or stats.residual > 1e-10:
+                if stats_y.residual <= stats.residual or stats.residual > SOLVED_RESIDUAL:
                     x, stats = y, stats_y
             self._check(stats, self.grid_t[i], x)
             self.worst = max(self.worst, stats.residual)
@@ -503,7 +558,7 @@ class CompoundPath:
         c = self.constraints
         seed_move = vec.lnorm(guesses[i][:, c.solved] - guesses[i - 1][:, c.solved], axis=0)
         move = vec.lnorm(b - a, axis=0)
-        return bool(np.any(move > 3.0 * seed_move + 1e-3 * (1.0 + np.abs(a).max())))
+        return bool(np.any(move > SEED_JUMP * seed_move + JUMP_SLACK * (1.0 + np.abs(a).max())))
 
     def _jumps_batch(self, a: np.ndarray, b: np.ndarray, guesses: np.ndarray,
                      idx: np.ndarray) -> np.ndarray:
@@ -512,8 +567,8 @@ class CompoundPath:
         seeds = guesses[:, :, c.solved]
         seed_move = vec.lnorm(seeds[idx] - seeds[idx - 1], axis=1)
         move = vec.lnorm(b - a, axis=1)
-        slack = 1e-3 * (1.0 + np.abs(a).max(axis=(1, 2)))
-        return np.any(move > 3.0 * seed_move + slack[:, None], axis=1)
+        slack = JUMP_SLACK * (1.0 + np.abs(a).max(axis=(1, 2)))
+        return np.any(move > SEED_JUMP * seed_move + slack[:, None], axis=1)
 
     def _continuous(self, path: np.ndarray, guesses: np.ndarray, grid: int) -> None:
         """Refuse a path that jumps (to a mirror root) anywhere between the keys."""
@@ -531,7 +586,7 @@ class CompoundPath:
                 )
 
     def _check(self, stats: SolveStats, t: float, x: np.ndarray) -> None:
-        if stats.residual <= 1e-10:
+        if stats.residual <= SOLVED_RESIDUAL:
             return
         c = self.constraints
         diff = x[:, c.a] - x[:, c.b]
@@ -557,8 +612,8 @@ class CompoundPath:
         t = np.asarray(t, dtype=float)
         polish = []
         for i, ti in enumerate(t):
-            g = min(int(np.floor(ti * (len(self.grid_t) - 1) + 1e-12)), len(self.grid_t) - 1)
-            if abs(self.grid_t[g] - ti) < 1e-15:
+            g = min(int(np.floor(ti * (len(self.grid_t) - 1) + GRID_ROUND)), len(self.grid_t) - 1)
+            if abs(self.grid_t[g] - ti) < GRID_HIT:
                 out[i][:, c.solved] = self.path[g]
                 continue
             # Predict by the secant through the grid points around t, then polish.

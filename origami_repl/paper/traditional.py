@@ -21,7 +21,9 @@ or outside (reverse_path.py).
 
 from __future__ import annotations
 
-from typing import Mapping
+from dataclasses import dataclass
+from functools import cached_property
+from typing import Mapping, NamedTuple
 
 import numpy as np
 
@@ -29,7 +31,7 @@ from ..errors import FoldError
 from . import track_jit, vec
 from .folds import FoldSpec, _components, _lighter_side, _touching, resolve_crease
 from .compound import vertex_of
-from .geometry import orthonormal_frame, unit
+from .geometry import orthonormal_frame, unit, viewer_facing
 from .collapse import FoldKinematics
 from .keyed import Path, keyed_fold
 from .motion import Step
@@ -38,6 +40,7 @@ from .reverse_bend import bent_reverse
 from .reverse_path import check_layers_told, check_reverse_sense, flap_corner, reverse_keys, wrong_sense
 from .sheet import Sheet, _dots, edge_key
 from .split import split_faces
+from .tolerances import ON_LINE, SEAM_DEG
 
 FLAT = 180.0
 
@@ -45,10 +48,10 @@ FLAT = 180.0
 def _touching_span(sheet: Sheet, crease, span) -> np.ndarray:
     """bool (f,): faces with an edge on the crease line between the two points of `span` (3,)
     each: the flap the crease is drawn across, not every flap its line runs on into."""
-    on_line = crease.distance(sheet.positions) <= sheet.eps * 10
+    on_line = crease.distance(sheet.positions) <= sheet.eps * ON_LINE
     along = vec.mm(crease.direction, sheet.positions - crease.origin[:, None])
     lo, hi = sorted(float(vec.mm(crease.direction, x - crease.origin)) for x in span)
-    tol = sheet.eps * 10
+    tol = sheet.eps * ON_LINE
     inside = (along >= lo - tol) & (along <= hi + tol)
     out = np.zeros(sheet.face_count, dtype=bool)
     for (i, j), fs in sheet.edge_faces.items():
@@ -72,7 +75,7 @@ def _split_flap(sheet: Sheet, origin, cut_normal, crease, what: str, span=None):
     result = split_faces(sheet, origin, cut_normal, only=keys)
     start = result.sheet
     moving = np.array([int(o) in keys and int(s) > 0 for o, s in zip(result.origin, result.side)])
-    on_line = crease.distance(start.positions) <= start.eps * 10
+    on_line = crease.distance(start.positions) <= start.eps * ON_LINE
     for (i, j), fs in start.edge_faces.items():
         if len(fs) == 2 and moving[fs[0]] != moving[fs[1]] and not (on_line[i] and on_line[j]):
             raise FoldError(
@@ -86,13 +89,51 @@ def _world_height(sheet: Sheet, g: np.ndarray) -> np.ndarray:
     return sheet.layer * vec.snap_parallel(vec.mm(sheet.face_normals, g))
 
 
-def reverse_fold(
-    sheet: Sheet, points: Mapping[str, PaperPoint], a: str, b: str, inside: bool, frames: int, text: str = ""
-) -> Step:
-    """`reverse inside|outside A B`: the tip beyond the crease through A and B (on the flap,
-    across both its layers) is reversed into (inside) or around (outside) the flap. The tip is
-    the side of the crease holding less paper."""
-    what = f"the {'inside' if inside else 'outside'} reverse fold along {a}{b}"
+@dataclass
+class _ReverseFlap:
+    """What every reverse-fold strategy works from: the flap split along the crease, the tip's
+    two halves, and the fold angles of the flap opened flat (`opened`) and reversed (`final`)."""
+
+    start: Sheet
+    points: Mapping[str, PaperPoint]
+    crease: object
+    inside: bool
+    what: str
+    moving: np.ndarray  # bool (f,): the tip
+    on_line: np.ndarray  # bool (n,): the vertices on the crease
+    angles: dict
+    half: dict  # face -> the side (+1, -1) of the tip's middle it lies on
+    final: dict
+    opened: dict
+    inner: bool  # folds inside one half of the tip (a narrowed flap's layers)
+    root: int
+    corner: object  # where the crease meets the spine (reverse_path.flap_corner)
+
+    @cached_property
+    def _book(self):
+        """(_book_opening's result, None), or (None, the FoldError it raised)."""
+        try:
+            return _book_opening(self.start, self.moving, self.half, self.on_line, self.angles, self.root, self.what), None
+        except FoldError as e:
+            return None, e
+
+    def book_opening(self):
+        """_book_opening of this flap (computed once), raising what it raised."""
+        result, error = self._book
+        if error is not None:
+            raise error
+        return result
+
+    @property
+    def wrapped_spine(self) -> bool:
+        """The model cannot open about the flap's spine like a book."""
+        return isinstance(self._book[1], _WrappedSpine)
+
+
+def _reverse_flap(sheet: Sheet, points, a: str, b: str, inside: bool, what: str) -> _ReverseFlap:
+    """Split the flap along the crease through A and B and work out the target fold angles of
+    the tip opened flat and reversed, and the corner where the crease meets the spine; refused
+    where the crease crosses no spine."""
     crease, _ = resolve_crease(sheet, points, FoldSpec("parallel", a, b))
     cut = unit(np.cross(crease.normal, crease.direction))
     cut = cut * _lighter_side(sheet, crease, cut)
@@ -113,12 +154,12 @@ def reverse_fold(
     final: dict[tuple[int, int], float] = {}
     opened: dict[tuple[int, int], float] = {}
     crease_vertices = set()
-    inner = False  # folds inside one half of the tip (a narrowed flap's layers)
+    inner = False
     for e, fs in start.edge_faces.items():
         if len(fs) != 2:
             continue
         m0, m1 = moving[fs[0]], moving[fs[1]]
-        if m0 and m1 and abs(angles[e]) > 1e-6:
+        if m0 and m1 and abs(angles[e]) > SEAM_DEG:
             if half[fs[0]] != half[fs[1]]:
                 final[e] = -angles[e]  # the spine: the halves' tips pass each other, it changes sense
                 opened[e] = 0.0
@@ -138,57 +179,131 @@ def reverse_fold(
             crease_vertices.update(e)
     # The flap opens flat where the crease meets its spine, so the tip can turn inside out.
     for e, fs in start.edge_faces.items():
-        if len(fs) == 2 and e not in final and abs(abs(angles[e]) - FLAT) < 1e-6 and (e[0] in crease_vertices or e[1] in crease_vertices):
+        if len(fs) == 2 and e not in final and _is_flat_fold(angles[e]) and (e[0] in crease_vertices or e[1] in crease_vertices):
             opened[e] = 0.0
             final[e] = angles[e]
-    if not any(abs(abs(angles[e]) - FLAT) < 1e-6 for e in opened):
+    if not any(_is_flat_fold(angles[e]) for e in opened):
         raise FoldError(f"{what}: the crease crosses no folded edge; a reverse fold needs a flap with a spine")
     root = _root(start, ~moving)
-    if not inner:
-        # A plain flap: the tip can only go the way the corner where the crease meets the spine
-        # allows (reverse_path.py), and then the motion is known in closed form.
-        corner = flap_corner(start, moving, half, crease, root, what)
-        check_reverse_sense(corner, inside, what, f"{a}{b}")
+    corner = flap_corner(start, moving, half, crease, root, what)
+    return _ReverseFlap(start, points, crease, inside, what, moving, on_line, angles, half, final, opened, inner, root, corner)
+
+
+def _is_flat_fold(angle: float) -> bool:
+    """The edge is folded flat (a fold angle of +-180 degrees)."""
+    return abs(abs(angle) - FLAT) < SEAM_DEG
+
+
+def _check_sense(flap: _ReverseFlap, name: str) -> None:
+    """Refuse a tip that cannot go the way asked: the corner where the crease meets the spine
+    decides whether it goes inside or outside (reverse_path.py)."""
+    if flap.inner and flap.inside and wrong_sense(flap.corner, flap.inside):
+        _refuse_leaning_back_on_a_wrapped_spine(flap.start, flap.moving, flap.half, flap.on_line, flap.angles,
+                                                flap.root, flap.what, flap.corner)
+    check_reverse_sense(flap.corner, flap.inside, flap.what, name)
+
+
+class _ReverseStrategy:
+    """One way to make a reverse fold: `applies(flap)` says whether it fits the flap, `build`
+    makes the Step; `info` is added to the step's info after the crease's name."""
+
+    info: dict = {}
+
+    @staticmethod
+    def applies(flap: _ReverseFlap) -> bool:
+        raise NotImplementedError
+
+    @staticmethod
+    def build(flap: _ReverseFlap, frames: int, text: str) -> Step:
+        raise NotImplementedError
+
+
+class _PlainReverse(_ReverseStrategy):
+    """A plain flap (no folds inside its halves): the tip goes the way the corner allows and the
+    motion is known in closed form (reverse_path.py); where the spine line runs on through the
+    model, Newton's two legs (opened, final) try instead."""
+
+    @staticmethod
+    def applies(flap: _ReverseFlap) -> bool:
+        return not flap.inner
+
+    @staticmethod
+    def build(flap: _ReverseFlap, frames: int, text: str) -> Step:
+        start, what = flap.start, flap.what
         try:
-            held = _book_opening(start, moving, half, on_line, angles, root, what)[1]
+            held = flap.book_opening()[1]
         except FoldError:
             held = None  # the spine line runs on through the model: only Newton's legs can try
-        keys = [opened, final] if held is None else reverse_keys(start, moving, held, corner, inside, opened, final, root, what)
-        step = keyed_fold(start, points, keys, root, frames, text, "reverse", what)
-        check_layers_told(step, corner, what)
-    else:
-        # A narrowed flap: its halves hold folds of their own, and the spine between them runs on
-        # up through the model. Rigid faces open that spine flat only by opening the whole model
-        # about it, like a book, every layer keeping its own folds; the tip, opened with it, turns
-        # over and the book closes on it.
-        corner = flap_corner(start, moving, half, crease, root, what)
-        if inside and wrong_sense(corner, inside):
-            _refuse_leaning_back_on_a_wrapped_spine(start, moving, half, on_line, angles, root, what, corner)
-        check_reverse_sense(corner, inside, what, f"{a}{b}")
-        try:
-            book, part, x0, d = _book_opening(start, moving, half, on_line, angles, root, what)
-        except _WrappedSpine as e:
-            if not inside:
-                raise FoldError(
-                    f"{e}; the paper could bend beside the crease instead, but that is built for inside reverse folds only"
-                ) from None
-            # The model cannot open about the spine: the paper bends beside the crease instead.
-            front = np.array([half[f] < 0 for f in range(start.face_count)])
-            bent, path, tip = bent_reverse(start, moving, front, crease, final, what)
-            step = keyed_fold(bent, points, [path], _root(bent, ~tip), frames, text, "reverse", what)
-            step.info.update(crease=f"{a}{b}", bends=True)
-            return step
-        kin = FoldKinematics(start, root, {e: book[e] - angles[e] for e in book})
+        keys = ([flap.opened, flap.final] if held is None else
+                reverse_keys(start, flap.moving, held, flap.corner, flap.inside, flap.opened, flap.final, flap.root, what))
+        step = keyed_fold(start, flap.points, keys, flap.root, frames, text, "reverse", what)
+        check_layers_told(step, flap.corner, what)
+        return step
+
+
+class _BookReverse(_ReverseStrategy):
+    """A narrowed flap: its halves hold folds of their own, and the spine between them runs on
+    up through the model. Rigid faces open that spine flat only by opening the whole model about
+    it, like a book, every layer keeping its own folds; the tip, opened with it, turns over and
+    the book closes on it."""
+
+    @staticmethod
+    def applies(flap: _ReverseFlap) -> bool:
+        return flap.inner and not flap.wrapped_spine
+
+    @staticmethod
+    def build(flap: _ReverseFlap, frames: int, text: str) -> Step:
+        start, root, final, what = flap.start, flap.root, flap.final, flap.what
+        book, part, x0, d = flap.book_opening()
+        kin = FoldKinematics(start, root, {e: book[e] - flap.angles[e] for e in book})
         opened_at = kin.positions_at(1.0)[0]
         opened_sheet = Sheet(start.size, start.paper, opened_at, start.faces, start.layer, start.creases)
         closed = FoldKinematics(opened_sheet, root, {e: final[e] - v for e, v in opened_sheet.settled_fold_angles().items() if e in final})
         end, disagreement = closed.positions_at(1.0)
         if disagreement > start.eps * 1e3:
             raise FoldError(f"{what}: the paper cannot take the fold angles asked for (it would tear or stretch)")
-        pose = _closing(start, opened_at, kin.positions_at(0.5)[0], moving, part, root, crease, inside, x0, d)
+        pose = _closing(start, opened_at, kin.positions_at(0.5)[0], flap.moving, part, root, flap.crease, flap.inside, x0, d)
         keys = [book, Path(lambda t: end if t >= 1.0 else (opened_at if t <= 0.0 else pose(FLAT * (1.0 - np.cos(np.pi * t)) / 2.0)), final)]
-        step = keyed_fold(start, points, keys, root, frames, text, "reverse", what)
-    step.info.update(crease=f"{a}{b}")
+        return keyed_fold(start, flap.points, keys, root, frames, text, "reverse", what)
+
+
+class _BentReverse(_ReverseStrategy):
+    """A narrowed flap whose model cannot open about the spine (its layers wrap that line): the
+    paper bends beside the crease instead (reverse_bend.py), for inside reverse folds only."""
+
+    info = {"bends": True}
+
+    @staticmethod
+    def applies(flap: _ReverseFlap) -> bool:
+        return flap.inner and flap.wrapped_spine
+
+    @staticmethod
+    def build(flap: _ReverseFlap, frames: int, text: str) -> Step:
+        if not flap.inside:
+            raise FoldError(
+                f"{flap._book[1]}; the paper could bend beside the crease instead, but that is built for inside reverse folds only"
+            ) from None
+        start = flap.start
+        front = np.array([flap.half[f] < 0 for f in range(start.face_count)])
+        bent, path, tip = bent_reverse(start, flap.moving, front, flap.crease, flap.final, flap.what)
+        return keyed_fold(bent, flap.points, [path], _root(bent, ~tip), frames, text, "reverse", flap.what)
+
+
+_REVERSE_STRATEGIES = (_PlainReverse, _BookReverse, _BentReverse)
+
+
+def reverse_fold(
+    sheet: Sheet, points: Mapping[str, PaperPoint], a: str, b: str, inside: bool, frames: int, text: str = ""
+) -> Step:
+    """`reverse inside|outside A B`: the tip beyond the crease through A and B (on the flap,
+    across both its layers) is reversed into (inside) or around (outside) the flap. The tip is
+    the side of the crease holding less paper."""
+    what = f"the {'inside' if inside else 'outside'} reverse fold along {a}{b}"
+    flap = _reverse_flap(sheet, points, a, b, inside, what)
+    _check_sense(flap, f"{a}{b}")
+    strategy = next(s for s in _REVERSE_STRATEGIES if s.applies(flap))
+    step = strategy.build(flap, frames, text)
+    step.info.update(crease=f"{a}{b}", **strategy.info)
     return step
 
 
@@ -222,16 +337,16 @@ def _book_opening(start: Sheet, moving, half, on_line, angles, root: int, what: 
     that line between the tip's two halves (and every layer joined to them across it) open, the
     rest keep theirs. Refused unless the line parts the model in two."""
     spine = [e for e, fs in start.edge_faces.items() if len(fs) == 2 and moving[fs[0]] and moving[fs[1]]
-             and half[fs[0]] != half[fs[1]] and abs(abs(angles[e]) - FLAT) < 1e-6]
+             and half[fs[0]] != half[fs[1]] and _is_flat_fold(angles[e])]
     if not spine:
         raise FoldError(f"{what}: the flap has no spine between its halves")
     i, j = spine[0]
     x0 = start.positions[:, i]
     d = unit(start.positions[:, j] - x0)
     rel = start.positions - x0[:, None]
-    on_spine = vec.lnorm(rel - np.outer(d, vec.mm(d, rel)), axis=0) <= start.eps * 10
+    on_spine = vec.lnorm(rel - np.outer(d, vec.mm(d, rel)), axis=0) <= start.eps * ON_LINE
     hinge = {e for e, fs in start.edge_faces.items() if len(fs) == 2 and on_spine[e[0]] and on_spine[e[1]]
-             and abs(abs(angles[e]) - FLAT) < 1e-6}
+             and _is_flat_fold(angles[e])}
     neighbours: dict[int, list[int]] = {}
     for e, fs in start.edge_faces.items():
         if len(fs) == 2 and e not in hinge:
@@ -257,7 +372,7 @@ def _book_opening(start: Sheet, moving, half, on_line, angles, root: int, what: 
     n = start.face_normals[root]
     across = vec.mm(np.cross(n, d), rel)
     turning = sorted({v for f in np.flatnonzero(~held) for v in start.faces[f]})
-    if across[turning].min() < -start.eps * 10 and across[turning].max() > start.eps * 10:
+    if across[turning].min() < -start.eps * ON_LINE and across[turning].max() > start.eps * ON_LINE:
         raise _WrappedSpine(
             f"{what}: the flap's spine runs on through the model, whose layers wrap that line on both sides; "
             "rigid paper cannot open there to let the tip through"
@@ -341,7 +456,7 @@ def _flat_layer(sheet: Sheet, seed: int) -> np.ndarray:
         out[f] = True
         for e in zip(sheet.faces[f], sheet.faces[f][1:] + sheet.faces[f][:1]):
             fs = sheet.edge_faces[edge_key(*e)]
-            if len(fs) == 2 and abs(angles[edge_key(*e)]) < 1e-6:
+            if len(fs) == 2 and abs(angles[edge_key(*e)]) < SEAM_DEG:
                 stack.extend(g for g in fs if not out[g])
     return out
 
@@ -369,7 +484,7 @@ def squash_fold(sheet: Sheet, points: Mapping[str, PaperPoint], p: str, q: str, 
     xp, xq = position(sheet, lookup(points, p)), position(sheet, lookup(points, q))
     vp = vertex_of(sheet, points, p)
     angles = sheet.settled_fold_angles()
-    spines = [e for e in sheet.edge_faces if vp in e and len(sheet.edge_faces[e]) == 2 and abs(abs(angles[e]) - FLAT) < 1e-6]
+    spines = [e for e in sheet.edge_faces if vp in e and len(sheet.edge_faces[e]) == 2 and abs(abs(angles[e]) - FLAT) < SEAM_DEG]
     if len(spines) != 1:
         raise FoldError(f"{what}: {p} must be the end of a flap's folded edge (its spine)", subject=p)
     (spine,) = spines
@@ -380,7 +495,7 @@ def squash_fold(sheet: Sheet, points: Mapping[str, PaperPoint], p: str, q: str, 
         raise FoldError(f"{what}: {q} is not on the side the spine runs to; P cannot land there", subject=q)
     c = xp + d * (vec.mm(pq, pq)) / (2.0 * (vec.mm(d, pq)))
     fa, fb = sheet.edge_faces[spine]
-    g = _viewer(sheet.face_normals[fa])
+    g = viewer_facing(sheet.face_normals[fa])
     height = _world_height(sheet, g)
     top, bottom = (fa, fb) if height[fa] > height[fb] else (fb, fa)
     u = g if height[top] > height[bottom] else -g  # from the lower layer toward the upper
@@ -398,14 +513,14 @@ def squash_fold(sheet: Sheet, points: Mapping[str, PaperPoint], p: str, q: str, 
     w1_low = _wedge(start, low_layer, c, rs, rb, g)
     ang = start.settled_fold_angles()
     normals = start.face_normals
-    on = lambda e, ray: all(vec.lnorm(np.cross(start.positions[:, v] - c, ray)) <= start.eps * 10 and vec.mm(start.positions[:, v] - c, ray) >= -start.eps for v in e)
+    on = lambda e, ray: all(vec.lnorm(np.cross(start.positions[:, v] - c, ray)) <= start.eps * ON_LINE and vec.mm(start.positions[:, v] - c, ray) >= -start.eps for v in e)
     final: dict = {}
     b_up = []
     for e, fs in start.edge_faces.items():
         if len(fs) != 2:
             continue
         f0, f1 = fs
-        if on(e, rs) and abs(abs(ang[e]) - FLAT) < 1e-6 and {bool(up_layer[f0]), bool(up_layer[f1])} == {True, False}:
+        if on(e, rs) and abs(abs(ang[e]) - FLAT) < SEAM_DEG and {bool(up_layer[f0]), bool(up_layer[f1])} == {True, False}:
             final[e] = 0.0  # the spine opens
         elif on(e, rb) and low_layer[f0] and low_layer[f1] and w1_low[f0] != w1_low[f1]:
             still = f0 if not w1_low[f0] else f1
@@ -413,7 +528,7 @@ def squash_fold(sheet: Sheet, points: Mapping[str, PaperPoint], p: str, q: str, 
         elif on(e, rh) and up_layer[f0] and up_layer[f1] and w2_up[f0] != w2_up[f1]:
             still = f0 if not w2_up[f0] else f1
             final[e] = FLAT if vec.mm(normals[still], u) > 0 else -FLAT
-        elif on(e, rh) and w2_up[f0] != w2_up[f1] and abs(abs(ang[e]) - FLAT) < 1e-6:
+        elif on(e, rh) and w2_up[f0] != w2_up[f1] and abs(abs(ang[e]) - FLAT) < SEAM_DEG:
             # The flap is hinged here (it was folded over along h): its upper layer's wedge
             # turns back over the hinge and lies flat beside the paper it was folded from.
             final[e] = 0.0
@@ -422,11 +537,11 @@ def squash_fold(sheet: Sheet, points: Mapping[str, PaperPoint], p: str, q: str, 
     if not b_up or not any(v == 0.0 for v in final.values()):
         raise FoldError(f"{what}: the creases do not cross the flap's two layers")
     # The upper layer's bisector crease takes the sense that lets the creases at C lie flat.
-    vc = [v for v in range(start.vertex_count) if vec.lnorm(start.positions[:, v] - c) <= start.eps * 10]
+    vc = [v for v in range(start.vertex_count) if vec.lnorm(start.positions[:, v] - c) <= start.eps * ON_LINE]
     for sense in (FLAT, -FLAT):
         trial = {**final, **{e: sense for e in b_up}}
         merged = {**ang, **trial}
-        at_c = [a for e, a in merged.items() if vc and vc[0] in e and abs(abs(a) - FLAT) < 1e-6]
+        at_c = [a for e, a in merged.items() if vc and vc[0] in e and abs(abs(a) - FLAT) < SEAM_DEG]
         if abs(sum(1 for a in at_c if a > 0) - sum(1 for a in at_c if a < 0)) == 2:
             final = trial
             break
@@ -437,13 +552,6 @@ def squash_fold(sheet: Sheet, points: Mapping[str, PaperPoint], p: str, q: str, 
     step = keyed_fold(start, points, [final], root, frames, text, "squash", what)
     step.info.update(crease=f"{p}{q}")
     return step
-
-
-def _viewer(n: np.ndarray) -> np.ndarray:
-    for k in (2, 1, 0):
-        if abs(n[k]) > 1e-9:
-            return n if n[k] > 0 else -n
-    return n
 
 
 def _face_at(new: Sheet, old: Sheet, f: int) -> int:
@@ -469,7 +577,7 @@ def _split_ray(sheet: Sheet, c, ray, g, layer: np.ndarray) -> Sheet:
     only = set()
     for f in np.flatnonzero(layer):
         ahead = [vec.mm(sheet.positions[:, v] - c, ray) for v in sheet.faces[f]]
-        if min(ahead) >= -sheet.eps * 10:
+        if min(ahead) >= -sheet.eps * ON_LINE:
             only.add(int(f))
     return split_faces(sheet, c, normal, only=only).sheet
 
@@ -526,46 +634,76 @@ def _in_plane_normal(g: np.ndarray, a: np.ndarray, b: np.ndarray, toward: np.nda
     return n if vec.mm(toward - a, n) > 0 else -n
 
 
-def petal_fold(sheet: Sheet, points: Mapping[str, PaperPoint], corner: str, p: str, q: str, frames: int, text: str = "") -> Step:
-    """`petal B P Q`: the petal fold of the front flap whose bottom corner is B (a preliminary
-    base's front layer): B is lifted up over the crease PQ while the flap's sides come in along
-    the creases PB and QB and the side corners meet on the middle line. P and Q lie on the flap's
-    two folded edges; in the layer behind each side the crease runs from P (or Q) to the corner
-    lying under B, and the part of that layer beyond it comes forward with the side.
+class _PetalFlap(NamedTuple):
+    """The front flap a petal fold is made on: the viewer's side g of its layers, the front
+    layer and the layers behind it at P and Q (bool (f,) each), the places of B, P and Q, and
+    npq, the in-plane normal of PQ toward B."""
 
-    Where the flap ends: the petal (triangle PBQ of the front layer) turned over about PQ, B on
-    the far side of it; each side triangle of the front layer on top of the petal, its raw edge on
-    the middle line; the folded edge between P and the side corner opened flat; the side layer's
-    part beyond the crease from P folded forward onto the rest of that layer."""
-    what = f"the petal fold of {corner} along {p}{q}"
+    g: np.ndarray
+    front: np.ndarray
+    side_p: np.ndarray
+    side_q: np.ndarray
+    xb: np.ndarray
+    xp: np.ndarray
+    xq: np.ndarray
+    npq: np.ndarray
+
+
+class _PetalParts(NamedTuple):
+    """The cut flap's faces by the part of the petal fold they belong to (bool (f,) each)."""
+
+    in_front: np.ndarray  # the front layer
+    beyond: np.ndarray  # beyond PQ, on B's side
+    in_p: np.ndarray  # the layer behind at P
+    out_p: np.ndarray  # beyond the crease PB, away from Q
+    in_q: np.ndarray
+    out_q: np.ndarray
+    petal: np.ndarray  # triangle PBQ of the front layer
+    wing_p: np.ndarray  # the front layer's side beyond PB
+    wing_q: np.ndarray
+    leg_p: np.ndarray  # the layer behind's part beyond PB
+    leg_q: np.ndarray
+
+
+def _petal_flap(sheet: Sheet, points, corner: str, p: str, q: str, what: str) -> _PetalFlap:
+    """Find the flap whose bottom corner is B, its front layer and the layers behind it at P
+    and Q; refused unless B lies beyond PQ and P, Q lie on the flap's folded edges."""
     xb = position(sheet, lookup(points, corner))
     xp, xq = position(sheet, lookup(points, p)), position(sheet, lookup(points, q))
     vb = vertex_of(sheet, points, corner)
     faces_b = [f for f, cyc in enumerate(sheet.faces) if vb in cyc]
-    g = _viewer(sheet.face_normals[faces_b[0]])
+    g = viewer_facing(sheet.face_normals[faces_b[0]])
     height = _world_height(sheet, g)
     front_face = max(faces_b, key=lambda f: height[f])
     front = _flat_layer(sheet, front_face)
     angles = sheet.settled_fold_angles()
     npq = _in_plane_normal(g, xp, xq, xb)
-    if vec.mm(xb - xp, npq) <= sheet.eps * 10:
+    if vec.mm(xb - xp, npq) <= sheet.eps * ON_LINE:
         raise FoldError(f"{what}: {corner} must lie beyond the crease {p}{q}", subject=corner)
+    side_p = _side_layer(sheet, front, angles, xp, xp, npq, p, what)
+    side_q = _side_layer(sheet, front, angles, xq, xp, npq, q, what)
+    return _PetalFlap(g, front, side_p, side_q, xb, xp, xq, npq)
 
-    def side_layer(x: np.ndarray, name: str) -> np.ndarray:
-        # The layer behind the front one across its folded edge through x, on B's side of PQ.
-        for e, fs in sheet.edge_faces.items():
-            if len(fs) != 2 or abs(abs(angles[e]) - FLAT) > 1e-6 or front[fs[0]] == front[fs[1]]:
-                continue
-            a, b = sheet.positions[:, e[0]], sheet.positions[:, e[1]]
-            d = b - a
-            t = float(vec.mm(x - a, d)) / float(vec.mm(d, d))
-            if -1e-9 <= t <= 1 + 1e-9 and vec.lnorm(a + t * d - x) <= sheet.eps * 10:
-                if max(vec.mm(a - xp, npq), vec.mm(b - xp, npq)) > sheet.eps * 10:
-                    other = fs[0] if not front[fs[0]] else fs[1]
-                    return _flat_layer(sheet, other)
-        raise FoldError(f"{what}: {name} must lie on a folded edge of the flap with B", subject=name)
 
-    side_p, side_q = side_layer(xp, p), side_layer(xq, q)
+def _side_layer(sheet: Sheet, front, angles, x: np.ndarray, xp, npq, name: str, what: str) -> np.ndarray:
+    """The layer behind the front one across its folded edge through x, on B's side of PQ."""
+    for e, fs in sheet.edge_faces.items():
+        if len(fs) != 2 or abs(abs(angles[e]) - FLAT) > SEAM_DEG or front[fs[0]] == front[fs[1]]:
+            continue
+        a, b = sheet.positions[:, e[0]], sheet.positions[:, e[1]]
+        d = b - a
+        t = float(vec.mm(x - a, d)) / float(vec.mm(d, d))
+        if -1e-9 <= t <= 1 + 1e-9 and vec.lnorm(a + t * d - x) <= sheet.eps * ON_LINE:
+            if max(vec.mm(a - xp, npq), vec.mm(b - xp, npq)) > sheet.eps * ON_LINE:
+                other = fs[0] if not front[fs[0]] else fs[1]
+                return _flat_layer(sheet, other)
+    raise FoldError(f"{what}: {name} must lie on a folded edge of the flap with B", subject=name)
+
+
+def _cut_petal(sheet: Sheet, flap: _PetalFlap) -> tuple[Sheet, _PetalParts]:
+    """Split the front layer along PQ, PB and QB and the layers behind along PB and QB, merge
+    the vertices that land together, and sort the faces into the fold's parts."""
+    g, xp, xq, xb = flap.g, flap.xp, flap.xq, flap.xb
     start = sheet
     origin_of = np.arange(sheet.face_count)
 
@@ -575,25 +713,35 @@ def petal_fold(sheet: Sheet, points: Mapping[str, PaperPoint], corner: str, p: s
         res = split_faces(s, a, normal, only=only)
         return res.sheet, orig[res.origin]
 
+    front, side_p, side_q = flap.front, flap.side_p, flap.side_q
     for layer_old, a, b in ((front, xp, xq), (front, xp, xb), (front, xq, xb), (side_p, xp, xb), (side_q, xq, xb)):
         start, origin_of = split(start, origin_of, layer_old, a, b)
     start = _merge_coincident(start)
     centre = np.array([start.positions[:, list(c)].mean(axis=1) for c in start.faces])
     in_front, in_p, in_q = front[origin_of], side_p[origin_of], side_q[origin_of]
-    beyond = vec.mm(centre - xp, npq) > sheet.eps * 10
-    out_p = vec.mm(centre - xp, _in_plane_normal(g, xp, xb, 2 * xp - xq)) > sheet.eps * 10
-    out_q = vec.mm(centre - xq, _in_plane_normal(g, xq, xb, 2 * xq - xp)) > sheet.eps * 10
+    beyond = vec.mm(centre - xp, flap.npq) > sheet.eps * ON_LINE
+    out_p = vec.mm(centre - xp, _in_plane_normal(g, xp, xb, 2 * xp - xq)) > sheet.eps * ON_LINE
+    out_q = vec.mm(centre - xq, _in_plane_normal(g, xq, xb, 2 * xq - xp)) > sheet.eps * ON_LINE
     petal = in_front & beyond & ~out_p & ~out_q
     wing_p, wing_q = in_front & beyond & out_p, in_front & beyond & out_q
     leg_p, leg_q = in_p & out_p, in_q & out_q
+    return start, _PetalParts(in_front, beyond, in_p, out_p, in_q, out_q, petal, wing_p, wing_q, leg_p, leg_q)
+
+
+def _petal_targets(start: Sheet, parts: _PetalParts, g: np.ndarray, what: str) -> dict:
+    """The end's fold angles: the petal turned up about PQ, the sides on top of it, the folded
+    edges below P and Q opened flat, the layers behind come forward; refused unless the creases
+    cut the flap into a petal and two sides."""
     normals = start.face_normals
+    petal, wing_p, wing_q, leg_p, leg_q = parts.petal, parts.wing_p, parts.wing_q, parts.leg_p, parts.leg_q
+    in_p, out_p, in_q, out_q = parts.in_p, parts.out_p, parts.in_q, parts.out_q
     final: dict = {}
     for e, fs in start.edge_faces.items():
         if len(fs) != 2:
             continue
         f0, f1 = fs
         pair = lambda a, b: (a[f0] and b[f1]) or (a[f1] and b[f0])
-        rest = in_front & ~beyond
+        rest = parts.in_front & ~parts.beyond
         if pair(petal, rest):
             s = f0 if rest[f0] else f1
             final[e] = FLAT if vec.mm(normals[s], g) > 0 else -FLAT  # the petal turns up toward the viewer
@@ -607,20 +755,45 @@ def petal_fold(sheet: Sheet, points: Mapping[str, PaperPoint], corner: str, p: s
             final[e] = FLAT if vec.mm(normals[s], g) > 0 else -FLAT  # the layer behind comes forward
     if not petal.any() or not (wing_p.any() and wing_q.any() and leg_p.any() and leg_q.any()):
         raise FoldError(f"{what}: the creases do not cut the flap into a petal and two sides")
-    moving = petal | wing_p | wing_q | leg_p | leg_q
-    root = _root(start, ~moving)
-    # Rigid paper has one way there: the petal turns up about PQ and at P (and Q) the four
-    # creases round the folded pair OPQ|OAP flex as a spherical rhombus, the side corner found
-    # from its distances to P, B and the corner behind. Keys along that motion keep Newton on it.
+    return final
+
+
+def _petal_keys(start: Sheet, points, names: tuple[str, str, str], flap: _PetalFlap, parts: _PetalParts) -> list[dict]:
+    """The key fold angles along the one rigid way there: the petal turns up about PQ and at P
+    (and Q) the four creases round the folded pair OPQ|OAP flex as a spherical rhombus, the side
+    corner found from its distances to P, B and the corner behind. Keys along that motion keep
+    Newton on it."""
     now = start.settled_fold_angles()
     keys = []
     # The corners by their paper points, not their places: folded flat, several vertices lie at
     # B's place (the other flap's corners) and at P's (the other flap's crease ends).
-    ids = [vertex_of(start, points, n) for n in (corner, p, q)]
-    for pose in _petal_poses(start, g, xp, xq, xb, petal, ids[0], (wing_p, leg_p, xp, ids[1]), (wing_q, leg_q, xq, ids[2])):
+    ids = [vertex_of(start, points, n) for n in names]
+    for pose in _petal_poses(start, flap.g, flap.xp, flap.xq, flap.xb, parts.petal, ids[0],
+                             (parts.wing_p, parts.leg_p, flap.xp, ids[1]), (parts.wing_q, parts.leg_q, flap.xq, ids[2])):
         key = start.fold_angles(pose)
         # A fold lying flat reads as +-180 either way: one the petal leaves alone keeps its sense.
-        keys.append({e: (now[e] if abs(abs(a) - FLAT) < 1e-6 and abs(abs(now[e]) - FLAT) < 1e-6 else a) for e, a in key.items()})
+        keys.append({e: (now[e] if abs(abs(a) - FLAT) < SEAM_DEG and abs(abs(now[e]) - FLAT) < SEAM_DEG else a) for e, a in key.items()})
+    return keys
+
+
+def petal_fold(sheet: Sheet, points: Mapping[str, PaperPoint], corner: str, p: str, q: str, frames: int, text: str = "") -> Step:
+    """`petal B P Q`: the petal fold of the front flap whose bottom corner is B (a preliminary
+    base's front layer): B is lifted up over the crease PQ while the flap's sides come in along
+    the creases PB and QB and the side corners meet on the middle line. P and Q lie on the flap's
+    two folded edges; in the layer behind each side the crease runs from P (or Q) to the corner
+    lying under B, and the part of that layer beyond it comes forward with the side.
+
+    Where the flap ends: the petal (triangle PBQ of the front layer) turned over about PQ, B on
+    the far side of it; each side triangle of the front layer on top of the petal, its raw edge on
+    the middle line; the folded edge between P and the side corner opened flat; the side layer's
+    part beyond the crease from P folded forward onto the rest of that layer."""
+    what = f"the petal fold of {corner} along {p}{q}"
+    flap = _petal_flap(sheet, points, corner, p, q, what)
+    start, parts = _cut_petal(sheet, flap)
+    final = _petal_targets(start, parts, flap.g, what)
+    moving = parts.petal | parts.wing_p | parts.wing_q | parts.leg_p | parts.leg_q
+    root = _root(start, ~moving)
+    keys = _petal_keys(start, points, (corner, p, q), flap, parts)
     step = keyed_fold(start, points, keys + [final], root, frames, text, "petal", what)
     step.info.update(crease=f"{p}{q}")
     return step
@@ -714,7 +887,7 @@ def _petal_poses(sheet: Sheet, g, xp, xq, xb, petal, vb: int, *sides) -> list[np
     for wing, leg, x, vp in sides:
         shared = set(verts(wing)) & set(verts(leg))
         ve = max(shared - {vp}, key=lambda v: vec.lnorm(pos0[:, v] - x))
-        corner = [v for v in verts(leg) if v != vp and vec.lnorm(np.cross(pos0[:, v] - x, xb - x)) <= sheet.eps * 10 and v != ve]
+        corner = [v for v in verts(leg) if v != vp and vec.lnorm(np.cross(pos0[:, v] - x, xb - x)) <= sheet.eps * ON_LINE and v != ve]
         va = max(corner, key=lambda v: vec.lnorm(pos0[:, v] - x))
         dist = np.array([vec.lnorm(sheet.paper[ve] - sheet.paper[w]) for w in (vp, vb, va)])
         centres = np.repeat(pos0[:, [vp, vb, va]].T[None], len(steps), axis=0)
