@@ -326,90 +326,39 @@ def fold_document(doc: Document, interp: str | None = None) -> dict:
     final = doc.sheet
     mesh = _mesh(final)
     resolver = _AngleResolver(mesh, final)
-    centroids = np.array([final.paper[list(c)].mean(axis=0) for c in final.faces])
+    frames, final_angles = _file_frames(doc, mode, mesh, resolver)
+    return {
+        **_file_classes(),
+        **_crease_pattern(doc, mesh, resolver, final_angles),
+        **_session_data(doc, mode),
+        "file_frames": frames,
+    }
 
-    frames: list[dict] = []
 
-    def emit(x, ang, ok, layer, orders, step_no, j, text):
-        angles = resolver.resolve(ang, ok, layer)
-        z = x[2]
-        attributes = ["2D" if np.all(np.abs(z) <= final.eps) else "3D", "manifold", "orientable"]
-        if orders:
-            attributes.append("selfTouching")
-        frame = {
-            "frame_title": f"frame {len(frames) + 1}: step {step_no} frame {j}" + (f": {text}" if text else ""),
-            "frame_classes": ["foldedForm"],
-            "frame_attributes": attributes,
-            "frame_parent": 0,
-            "frame_inherit": True,
-            "vertices_coords": x.T.tolist(),
-            "edges_foldAngle": angles.tolist(),
-            "edges_assignment": _assignments(mesh, angles),
-        }
-        if orders:
-            frame["faceOrders"] = [list(o) for o in orders]
-        frame[NS + "step"] = step_no
-        frame[NS + "frame"] = j
-        if text:
-            frame[NS + "command"] = text
-        frames.append(frame)
-        return angles
-
-    if not doc.steps:
-        x = final.positions[None]
-        normals, valid = _normals(mesh, x)
-        ang, ok = _raw_angles(mesh, x, normals, valid)
-        orders = _key_orders(final, x[0], normals[0].T, final.layer)
-        final_angles = emit(x[0], ang[0], ok[0], final.layer, orders, 0, 1, "")
-    else:
-        # Frames go through the arrays in blocks, so a long step on a big mesh stays in memory
-        # bounds; a usual step (a few dozen frames) is one block: one product for all its frames.
-        block = max(1, _FRAME_BLOCK // (9 * final.vertex_count + 9 * len(mesh.cyc_src)))
-        orders = None
-        for i, step in enumerate(doc.steps):
-            ids, w = _vertex_weights(step.start, final)  # once per step, for all its frames
-            parent = _locate(step.start, centroids)  # each final face inside one face of this mesh
-            start_layer, end_layer = step.start.layer[parent], step.end.layer[parent]
-            x0 = _place(step.start.positions[None], ids, w)  # the start key
-            n0 = _normals(mesh, x0)[0]
-            if orders is None:
-                orders = _key_orders(final, x0[0], n0[0].T, start_layer)
-            pairs = np.array([(f, g) for f, g, _ in orders], dtype=int).reshape(-1, 2)
-            reference = _relative_placement(mesh, x0, n0, pairs)
-            t = step.fractions()
-            last = len(t) - 1
-            for lo in range(0 if i == 0 else 1, len(t), block):  # the first key is the last's end
-                x = _place(step.poses(t[lo : lo + block], mode), ids, w)
-                normals, valid = _normals(mesh, x)
-                ang, ok = _raw_angles(mesh, x, normals, valid)
-                keep = _persisting(mesh, x, normals, valid, pairs, reference, final.size)
-                for k in range(len(x)):
-                    j = lo + k
-                    if j == last:
-                        layer, now = end_layer, _key_orders(final, x[k], normals[k].T, end_layer)
-                    elif step.mid_layer is not None and step.layer_at(t[j]) is step.mid_layer:
-                        # A fold-and-unfold lying folded mid-step: the folded state's order.
-                        layer = step.mid_layer[parent]
-                        now = _key_orders(final, x[k], normals[k].T, layer)
-                    else:
-                        layer, now = start_layer, [o for o, kept in zip(orders, keep[k]) if kept]
-                    final_angles = emit(x[k], ang[k], ok[k], layer, now, i + 1, j + 1, step.text)
-            orders = now
-
-    # Key frame: the crease pattern. Its edges_foldAngle is the final state's, not all zeros:
-    # Origami Simulator reads only the top level, and when edges_foldAngle is there it folds the
-    # pattern toward exactly those angles (without it, it would ask and fold every V/M to +-180,
-    # closing creases this session has unfolded again or only folded part way). Assignments are
-    # the creases the paper remembers; where a crease is folded at the end its sign decides, so
-    # assignment and angle never disagree, as the spec asks.
-    remembered = np.where(resolver.remembered > 0, "V", np.where(resolver.remembered < 0, "M", "F"))
-    key_assign = np.where(final_angles > FLAT_DEG, "V", np.where(final_angles < -FLAT_DEG, "M", remembered))
-    key_assign[~mesh.interior] = "B"
-    steps_text = [s.text for s in doc.steps]
+def _file_classes() -> dict:
+    """The file's own keys, first in the document: the spec, the creator, an animation."""
     return {
         "file_spec": FILE_SPEC,
         "file_creator": CREATOR,
         "file_classes": ["animation"],
+    }
+
+
+def _crease_pattern(doc: Document, mesh: _Mesh, resolver: _AngleResolver, final_angles: np.ndarray) -> dict:
+    """The key frame at the top level: the final mesh flat on the unfolded square.
+
+    Its edges_foldAngle is the final state's, not all zeros: Origami Simulator reads only the
+    top level, and when edges_foldAngle is there it folds the pattern toward exactly those
+    angles (without it, it would ask and fold every V/M to +-180, closing creases this session
+    has unfolded again or only folded part way). Assignments are the creases the paper
+    remembers; where a crease is folded at the end its sign decides, so assignment and angle
+    never disagree, as the spec asks.
+    """
+    final = doc.sheet
+    remembered = np.where(resolver.remembered > 0, "V", np.where(resolver.remembered < 0, "M", "F"))
+    key_assign = np.where(final_angles > FLAT_DEG, "V", np.where(final_angles < -FLAT_DEG, "M", remembered))
+    key_assign[~mesh.interior] = "B"
+    return {
         "frame_title": f"crease pattern after {len(doc.steps)} step{'s' if len(doc.steps) != 1 else ''}",
         "frame_classes": ["creasePattern"],
         "frame_attributes": ["2D", "manifold", "orientable", "nonSelfTouching"],
@@ -418,12 +367,112 @@ def fold_document(doc: Document, interp: str | None = None) -> dict:
         "edges_assignment": key_assign.tolist(),
         "edges_foldAngle": final_angles.tolist(),
         "faces_vertices": [list(c) for c in final.faces],
-        NS + "interp": mode,
-        NS + "size": final.size,
-        NS + "steps": steps_text,
-        NS + "points": {name: [p.u, p.v] for name, p in doc.points.items()},
-        "file_frames": frames,
     }
+
+
+def _session_data(doc: Document, mode: str) -> dict:
+    """Our own top-level data (origami_repl: keys): interpolation, sheet size, step commands,
+    the named points on the paper."""
+    return {
+        NS + "interp": mode,
+        NS + "size": doc.sheet.size,
+        NS + "steps": [s.text for s in doc.steps],
+        NS + "points": {name: [p.u, p.v] for name, p in doc.points.items()},
+    }
+
+
+def _file_frames(doc: Document, mode: str, mesh: _Mesh, resolver: _AngleResolver) -> tuple[list[dict], np.ndarray]:
+    """(file_frames, the last frame's fold angles): one folded form per image of the animation,
+    numbered as timeline.frame_refs numbers them; the resolver's angles frame after frame."""
+    final = doc.sheet
+    frames: list[dict] = []
+    for x, ang, ok, layer, orders, step_no, j, text in _frame_states(doc, mode, mesh):
+        angles = resolver.resolve(ang, ok, layer)
+        title = f"frame {len(frames) + 1}: step {step_no} frame {j}" + (f": {text}" if text else "")
+        frames.append(_file_frame(title, mesh, final.eps, x, angles, orders, step_no, j, text))
+    return frames, angles
+
+
+def _file_frame(title: str, mesh: _Mesh, eps: float, x: np.ndarray, angles: np.ndarray,
+                orders: list, step_no: int, j: int, text: str) -> dict:
+    """One entry of file_frames: frame j of step step_no (0 for a session of no steps) at x
+    (3, n), with its resolved fold angles and faceOrders, inheriting the key frame's mesh."""
+    attributes = ["2D" if np.all(np.abs(x[2]) <= eps) else "3D", "manifold", "orientable"]
+    if orders:
+        attributes.append("selfTouching")
+    frame = {
+        "frame_title": title,
+        "frame_classes": ["foldedForm"],
+        "frame_attributes": attributes,
+        "frame_parent": 0,
+        "frame_inherit": True,
+        "vertices_coords": x.T.tolist(),
+        "edges_foldAngle": angles.tolist(),
+        "edges_assignment": _assignments(mesh, angles),
+    }
+    if orders:
+        frame["faceOrders"] = [list(o) for o in orders]
+    frame[NS + "step"] = step_no
+    frame[NS + "frame"] = j
+    if text:
+        frame[NS + "command"] = text
+    return frame
+
+
+def _frame_states(doc: Document, mode: str, mesh: _Mesh):
+    """Each frame of the animation, in order, as (x (3, n), raw angles, their validity, layer
+    offsets, faceOrders, step number, frame number, command): the final sheet alone when the
+    session has no steps, else every step's frames (`_step_states`)."""
+    final = doc.sheet
+    if not doc.steps:
+        x = final.positions[None]
+        normals, valid = _normals(mesh, x)
+        ang, ok = _raw_angles(mesh, x, normals, valid)
+        orders = _key_orders(final, x[0], normals[0].T, final.layer)
+        yield x[0], ang[0], ok[0], final.layer, orders, 0, 1, ""
+        return
+    centroids = np.array([final.paper[list(c)].mean(axis=0) for c in final.faces])
+    # Frames go through the arrays in blocks, so a long step on a big mesh stays in memory
+    # bounds; a usual step (a few dozen frames) is one block: one product for all its frames.
+    block = max(1, _FRAME_BLOCK // (9 * final.vertex_count + 9 * len(mesh.cyc_src)))
+    orders = None
+    for i, step in enumerate(doc.steps):
+        orders = yield from _step_states(step, i, mode, final, mesh, centroids, block, orders)
+
+
+def _step_states(step, i: int, mode: str, final: Sheet, mesh: _Mesh, centroids: np.ndarray,
+                 block: int, orders):
+    """The frames of step i (0-based) as _frame_states yields them, the first left out after
+    the first step (it is the previous step's last); returns the last frame's faceOrders, the
+    next step's start. orders is the previous step's (None before the first step)."""
+    ids, w = _vertex_weights(step.start, final)  # once per step, for all its frames
+    parent = _locate(step.start, centroids)  # each final face inside one face of this mesh
+    start_layer, end_layer = step.start.layer[parent], step.end.layer[parent]
+    x0 = _place(step.start.positions[None], ids, w)  # the start key
+    n0 = _normals(mesh, x0)[0]
+    if orders is None:
+        orders = _key_orders(final, x0[0], n0[0].T, start_layer)
+    pairs = np.array([(f, g) for f, g, _ in orders], dtype=int).reshape(-1, 2)
+    reference = _relative_placement(mesh, x0, n0, pairs)
+    t = step.fractions()
+    last = len(t) - 1
+    for lo in range(0 if i == 0 else 1, len(t), block):  # the first key is the last's end
+        x = _place(step.poses(t[lo : lo + block], mode), ids, w)
+        normals, valid = _normals(mesh, x)
+        ang, ok = _raw_angles(mesh, x, normals, valid)
+        keep = _persisting(mesh, x, normals, valid, pairs, reference, final.size)
+        for k in range(len(x)):
+            j = lo + k
+            if j == last:
+                layer, now = end_layer, _key_orders(final, x[k], normals[k].T, end_layer)
+            elif step.mid_layer is not None and step.layer_at(t[j]) is step.mid_layer:
+                # A fold-and-unfold lying folded mid-step: the folded state's order.
+                layer = step.mid_layer[parent]
+                now = _key_orders(final, x[k], normals[k].T, layer)
+            else:
+                layer, now = start_layer, [o for o, kept in zip(orders, keep[k]) if kept]
+            yield x[k], ang[k], ok[k], layer, now, i + 1, j + 1, step.text
+    return now
 
 
 def write_fold(doc: Document, path, *, overwrite: bool = False) -> Path:
