@@ -463,16 +463,26 @@ def _step_states(step, i: int, mode: str, final: Sheet, mesh: _Mesh, centroids: 
         keep = _persisting(mesh, x, normals, valid, pairs, reference, final.size)
         for k in range(len(x)):
             j = lo + k
-            if j == last:
-                layer, now = end_layer, _key_orders(final, x[k], normals[k].T, end_layer)
-            elif step.mid_layer is not None and step.layer_at(t[j]) is step.mid_layer:
-                # A fold-and-unfold lying folded mid-step: the folded state's order.
-                layer = step.mid_layer[parent]
-                now = _key_orders(final, x[k], normals[k].T, layer)
-            else:
-                layer, now = start_layer, [o for o, kept in zip(orders, keep[k]) if kept]
+            layer, now = _layer_orders(step, t[j], j == last, parent, final, x[k], normals[k],
+                                       (start_layer, end_layer), orders, keep[k])
             yield x[k], ang[k], ok[k], layer, now, i + 1, j + 1, step.text
     return now
+
+
+def _layer_orders(step, t: float, is_last: bool, parent: np.ndarray, final: Sheet, x: np.ndarray,
+                  normals: np.ndarray, keys: tuple, orders: list, kept: np.ndarray):
+    """(layer offsets, faceOrders) of a step's frame at fraction t, placed at x (3, n) with
+    normals (3, faces): the end key's at the last frame, the folded state's where a
+    fold-and-unfold lies folded mid-step, else the start key's layers and those of its orders
+    (the step's first frame's) that persist (kept, `_persisting`). keys: the start and end
+    key's layer offsets of the final faces."""
+    start_layer, end_layer = keys
+    if is_last:
+        return end_layer, _key_orders(final, x, normals.T, end_layer)
+    if step.mid_layer is not None and step.layer_at(t) is step.mid_layer:
+        layer = step.mid_layer[parent]
+        return layer, _key_orders(final, x, normals.T, layer)
+    return start_layer, [o for o, k in zip(orders, kept) if k]
 
 
 def write_fold(doc: Document, path, *, overwrite: bool = False) -> Path:
