@@ -234,11 +234,12 @@ def rasterise(xi, yi, tri, tri_face, side, plane, rank, ids, zbuf, row_lo, row_h
     out. The largest key wins; on equal keys the larger id, as the reference's two
     np.maximum.at passes decide.
 
-    Per triangle, first every row's span (one exact floor per edge and row, `_floor_div_near`,
-    no branch, so LLVM does several rows at once), then the spans' samples, each span walked in
-    whole chunks of four samples, the lanes beyond the span writing back what they read (ids
-    and zbuf hold the 65536 pixels and at least PAD more, never read), so there is no scalar
-    remainder loop. zbuf is only meaningful where ids >= 0 (it is never cleared); `depth_at`
+    The previous frame's rows cleared first (`_clear_rows`); then per triangle its corners and
+    rows (`_triangle_rows`), every row's span (`_row_spans`: one exact floor per edge and row,
+    `_floor_div_near`, no branch, so LLVM does several rows at once), then the spans' samples
+    (`_sample_spans`), all inlined (inline="always"), each span walked in whole chunks of four
+    samples, the lanes beyond the span writing back what they read (ids and zbuf hold the
+    65536 pixels and at least PAD more, never read), so there is no scalar remainder loop. zbuf is only meaningful where ids >= 0 (it is never cleared); `depth_at`
     reads it as EMPTY elsewhere, as the reference's buffer holds it.
 
     row_lo, row_hi (256,) int64: on entry the columns (0-based, inclusive) of each row the
@@ -248,101 +249,133 @@ def rasterise(xi, yi, tri, tri_face, side, plane, rank, ids, zbuf, row_lo, row_h
     """
     span_lo = np.empty(SIZE + 8, dtype=np.int64)
     span_hi = np.empty(SIZE + 8, dtype=np.int64)
-    S = np.int64(SUBPIXEL)
+    _clear_rows(ids, row_lo, row_hi)
+    for t in range(tri.shape[0]):
+        g = tri_face[t]
+        if side[g] == 0:
+            continue
+        x0, y0, x1, y1, x2, y2, row0, row1 = _triangle_rows(xi, yi, tri, t)
+        if row0 > row1:
+            continue
+        _row_spans(x0, y0, x1, y1, x2, y2, row0, row1, span_lo, span_hi)
+        _sample_spans(g, plane, rank, row0, row1, span_lo, span_hi, ids, zbuf, row_lo, row_hi)
+
+
+@njit(cache=True, nogil=True, error_model="numpy", inline="always")
+def _clear_rows(ids, row_lo, row_hi):
+    """rasterise's start: ids back to -1 in the row spans the previous frame drew in, and the
+    spans emptied (lo > hi) for this frame's triangles to widen."""
     for r in range(SIZE):
         for i in range(np.uint64(r * SIZE + row_lo[r]), np.uint64(r * SIZE + row_hi[r] + 1)):
             ids[i] = -1
         row_lo[r] = SIZE
         row_hi[r] = -1
-    for t in range(tri.shape[0]):
-        g = tri_face[t]
-        if side[g] == 0:
+
+
+@njit(cache=True, nogil=True, error_model="numpy", inline="always")
+def _triangle_rows(xi, yi, tri, t):
+    """Triangle t's snapped corners, clockwise on the screen (x0, y0, x1, y1, x2, y2), and the
+    rows (1-based, inclusive) whose pixel centres it may cover, row0 > row1 when none (also
+    for zero snapped area)."""
+    v0, v1, v2 = tri[t, 0], tri[t, 1], tri[t, 2]
+    x0, x1, x2 = xi[v0], xi[v1], xi[v2]
+    y0, y1, y2 = yi[v0], yi[v1], yi[v2]
+    area2 = (x1 - x0) * (y2 - y0) - (x2 - x0) * (y1 - y0)
+    if area2 == 0:
+        return x0, y0, x1, y1, x2, y2, np.int64(1), np.int64(0)
+    if area2 < 0:  # counter-clockwise
+        x1, x2 = x2, x1
+        y1, y2 = y2, y1
+    ymin = min(y0, min(y1, y2))
+    ymax = max(y0, max(y1, y2))
+    row0 = -((-ymin) >> np.int64(8))  # ceil(ymin / 256): SUBPIXEL is 2^8
+    row1 = ymax >> np.int64(8)
+    row0 = max(row0, np.int64(1))
+    row1 = min(row1, np.int64(SIZE))
+    return x0, y0, x1, y1, x2, y2, row0, row1
+
+
+@njit(cache=True, nogil=True, error_model="numpy", inline="always")
+def _row_spans(x0, y0, x1, y1, x2, y2, row0, row1, span_lo, span_hi):
+    """Each row's span of a clockwise triangle, span_lo[r]..span_hi[r] (1-based columns, empty
+    when lo > hi), rows row0..row1: raster.row_spans' exact bounds, one `_floor_div_near` per
+    edge and row and no branch, so LLVM does several rows at once."""
+    S = np.int64(SUBPIXEL)
+    # the edges a -> b: 0 -> 1, 1 -> 2, 2 -> 0; per edge c(Y) = c0 + k Y, the bound's
+    # numerator sign * c + u and divisor m (see raster.row_spans)
+    dx0 = x1 - x0
+    dy0 = y1 - y0
+    dx1 = x2 - x1
+    dy1 = y2 - y1
+    dx2 = x0 - x2
+    dy2 = y0 - y2
+    t0 = np.int64((dy0 < 0) | ((dy0 == 0) & (dx0 < 0)))
+    t1 = np.int64((dy1 < 0) | ((dy1 == 0) & (dx1 < 0)))
+    t2 = np.int64((dy2 < 0) | ((dy2 == 0) & (dx2 < 0)))
+    c00 = dy0 * x0 - dx0 * y0
+    c01 = dy1 * x1 - dx1 * y1
+    c02 = dy2 * x2 - dx2 * y2
+    k0 = S * dx0
+    k1 = S * dx1
+    k2 = S * dx2
+    m0 = S * abs(dy0) if dy0 != 0 else S
+    m1 = S * abs(dy1) if dy1 != 0 else S
+    m2 = S * abs(dy2) if dy2 != 0 else S
+    for r in range(row0, row1 + 1):
+        lo = np.int64(1)
+        hi = np.int64(SIZE)
+        c = c00 + k0 * r
+        q = _floor_div_near(c + t0 - 1 if dy0 > 0 else -c - t0, m0)
+        hi = min(hi, q) if dy0 > 0 else hi
+        lo = max(lo, q + 1) if dy0 < 0 else lo
+        lo = SIZE + 1 if (dy0 == 0) & (c + t0 <= 0) else lo
+        c = c01 + k1 * r
+        q = _floor_div_near(c + t1 - 1 if dy1 > 0 else -c - t1, m1)
+        hi = min(hi, q) if dy1 > 0 else hi
+        lo = max(lo, q + 1) if dy1 < 0 else lo
+        lo = SIZE + 1 if (dy1 == 0) & (c + t1 <= 0) else lo
+        c = c02 + k2 * r
+        q = _floor_div_near(c + t2 - 1 if dy2 > 0 else -c - t2, m2)
+        hi = min(hi, q) if dy2 > 0 else hi
+        lo = max(lo, q + 1) if dy2 < 0 else lo
+        lo = SIZE + 1 if (dy2 == 0) & (c + t2 <= 0) else lo
+        span_lo[r] = min(max(lo, np.int64(1)), np.int64(SIZE + 1))
+        span_hi[r] = min(max(hi, np.int64(0)), np.int64(SIZE))
+
+
+@njit(cache=True, nogil=True, error_model="numpy", inline="always")
+def _sample_spans(g, plane, rank, row0, row1, span_lo, span_hi, ids, zbuf, row_lo, row_hi):
+    """Face g's samples in the spans of rows row0..row1 (`_row_spans`) into ids and zbuf where
+    its key wins, and row_lo, row_hi widened to them: each span in whole chunks of four
+    samples, the lanes beyond it writing back what they read (no scalar remainder loop)."""
+    ak = plane[g, 0] << np.int64(RANK_BITS)
+    bp = plane[g, 1]
+    cp = plane[g, 2]
+    rk = rank[g]
+    sid = np.int32(g)
+    for r in range(row0, row1 + 1):
+        col0 = span_lo[r]
+        col1 = span_hi[r]
+        if col0 > col1:
             continue
-        v0, v1, v2 = tri[t, 0], tri[t, 1], tri[t, 2]
-        x0, x1, x2 = xi[v0], xi[v1], xi[v2]
-        y0, y1, y2 = yi[v0], yi[v1], yi[v2]
-        area2 = (x1 - x0) * (y2 - y0) - (x2 - x0) * (y1 - y0)
-        if area2 == 0:
-            continue
-        if area2 < 0:  # counter-clockwise
-            x1, x2 = x2, x1
-            y1, y2 = y2, y1
-        ymin = min(y0, min(y1, y2))
-        ymax = max(y0, max(y1, y2))
-        row0 = -((-ymin) >> np.int64(8))  # ceil(ymin / 256): SUBPIXEL is 2^8
-        row1 = ymax >> np.int64(8)
-        row0 = max(row0, np.int64(1))
-        row1 = min(row1, np.int64(SIZE))
-        if row0 > row1:
-            continue
-        # the edges a -> b: 0 -> 1, 1 -> 2, 2 -> 0; per edge c(Y) = c0 + k Y, the bound's
-        # numerator sign * c + u and divisor m (see raster.row_spans)
-        dx0 = x1 - x0
-        dy0 = y1 - y0
-        dx1 = x2 - x1
-        dy1 = y2 - y1
-        dx2 = x0 - x2
-        dy2 = y0 - y2
-        t0 = np.int64((dy0 < 0) | ((dy0 == 0) & (dx0 < 0)))
-        t1 = np.int64((dy1 < 0) | ((dy1 == 0) & (dx1 < 0)))
-        t2 = np.int64((dy2 < 0) | ((dy2 == 0) & (dx2 < 0)))
-        c00 = dy0 * x0 - dx0 * y0
-        c01 = dy1 * x1 - dx1 * y1
-        c02 = dy2 * x2 - dx2 * y2
-        k0 = S * dx0
-        k1 = S * dx1
-        k2 = S * dx2
-        m0 = S * abs(dy0) if dy0 != 0 else S
-        m1 = S * abs(dy1) if dy1 != 0 else S
-        m2 = S * abs(dy2) if dy2 != 0 else S
-        for r in range(row0, row1 + 1):
-            lo = np.int64(1)
-            hi = np.int64(SIZE)
-            c = c00 + k0 * r
-            q = _floor_div_near(c + t0 - 1 if dy0 > 0 else -c - t0, m0)
-            hi = min(hi, q) if dy0 > 0 else hi
-            lo = max(lo, q + 1) if dy0 < 0 else lo
-            lo = SIZE + 1 if (dy0 == 0) & (c + t0 <= 0) else lo
-            c = c01 + k1 * r
-            q = _floor_div_near(c + t1 - 1 if dy1 > 0 else -c - t1, m1)
-            hi = min(hi, q) if dy1 > 0 else hi
-            lo = max(lo, q + 1) if dy1 < 0 else lo
-            lo = SIZE + 1 if (dy1 == 0) & (c + t1 <= 0) else lo
-            c = c02 + k2 * r
-            q = _floor_div_near(c + t2 - 1 if dy2 > 0 else -c - t2, m2)
-            hi = min(hi, q) if dy2 > 0 else hi
-            lo = max(lo, q + 1) if dy2 < 0 else lo
-            lo = SIZE + 1 if (dy2 == 0) & (c + t2 <= 0) else lo
-            span_lo[r] = min(max(lo, np.int64(1)), np.int64(SIZE + 1))
-            span_hi[r] = min(max(hi, np.int64(0)), np.int64(SIZE))
-        ak = plane[g, 0] << np.int64(RANK_BITS)
-        bp = plane[g, 1]
-        cp = plane[g, 2]
-        rk = rank[g]
-        sid = np.int32(g)
-        for r in range(row0, row1 + 1):
-            col0 = span_lo[r]
-            col1 = span_hi[r]
-            if col0 > col1:
-                continue
-            if col0 - 1 < row_lo[r - 1]:
-                row_lo[r - 1] = col0 - 1
-            if col1 - 1 > row_hi[r - 1]:
-                row_hi[r - 1] = col1 - 1
-            rowkey = ((bp * r + cp) << np.int64(RANK_BITS)) + rk
-            base = np.uint64((r - 1) * SIZE - 1)
-            # whole chunks of four: lanes past col1 (at most three, into the padding or the
-            # next row) keep their pixel as it is
-            stop = col0 + ((col1 - col0 + 4) & ~np.int64(3))
-            for c in range(col0, stop):
-                key = rowkey + ak * c
-                pix = base + np.uint64(c)
-                ic = ids[pix]
-                zr = zbuf[pix]  # read whatever it holds: a select, not a masked load
-                zc = zr if ic >= 0 else EMPTY
-                take = (c <= col1) & ((key > zc) | ((key == zc) & (sid > ic)))
-                zbuf[pix] = key if take else zr
-                ids[pix] = sid if take else ic
+        if col0 - 1 < row_lo[r - 1]:
+            row_lo[r - 1] = col0 - 1
+        if col1 - 1 > row_hi[r - 1]:
+            row_hi[r - 1] = col1 - 1
+        rowkey = ((bp * r + cp) << np.int64(RANK_BITS)) + rk
+        base = np.uint64((r - 1) * SIZE - 1)
+        # whole chunks of four: lanes past col1 (at most three, into the padding or the
+        # next row) keep their pixel as it is
+        stop = col0 + ((col1 - col0 + 4) & ~np.int64(3))
+        for c in range(col0, stop):
+            key = rowkey + ak * c
+            pix = base + np.uint64(c)
+            ic = ids[pix]
+            zr = zbuf[pix]  # read whatever it holds: a select, not a masked load
+            zc = zr if ic >= 0 else EMPTY
+            take = (c <= col1) & ((key > zc) | ((key == zc) & (sid > ic)))
+            zbuf[pix] = key if take else zr
+            ids[pix] = sid if take else ic
 
 
 @njit(cache=True, nogil=True)
