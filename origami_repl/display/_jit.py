@@ -554,9 +554,13 @@ def classify_pairs(classes, face_count, keys, key_edge, coplanar, edge_a, edge_b
     the reference's test holds again: that pair is BAND (its edge at least
     sqrt(BAND_MIN_LENGTH2) long, so the 1e-3 is below 0.01 pixel along the edge).
 
-    Written out in one loop, no helper taking arrays: numba counted the references of a
-    helper's dozen array arguments at every call (~120 ns a pair, 21 us a frame at 128
-    triangles, against ~1 us without deciding).
+    The pair's run of keys is `_pair_run`, each face's extent across and along the edge
+    `_face_extent`, a band record `_band_record`, all inlined (inline="always"); the one-edge
+    decision itself stays written out in the loop. As calls, numba counted the references of
+    a helper's dozen array arguments at every call (~120 ns a pair, 21 us a frame at 128
+    triangles, against ~1 us without deciding); inlined, a helper taking the decision's
+    eleven arrays still cost about that (512 triangles: the outlines 110 -> 330 us a frame),
+    the smaller ones do not.
     """
     n = keys.shape[0]
     f1 = np.uint64(face_count + 1)
@@ -565,13 +569,7 @@ def classify_pairs(classes, face_count, keys, key_edge, coplanar, edge_a, edge_b
         if i > 0 and keys[i - 1] == keys[i]:
             continue  # a pair's first key stands for all of its keys
         value = TEST_EACH
-        want = keys[i]
-        j = i
-        flat = 0
-        while j < n and keys[j] == want:
-            if coplanar[key_edge[j]]:
-                flat += 1
-            j += 1
+        j, flat = _pair_run(keys, key_edge, coplanar, i, n)
         if flat == 0:
             value = OUTLINE
         elif j - i == 1:
@@ -596,22 +594,9 @@ def classify_pairs(classes, face_count, keys, key_edge, coplanar, edge_a, edge_b
                 sa1 = sb1 = -np.inf
                 for side_of in range(2):
                     g = edge_a[e] if side_of == 0 else edge_b[e]
-                    s0 = np.inf
-                    s1 = -np.inf
-                    a0 = np.inf
-                    a1 = -np.inf
-                    for k in range(face_vstart[g], face_vstart[g + 1]):
-                        w = face_verts[k]
-                        wx = X[w]
-                        wy = Y[w]
-                        coords = (coords and abs(wx) < PAIR_COORD_LIMIT
-                                  and abs(wy) < PAIR_COORD_LIMIT)
-                        side = vx * (wy - uy) - vy * (wx - ux)
-                        along = vx * (wx - ux) + vy * (wy - uy)
-                        s0 = min(s0, side)
-                        s1 = max(s1, side)
-                        a0 = min(a0, along)
-                        a1 = max(a1, along)
+                    inside, s0, s1, a0, a1 = _face_extent(g, face_vstart, face_verts, X, Y, ux,
+                                                          uy, vx, vy)
+                    coords = coords and inside
                     within = within and a0 >= -tol and a1 <= length2 + tol
                     if side_of == 0:
                         sa0, sa1 = s0, s1
@@ -626,20 +611,64 @@ def classify_pairs(classes, face_count, keys, key_edge, coplanar, edge_a, edge_b
                         value = flat_value
                     elif length2 >= BAND_MIN_LENGTH2 and bands < BANDS:
                         value = BAND + bands
-                        slack = 0.5 * math.sqrt(length2)  # half a pixel, times |V - U|
-                        band[bands, 0] = ux
-                        band[bands, 1] = uy
-                        band[bands, 2] = vx
-                        band[bands, 3] = vy
-                        band[bands, 4] = -slack
-                        band[bands, 5] = length2 + slack
-                        band_value[bands] = flat_value
+                        _band_record(band, band_value, bands, ux, uy, vx, vy, length2, flat_value)
                         bands += 1
         # the pair's two faces, off its first edge (not keys[i] // f and % f: two divisions)
         a = np.uint64(edge_a[key_edge[i]] + 1)
         b = np.uint64(edge_b[key_edge[i]] + 1)
         classes[a * f1 + b] = value
         classes[b * f1 + a] = value
+
+
+@njit(cache=True, nogil=True, inline="always")
+def _pair_run(keys, key_edge, coplanar, i, n):
+    """(j, flat): the pair of keys[i] has keys i..j - 1 (its edges), flat of them coplanar."""
+    want = keys[i]
+    j = i
+    flat = 0
+    while j < n and keys[j] == want:
+        if coplanar[key_edge[j]]:
+            flat += 1
+        j += 1
+    return j, flat
+
+
+@njit(cache=True, nogil=True, inline="always")
+def _face_extent(g, face_vstart, face_verts, X, Y, ux, uy, vx, vy):
+    """(coords, side min, side max, along min, along max) of face g's vertices W against the
+    edge U, U + (vx, vy) (see classify_pairs): coords whether every W is below
+    PAIR_COORD_LIMIT; side = (V - U) x (W - U), along = (V - U) . (W - U)."""
+    coords = True
+    s0 = np.inf
+    s1 = -np.inf
+    a0 = np.inf
+    a1 = -np.inf
+    for k in range(face_vstart[g], face_vstart[g + 1]):
+        w = face_verts[k]
+        wx = X[w]
+        wy = Y[w]
+        coords = coords and abs(wx) < PAIR_COORD_LIMIT and abs(wy) < PAIR_COORD_LIMIT
+        side = vx * (wy - uy) - vy * (wx - ux)
+        along = vx * (wx - ux) + vy * (wy - uy)
+        s0 = min(s0, side)
+        s1 = max(s1, side)
+        a0 = min(a0, along)
+        a1 = max(a1, along)
+    return coords, s0, s1, a0, a1
+
+
+@njit(cache=True, nogil=True, inline="always")
+def _band_record(band, band_value, k, ux, uy, vx, vy, length2, flat_value):
+    """Band record k (see classify_pairs): U, V - U, the bounds of (M - U) . (V - U) half a
+    pixel past the edge's ends, and the class flat_value of the boundaries within them."""
+    slack = 0.5 * math.sqrt(length2)  # half a pixel, times |V - U|
+    band[k, 0] = ux
+    band[k, 1] = uy
+    band[k, 2] = vx
+    band[k, 3] = vy
+    band[k, 4] = -slack
+    band[k, 5] = length2 + slack
+    band_value[k] = flat_value
 
 
 @njit(cache=True, nogil=True)
