@@ -776,6 +776,10 @@ def outline_compose(ids, zbuf, face_count, dense, classes, keys, key_edge, copla
     it leaves, and a TEST_EACH pair's, are tested one by one (`_flat_edge`). Both kinds are
     visited after a row's others, from a list, so the common visit has no branch.
     A group not of one face is drawn from `pixel_tables` (one load a pixel and plane set).
+
+    Row by row: its boundaries listed (`_row_boundaries`), the common ones marked
+    (`_mark_common`), then the rare ones (`_mark_rare`), then the row composed
+    (`_compose_row`); all inlined (inline="always"), so a row costs no call.
     """
     f = face_count
     band = np.empty((BANDS, 6))
@@ -786,9 +790,6 @@ def outline_compose(ids, zbuf, face_count, dense, classes, keys, key_edge, copla
     uniform_low = np.empty(n, dtype=np.uint64)
     uniform_high = np.empty(n, dtype=np.uint8)
     spread_table(table, uniform_low, uniform_high)
-    background = np.int64(2 * f)
-    bg_low = uniform_low[background]
-    bg_high = uniform_high[background]
     shift = np.uint64(_bit_length(f + 1))
     pixel_low = np.empty(4 << shift, dtype=np.uint64)
     pixel_high = np.empty(4 << shift, dtype=np.uint8)
@@ -799,159 +800,200 @@ def outline_compose(ids, zbuf, face_count, dense, classes, keys, key_edge, copla
     lw = lines.view(np.uint64)
     pos = np.empty(2 * SIZE + 8, dtype=np.uint8)  # the columns of a row's flags set
     rares = np.empty(2 * SIZE, dtype=np.uint16)  # ... where in pos the BAND, TEST_EACH ones
-    positions = _POSITIONS
-    marks_of = _MARKS_OF
-    on_p_of = _ON_P
     glist = np.empty(SIZE // 8, dtype=np.uint64)  # the groups of a row not of one face
     f1 = np.uint64(f + 1)
-    groups = SIZE // 8
     for r in range(SIZE):
         cur = np.uint64((r & 1) * SIZE)
         nxt = np.uint64(SIZE) - cur
         base = np.uint64(r * SIZE)
-        # the boundaries within row r (half 0), then those between rows r and r + 1 (half 1):
-        # their flags, and the columns of the flags set listed without a branch on any flag (a
-        # test per word of flags was a mispredicted branch at about every boundary), half 0's
-        # first (n0 of them), then all visited in one loop (fewer short loops a row)
-        n = np.uint64(0)
-        n0 = np.uint64(0)
-        for half in range(2):
-            if half == 0:
-                if row_lo[r] > row_hi[r]:
-                    continue
-                lo = row_lo[r] - 1 if row_lo[r] > 0 else 0
-                hi = row_hi[r]
-            else:
-                if r == SIZE - 1:
-                    continue
-                lo = min(row_lo[r], row_lo[r + 1])
-                hi = max(row_hi[r], row_hi[r + 1])
-                if lo > hi:
-                    continue
-            w0 = lo // 8
-            w1 = hi // 8
-            step = np.uint64(1 if half == 0 else SIZE)
-            for wj in range(np.uint64(w0), np.uint64(w1 + 1)):
-                # eight columns' flags as 8 bits (pixel 255 has no right neighbour), their
-                # columns as bytes from a table, all 8 stored at once (the bytes past the
-                # count are overwritten or never read)
-                a = base + np.uint64(8) * wj
-                bits = _differ8(ids, a, a + step)
-                bits &= np.uint64(0x7F) if (half == 0) & (wj == SIZE // 8 - 1) else _BYTE
-                if half == 0:
-                    inner[wj] = np.uint8(bits)
-                _store8(pos, n, positions[bits] + _ONES * (np.uint64(8) * wj))
-                n += _popcount(bits)
-            if half == 0:
-                n0 = n
-        # the visits: no branch, the rarer pairs' (BAND, TEST_EACH) listed (rares) for later.
-        # Half 0: q = p + 1, its mark byte cur + c + 1; half 1: q = p + SIZE, mark byte nxt + c.
-        lq0 = cur + np.uint64(1)
-        lq_step = nxt - lq0  # unsigned: wraps, and so does lq0 + lq_step
-        rare = np.uint64(0)
-        for i in range(n):
-            cu = np.uint64(pos[i])
-            h = np.uint64(i >= n0)
-            p = base + cu
-            q = p + np.uint64(1) + h * np.uint64(SIZE - 1)
-            lq = lq0 + h * lq_step
-            ip = np.int64(ids[p])
-            iq = np.int64(ids[q])
-            # both depth keys read whatever they hold, then the background's EMPTY
-            # selected: no branches
-            zp = zbuf[p]
-            zq = zbuf[q]
-            zp = zp if ip >= 0 else EMPTY
-            zq = zq if iq >= 0 else EMPTY
-            nearer = np.uint64((zp > zq) | ((zp == zq) & (ip > iq)))  # p carries it
-            # one byte per ordered pair, the background included: OUTLINE unless
-            # the pair has an edge (see classify_pairs)
-            slot = np.uint64(ip + 1) * f1 + np.uint64(iq + 1)
-            found = classes[slot]
-            rares[rare] = np.uint16(i)
-            rare += np.uint64(found >= TEST_EACH)
-            # OUTLINE -> bit 1, HIDDEN -> nothing, CREASE_LINE / _RISING -> bit 2,
-            # TEST_EACH and BAND + k -> nothing yet: a table, not selects (LLVM made
-            # them a branch, mispredicted at about every BAND boundary)
-            bits = np.uint64(marks_of[found])
-            crease = bits >> np.uint64(1)
-            # a crease line in one plane keeps to the left of its edge (outline_masks):
-            # on the side outline.crease_side says (a table by class and half)
-            rising = np.uint64(on_p_of[np.uint64(found) + h * np.uint64(256)])
-            on_p = (crease & rising) | ((crease ^ np.uint64(1)) & nearer)
-            lines[lq + cu - on_p * (lq - cur)] |= np.uint8(bits)
-        for k in range(rare):
-            i = np.uint64(rares[k])
-            cu = np.uint64(pos[i])
-            c = np.int64(cu)
-            half0 = i < n0
-            p = base + cu
-            q = p + (np.uint64(1) if half0 else np.uint64(SIZE))
-            lq = cur + np.uint64(1) if half0 else nxt
-            ip = np.int64(ids[p])
-            iq = np.int64(ids[q])
-            zp = zbuf[p]
-            zq = zbuf[q]
-            # both are faces here (a pair with an edge)
-            mark = cur + cu if (zp > zq) | ((zp == zq) & (ip > iq)) else lq + cu
-            found = np.int64(classes[np.uint64(ip + 1) * f1 + np.uint64(iq + 1)])
-            mid_x = c + 1.5 if half0 else c + 1.0
-            mid_y = r + 1.0 if half0 else r + 1.5
-            if found >= BAND:
-                found = _band_class(band, band_value, np.uint64(found - BAND), mid_x, mid_y)
-            if found == TEST_EACH:
-                start = np.int64(dense[np.uint64(ip * np.int64(f) + iq)])
-                want = min(ip, iq) * np.int64(f) + max(ip, iq)
-                found = _flat_edge(start, want, mid_x, mid_y, keys, key_edge, coplanar,
-                                   edge_v, edge_creased, X, Y)
-            crease_mark = cur + cu if on_p_of[found + (0 if half0 else 256)] else lq + cu
-            mark = crease_mark if found & 2 else mark
-            lines[mark] |= np.uint8(found == OUTLINE) | np.uint8(found & 2)
+        n, n0 = _row_boundaries(ids, row_lo, row_hi, r, base, inner, pos)
+        rare = _mark_common(ids, zbuf, classes, f1, base, cur, nxt, n, n0, pos, rares, lines)
+        _mark_rare(ids, zbuf, f, classes, f1, r, base, cur, nxt, n0, pos, rares, rare, band,
+                   band_value, dense, keys, key_edge, coplanar, edge_v, edge_creased, X, Y,
+                   lines)
         # row r's marks are final: compose it
-        if row_lo[r] <= row_hi[r]:
-            g0 = row_lo[r] // 8
-            g1 = row_hi[r] // 8
+        _compose_row(ids, f, r, row_lo, row_hi, cur, inner, lines, lw, glist, uniform_low,
+                     uniform_high, shift, pixel_low, pixel_high, low, high)
+
+
+@njit(cache=True, nogil=True, inline="always")
+def _row_boundaries(ids, row_lo, row_hi, r, base, inner, pos):
+    """(n, n0): the boundaries within row r (half 0), then those between rows r and r + 1
+    (half 1), as the columns of their flags in pos[:n], half 0's first (n0 of them); row r's
+    own flags in inner, eight columns a byte (bit k: column 8 j + k and the next).
+
+    The columns of the flags set are listed without a branch on any flag (a test per word of
+    flags was a mispredicted branch at about every boundary), to be visited in one loop
+    (fewer short loops a row)."""
+    n = np.uint64(0)
+    n0 = np.uint64(0)
+    for half in range(2):
+        if half == 0:
+            if row_lo[r] > row_hi[r]:
+                continue
+            lo = row_lo[r] - 1 if row_lo[r] > 0 else 0
+            hi = row_hi[r]
         else:
-            g0 = groups
-            g1 = groups - 1
-        for g in range(np.uint64(r * groups), np.uint64(r * groups + g0)):
-            low[g] = bg_low
-            high[g] = bg_high
-        for g in range(np.uint64(r * groups + g1 + 1), np.uint64((r + 1) * groups)):
-            low[g] = bg_low
-            high[g] = bg_high
-        lrow = cur // np.uint64(8)
-        bg = np.uint64(background)
-        rowg = np.uint64(r * groups)
-        # every group as if of one face, the others listed (no branch on which: that was a
-        # mispredicted branch at about every group with a boundary), then drawn pixel by pixel
-        m = np.uint64(0)
-        for j in range(np.uint64(g0), np.uint64(g1 + 1)):
-            gu = rowg + j
-            k = ids[np.uint64(8) * gu]
-            index = np.uint64(k) if k >= 0 else bg
-            low[gu] = uniform_low[index]
-            high[gu] = uniform_high[index]
-            glist[m] = j
-            # no mark, and no boundary inside the group (all eight ids equal): one face
-            m += np.uint64((lw[lrow + j] | np.uint64(inner[j] & np.uint8(0x7F))) != 0)
-        for i in range(m):
-            j = glist[i]
-            gu = rowg + j
-            pb = np.uint64(8) * gu
-            lb = cur + np.uint64(8) * j
-            x = np.uint64(0)
-            h = np.uint64(0)
-            for e in range(8):
-                # a pixel's planes, already spread to bit 0 of each byte, by its mark and id
-                at = ((np.uint64(lines[lb + np.uint64(e)]) << shift)
-                      + np.uint64(np.int64(ids[pb + np.uint64(e)]) + 1))
-                x |= pixel_low[at] << np.uint64(7 - e)
-                h |= np.uint64(pixel_high[at]) << np.uint64(7 - e)
-            low[gu] = x
-            high[gu] = np.uint8(h)
-        for j in range(np.uint64(g0), np.uint64(g1 + 1)):
-            lw[lrow + j] = 0  # row r's bytes become row r + 2's
+            if r == SIZE - 1:
+                continue
+            lo = min(row_lo[r], row_lo[r + 1])
+            hi = max(row_hi[r], row_hi[r + 1])
+            if lo > hi:
+                continue
+        w0 = lo // 8
+        w1 = hi // 8
+        step = np.uint64(1 if half == 0 else SIZE)
+        for wj in range(np.uint64(w0), np.uint64(w1 + 1)):
+            # eight columns' flags as 8 bits (pixel 255 has no right neighbour), their
+            # columns as bytes from a table, all 8 stored at once (the bytes past the
+            # count are overwritten or never read)
+            a = base + np.uint64(8) * wj
+            bits = _differ8(ids, a, a + step)
+            bits &= np.uint64(0x7F) if (half == 0) & (wj == SIZE // 8 - 1) else _BYTE
+            if half == 0:
+                inner[wj] = np.uint8(bits)
+            _store8(pos, n, _POSITIONS[bits] + _ONES * (np.uint64(8) * wj))
+            n += _popcount(bits)
+        if half == 0:
+            n0 = n
+    return n, n0
+
+
+@njit(cache=True, nogil=True, inline="always")
+def _mark_common(ids, zbuf, classes, f1, base, cur, nxt, n, n0, pos, rares, lines):
+    """The marks of row r's boundaries pos[:n] (`_row_boundaries`) whose class decides them,
+    into lines, with no branch; returns how many are left, the rarer pairs' (BAND,
+    TEST_EACH), their indices in pos listed in rares for `_mark_rare`.
+
+    Half 0: q = p + 1, its mark byte cur + c + 1; half 1: q = p + SIZE, mark byte nxt + c."""
+    lq0 = cur + np.uint64(1)
+    lq_step = nxt - lq0  # unsigned: wraps, and so does lq0 + lq_step
+    rare = np.uint64(0)
+    for i in range(n):
+        cu = np.uint64(pos[i])
+        h = np.uint64(i >= n0)
+        p = base + cu
+        q = p + np.uint64(1) + h * np.uint64(SIZE - 1)
+        lq = lq0 + h * lq_step
+        ip = np.int64(ids[p])
+        iq = np.int64(ids[q])
+        # both depth keys read whatever they hold, then the background's EMPTY
+        # selected: no branches
+        zp = zbuf[p]
+        zq = zbuf[q]
+        zp = zp if ip >= 0 else EMPTY
+        zq = zq if iq >= 0 else EMPTY
+        nearer = np.uint64((zp > zq) | ((zp == zq) & (ip > iq)))  # p carries it
+        # one byte per ordered pair, the background included: OUTLINE unless
+        # the pair has an edge (see classify_pairs)
+        slot = np.uint64(ip + 1) * f1 + np.uint64(iq + 1)
+        found = classes[slot]
+        rares[rare] = np.uint16(i)
+        rare += np.uint64(found >= TEST_EACH)
+        # OUTLINE -> bit 1, HIDDEN -> nothing, CREASE_LINE / _RISING -> bit 2,
+        # TEST_EACH and BAND + k -> nothing yet: a table, not selects (LLVM made
+        # them a branch, mispredicted at about every BAND boundary)
+        bits = np.uint64(_MARKS_OF[found])
+        crease = bits >> np.uint64(1)
+        # a crease line in one plane keeps to the left of its edge (outline_masks):
+        # on the side outline.crease_side says (a table by class and half)
+        rising = np.uint64(_ON_P[np.uint64(found) + h * np.uint64(256)])
+        on_p = (crease & rising) | ((crease ^ np.uint64(1)) & nearer)
+        lines[lq + cu - on_p * (lq - cur)] |= np.uint8(bits)
+    return rare
+
+
+@njit(cache=True, nogil=True, inline="always")
+def _mark_rare(ids, zbuf, f, classes, f1, r, base, cur, nxt, n0, pos, rares, rare, band,
+               band_value, dense, keys, key_edge, coplanar, edge_v, edge_creased, X, Y, lines):
+    """The marks of the boundaries `_mark_common` left (rares[:rare]), into lines: a BAND
+    pair's from its band record (`_band_class`), those it leaves and a TEST_EACH pair's
+    tested one by one (`_flat_edge`)."""
+    for k in range(rare):
+        i = np.uint64(rares[k])
+        cu = np.uint64(pos[i])
+        c = np.int64(cu)
+        half0 = i < n0
+        p = base + cu
+        q = p + (np.uint64(1) if half0 else np.uint64(SIZE))
+        lq = cur + np.uint64(1) if half0 else nxt
+        ip = np.int64(ids[p])
+        iq = np.int64(ids[q])
+        zp = zbuf[p]
+        zq = zbuf[q]
+        # both are faces here (a pair with an edge)
+        mark = cur + cu if (zp > zq) | ((zp == zq) & (ip > iq)) else lq + cu
+        found = np.int64(classes[np.uint64(ip + 1) * f1 + np.uint64(iq + 1)])
+        mid_x = c + 1.5 if half0 else c + 1.0
+        mid_y = r + 1.0 if half0 else r + 1.5
+        if found >= BAND:
+            found = _band_class(band, band_value, np.uint64(found - BAND), mid_x, mid_y)
+        if found == TEST_EACH:
+            start = np.int64(dense[np.uint64(ip * np.int64(f) + iq)])
+            want = min(ip, iq) * np.int64(f) + max(ip, iq)
+            found = _flat_edge(start, want, mid_x, mid_y, keys, key_edge, coplanar,
+                               edge_v, edge_creased, X, Y)
+        crease_mark = cur + cu if _ON_P[found + (0 if half0 else 256)] else lq + cu
+        mark = crease_mark if found & 2 else mark
+        lines[mark] |= np.uint8(found == OUTLINE) | np.uint8(found & 2)
+
+
+@njit(cache=True, nogil=True, inline="always")
+def _compose_row(ids, f, r, row_lo, row_hi, cur, inner, lines, lw, glist, uniform_low,
+                 uniform_high, shift, pixel_low, pixel_high, low, high):
+    """Row r into the planes low, high once its marks (lines[cur:cur + SIZE]) are final, as
+    `compose` draws it: the background outside the row's span, every group as if of one
+    face, those with a mark or a boundary inside listed (glist) and drawn pixel by pixel
+    from `pixel_tables`; then the row's marks cleared (its bytes become row r + 2's). lw:
+    lines as uint64 words."""
+    groups = SIZE // 8
+    background = np.int64(2 * f)
+    bg_low = uniform_low[background]
+    bg_high = uniform_high[background]
+    if row_lo[r] <= row_hi[r]:
+        g0 = row_lo[r] // 8
+        g1 = row_hi[r] // 8
+    else:
+        g0 = groups
+        g1 = groups - 1
+    for g in range(np.uint64(r * groups), np.uint64(r * groups + g0)):
+        low[g] = bg_low
+        high[g] = bg_high
+    for g in range(np.uint64(r * groups + g1 + 1), np.uint64((r + 1) * groups)):
+        low[g] = bg_low
+        high[g] = bg_high
+    lrow = cur // np.uint64(8)
+    bg = np.uint64(background)
+    rowg = np.uint64(r * groups)
+    # every group as if of one face, the others listed (no branch on which: that was a
+    # mispredicted branch at about every group with a boundary), then drawn pixel by pixel
+    m = np.uint64(0)
+    for j in range(np.uint64(g0), np.uint64(g1 + 1)):
+        gu = rowg + j
+        k = ids[np.uint64(8) * gu]
+        index = np.uint64(k) if k >= 0 else bg
+        low[gu] = uniform_low[index]
+        high[gu] = uniform_high[index]
+        glist[m] = j
+        # no mark, and no boundary inside the group (all eight ids equal): one face
+        m += np.uint64((lw[lrow + j] | np.uint64(inner[j] & np.uint8(0x7F))) != 0)
+    for i in range(m):
+        j = glist[i]
+        gu = rowg + j
+        pb = np.uint64(8) * gu
+        lb = cur + np.uint64(8) * j
+        x = np.uint64(0)
+        h = np.uint64(0)
+        for e in range(8):
+            # a pixel's planes, already spread to bit 0 of each byte, by its mark and id
+            at = ((np.uint64(lines[lb + np.uint64(e)]) << shift)
+                  + np.uint64(np.int64(ids[pb + np.uint64(e)]) + 1))
+            x |= pixel_low[at] << np.uint64(7 - e)
+            h |= np.uint64(pixel_high[at]) << np.uint64(7 - e)
+        low[gu] = x
+        high[gu] = np.uint8(h)
+    for j in range(np.uint64(g0), np.uint64(g1 + 1)):
+        lw[lrow + j] = 0  # row r's bytes become row r + 2's
 
 
 @njit(cache=True, nogil=True, inline="always")
