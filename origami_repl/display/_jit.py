@@ -554,13 +554,13 @@ def classify_pairs(classes, face_count, keys, key_edge, coplanar, edge_a, edge_b
     the reference's test holds again: that pair is BAND (its edge at least
     sqrt(BAND_MIN_LENGTH2) long, so the 1e-3 is below 0.01 pixel along the edge).
 
-    The pair's run of keys is `_pair_run`, each face's extent across and along the edge
-    `_face_extent`, a band record `_band_record`, all inlined (inline="always"); the one-edge
-    decision itself stays written out in the loop. As calls, numba counted the references of
-    a helper's dozen array arguments at every call (~120 ns a pair, 21 us a frame at 128
-    triangles, against ~1 us without deciding); inlined, a helper taking the decision's
-    eleven arrays still cost about that (512 triangles: the outlines 110 -> 330 us a frame),
-    the smaller ones do not.
+    The pair's run of keys is `_pair_run`, where its faces lie against the edge `_edge_sides`
+    (each face's extent across and along it, `_face_extent`), a band record `_band_record`,
+    all inlined (inline="always"); what the one-edge pair's class then is stays written out in
+    the loop. As calls, numba counted the references of a helper's dozen array arguments at
+    every call (~120 ns a pair, 21 us a frame at 128 triangles, against ~1 us without
+    deciding); inlined, one helper for the whole one-edge decision (its eleven arrays) still
+    cost about that (512 triangles: the outlines 110 -> 330 us a frame), these do not.
     """
     n = keys.shape[0]
     f1 = np.uint64(face_count + 1)
@@ -586,23 +586,9 @@ def classify_pairs(classes, face_count, keys, key_edge, coplanar, edge_a, edge_b
                     and abs(X[v]) < PAIR_COORD_LIMIT and abs(Y[v]) < PAIR_COORD_LIMIT
                     and length2 > 1e-6):
                 tol = PAIR_TOL * math.sqrt(length2)  # PAIR_TOL screen units, times |V - U|
-                # each face's vertices W: side = (V - U) x (W - U), along = (V - U) . (W - U),
-                # both |V - U| times the distance they stand for
-                coords = True  # every vertex of both faces below PAIR_COORD_LIMIT
-                within = True  # ... and projecting within [U, V]
-                sa0 = sb0 = np.inf
-                sa1 = sb1 = -np.inf
-                for side_of in range(2):
-                    g = edge_a[e] if side_of == 0 else edge_b[e]
-                    inside, s0, s1, a0, a1 = _face_extent(g, face_vstart, face_verts, X, Y, ux,
-                                                          uy, vx, vy)
-                    coords = coords and inside
-                    within = within and a0 >= -tol and a1 <= length2 + tol
-                    if side_of == 0:
-                        sa0, sa1 = s0, s1
-                    else:
-                        sb0, sb1 = s0, s1
-                if coords and ((sa0 >= -tol and sb1 <= tol) or (sa1 <= tol and sb0 >= -tol)):
+                apart, within = _edge_sides(e, edge_a, edge_b, face_vstart, face_verts, X, Y, ux,
+                                            uy, vx, vy, length2, tol)
+                if apart:
                     if not edge_creased[e]:
                         flat_value = HIDDEN
                     else:
@@ -631,6 +617,31 @@ def _pair_run(keys, key_edge, coplanar, i, n):
             flat += 1
         j += 1
     return j, flat
+
+
+@njit(cache=True, nogil=True, inline="always")
+def _edge_sides(e, edge_a, edge_b, face_vstart, face_verts, X, Y, ux, uy, vx, vy, length2, tol):
+    """(apart, within) of edge e = UV, V - U = (vx, vy), and its two faces (see
+    classify_pairs): apart when every vertex of both is below PAIR_COORD_LIMIT and the faces
+    lie on the two sides of line UV (within tol), within when every vertex also projects
+    within [U, V] (`_face_extent`)."""
+    # each face's vertices W: side = (V - U) x (W - U), along = (V - U) . (W - U),
+    # both |V - U| times the distance they stand for
+    coords = True  # every vertex of both faces below PAIR_COORD_LIMIT
+    within = True  # ... and projecting within [U, V]
+    sa0 = sb0 = np.inf
+    sa1 = sb1 = -np.inf
+    for side_of in range(2):
+        g = edge_a[e] if side_of == 0 else edge_b[e]
+        inside, s0, s1, a0, a1 = _face_extent(g, face_vstart, face_verts, X, Y, ux, uy, vx, vy)
+        coords = coords and inside
+        within = within and a0 >= -tol and a1 <= length2 + tol
+        if side_of == 0:
+            sa0, sa1 = s0, s1
+        else:
+            sb0, sb1 = s0, s1
+    apart = coords and ((sa0 >= -tol and sb1 <= tol) or (sa1 <= tol and sb0 >= -tol))
+    return apart, within
 
 
 @njit(cache=True, nogil=True, inline="always")
