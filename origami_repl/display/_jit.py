@@ -682,6 +682,20 @@ def _band_record(band, band_value, k, ux, uy, vx, vy, length2, flat_value):
     band_value[k] = flat_value
 
 
+@njit(cache=True, nogil=True, inline="always")
+def _boundary_columns(row_lo, row_hi, r, half):
+    """(lo, hi): the columns (0-based, inclusive) whose boundaries may differ within row r
+    (half 0: with the pixel to the right) or between rows r and r + 1 (half 1), from
+    rasterise's row spans (ids is -1 beyond them); lo > hi when there are none."""
+    if half == 0:
+        lo = row_lo[r] - 1 if row_lo[r] > 0 else 0
+        hi = row_hi[r]
+    else:
+        lo = min(row_lo[r], row_lo[r + 1])
+        hi = max(row_hi[r], row_hi[r + 1])
+    return lo, hi
+
+
 @njit(cache=True, nogil=True)
 def outlines(ids, zbuf, face_count, slot_key, slot_start, bits, keys, key_edge, coplanar, edge_v,
              edge_creased, X, Y, line, row_lo, row_hi):
@@ -709,12 +723,7 @@ def outlines(ids, zbuf, face_count, slot_key, slot_start, bits, keys, key_edge, 
         rows = SIZE if half == 0 else SIZE - 1
         for r in range(rows):
             base = r * SIZE
-            if half == 0:
-                lo = row_lo[r] - 1 if row_lo[r] > 0 else 0
-                hi = row_hi[r]
-            else:
-                lo = min(row_lo[r], row_lo[r + 1])
-                hi = max(row_hi[r], row_hi[r + 1])
+            lo, hi = _boundary_columns(row_lo, row_hi, r, half)
             if lo > hi:
                 continue
             w0 = lo // 8
@@ -797,14 +806,7 @@ def outline_compose(ids, zbuf, face_count, dense, classes, keys, key_edge, copla
     band_value = np.empty(BANDS, dtype=np.uint8)
     classify_pairs(classes, f, keys, key_edge, coplanar, edge_a, edge_b, edge_v, edge_creased,
                    face_vstart, face_verts, X, Y, band, band_value)
-    n = table.shape[0]
-    uniform_low = np.empty(n, dtype=np.uint64)
-    uniform_high = np.empty(n, dtype=np.uint8)
-    spread_table(table, uniform_low, uniform_high)
-    shift = np.uint64(_bit_length(f + 1))
-    pixel_low = np.empty(4 << shift, dtype=np.uint64)
-    pixel_high = np.empty(4 << shift, dtype=np.uint8)
-    pixel_tables(uniform_low, uniform_high, f, shift, pixel_low, pixel_high)
+    uniform_low, uniform_high, shift, pixel_low, pixel_high = _group_tables(table, f)
     # the boundary flags within row r, eight columns a byte (bit k: column 8 j + k and the next)
     inner = np.zeros(SIZE // 8, dtype=np.uint8)
     lines = np.zeros(2 * SIZE, dtype=np.uint8)  # the marks of rows r (cur) and r + 1 (nxt)
@@ -839,18 +841,11 @@ def _row_boundaries(ids, row_lo, row_hi, r, base, inner, pos):
     n = np.uint64(0)
     n0 = np.uint64(0)
     for half in range(2):
-        if half == 0:
-            if row_lo[r] > row_hi[r]:
-                continue
-            lo = row_lo[r] - 1 if row_lo[r] > 0 else 0
-            hi = row_hi[r]
-        else:
-            if r == SIZE - 1:
-                continue
-            lo = min(row_lo[r], row_lo[r + 1])
-            hi = max(row_hi[r], row_hi[r + 1])
-            if lo > hi:
-                continue
+        if (half == 0) & (row_lo[r] > row_hi[r]) | (half == 1) & (r == SIZE - 1):
+            continue
+        lo, hi = _boundary_columns(row_lo, row_hi, r, half)
+        if lo > hi:
+            continue
         w0 = lo // 8
         w1 = hi // 8
         step = np.uint64(1 if half == 0 else SIZE)
@@ -961,18 +956,7 @@ def _compose_row(ids, f, r, row_lo, row_hi, cur, inner, lines, lw, glist, unifor
     background = np.int64(2 * f)
     bg_low = uniform_low[background]
     bg_high = uniform_high[background]
-    if row_lo[r] <= row_hi[r]:
-        g0 = row_lo[r] // 8
-        g1 = row_hi[r] // 8
-    else:
-        g0 = groups
-        g1 = groups - 1
-    for g in range(np.uint64(r * groups), np.uint64(r * groups + g0)):
-        low[g] = bg_low
-        high[g] = bg_high
-    for g in range(np.uint64(r * groups + g1 + 1), np.uint64((r + 1) * groups)):
-        low[g] = bg_low
-        high[g] = bg_high
+    g0, g1 = _row_groups(row_lo, row_hi, r, low, high, bg_low, bg_high)
     lrow = cur // np.uint64(8)
     bg = np.uint64(background)
     rowg = np.uint64(r * groups)
@@ -993,14 +977,7 @@ def _compose_row(ids, f, r, row_lo, row_hi, cur, inner, lines, lw, glist, unifor
         gu = rowg + j
         pb = np.uint64(8) * gu
         lb = cur + np.uint64(8) * j
-        x = np.uint64(0)
-        h = np.uint64(0)
-        for e in range(8):
-            # a pixel's planes, already spread to bit 0 of each byte, by its mark and id
-            at = ((np.uint64(lines[lb + np.uint64(e)]) << shift)
-                  + np.uint64(np.int64(ids[pb + np.uint64(e)]) + 1))
-            x |= pixel_low[at] << np.uint64(7 - e)
-            h |= np.uint64(pixel_high[at]) << np.uint64(7 - e)
+        x, h = _pixel_group(ids, pb, lines, lb, shift, pixel_low, pixel_high)
         low[gu] = x
         high[gu] = np.uint8(h)
     for j in range(np.uint64(g0), np.uint64(g1 + 1)):
@@ -1131,6 +1108,57 @@ def clear_lines(line, row_lo, row_hi):
                 line[i] = 0
 
 
+@njit(cache=True, nogil=True, inline="always")
+def _group_tables(table, face_count):
+    """(uniform_low, uniform_high, shift, pixel_low, pixel_high): the colour table spread to
+    whole groups of one code (`spread_table`) and to single pixels by mark and id
+    (`pixel_tables`, ids + 1 below bit shift), as compose and outline_compose draw from."""
+    n = table.shape[0]
+    uniform_low = np.empty(n, dtype=np.uint64)
+    uniform_high = np.empty(n, dtype=np.uint8)
+    spread_table(table, uniform_low, uniform_high)
+    shift = np.uint64(_bit_length(face_count + 1))
+    pixel_low = np.empty(4 << shift, dtype=np.uint64)
+    pixel_high = np.empty(4 << shift, dtype=np.uint8)
+    pixel_tables(uniform_low, uniform_high, face_count, shift, pixel_low, pixel_high)
+    return uniform_low, uniform_high, shift, pixel_low, pixel_high
+
+
+@njit(cache=True, nogil=True, inline="always")
+def _row_groups(row_lo, row_hi, r, low, high, bg_low, bg_high):
+    """(g0, g1): the groups of eight (within row r) that row r's span reaches (see rasterise;
+    g0 > g1 for an empty row); the row's other groups set to the background's planes."""
+    groups = SIZE // 8
+    if row_lo[r] <= row_hi[r]:
+        g0 = row_lo[r] // 8
+        g1 = row_hi[r] // 8
+    else:
+        g0 = groups
+        g1 = groups - 1
+    for g in range(np.uint64(r * groups), np.uint64(r * groups + g0)):
+        low[g] = bg_low
+        high[g] = bg_high
+    for g in range(np.uint64(r * groups + g1 + 1), np.uint64((r + 1) * groups)):
+        low[g] = bg_low
+        high[g] = bg_high
+    return g0, g1
+
+
+@njit(cache=True, nogil=True, inline="always")
+def _pixel_group(ids, pb, line, lb, shift, pixel_low, pixel_high):
+    """(low, high) planes of the eight pixels of ids[pb:pb + 8] with the marks of
+    line[lb:lb + 8], pixel by pixel from `pixel_tables`: each pixel's planes, already spread
+    to bit 0 of each byte, by its mark and id."""
+    x = np.uint64(0)
+    h = np.uint64(0)
+    for e in range(8):
+        at = ((np.uint64(line[lb + np.uint64(e)]) << shift)
+              + np.uint64(np.int64(ids[pb + np.uint64(e)]) + 1))
+        x |= pixel_low[at] << np.uint64(7 - e)
+        h |= np.uint64(pixel_high[at]) << np.uint64(7 - e)
+    return x, h
+
+
 @njit(cache=True, nogil=True)
 def compose(ids, line, table, face_count, low, high, row_lo, row_hi):
     """Per pixel colour from the face id and the line marks, packed into the planes.
@@ -1142,33 +1170,15 @@ def compose(ids, line, table, face_count, low, high, row_lo, row_hi):
     others are drawn pixel by pixel from `pixel_tables`; groups beyond a row's span
     (row_lo..row_hi, see rasterise) are background without a look.
     """
-    n = table.shape[0]
-    uniform_low = np.empty(n, dtype=np.uint64)
-    uniform_high = np.empty(n, dtype=np.uint8)
-    spread_table(table, uniform_low, uniform_high)
+    uniform_low, uniform_high, shift, pixel_low, pixel_high = _group_tables(table, face_count)
     background = np.int64(2 * face_count)
     iw = ids.view(np.uint64)
     lw = line.view(np.uint64)
     bg_low = uniform_low[background]
     bg_high = uniform_high[background]
-    shift = np.uint64(_bit_length(face_count + 1))
-    pixel_low = np.empty(4 << shift, dtype=np.uint64)
-    pixel_high = np.empty(4 << shift, dtype=np.uint8)
-    pixel_tables(uniform_low, uniform_high, face_count, shift, pixel_low, pixel_high)
     groups = SIZE // 8
     for r in range(SIZE):
-        if row_lo[r] <= row_hi[r]:
-            g0 = row_lo[r] // 8
-            g1 = row_hi[r] // 8
-        else:
-            g0 = groups
-            g1 = groups - 1
-        for g in range(np.uint64(r * groups), np.uint64(r * groups + g0)):
-            low[g] = bg_low
-            high[g] = bg_high
-        for g in range(np.uint64(r * groups + g1 + 1), np.uint64((r + 1) * groups)):
-            low[g] = bg_low
-            high[g] = bg_high
+        g0, g1 = _row_groups(row_lo, row_hi, r, low, high, bg_low, bg_high)
         _compose_groups(ids, line, low, high, iw, lw, uniform_low, uniform_high, pixel_low,
                         pixel_high, shift, background, np.uint64(r * groups + g0),
                         np.uint64(r * groups + g1 + 1))
@@ -1193,13 +1203,7 @@ def _compose_groups(ids, line, low, high, iw, lw, uniform_low, uniform_high, pix
         else:
             # pixel by pixel, as _mixed_group does it (see pixel_tables)
             pb = np.uint64(8) * gu
-            x = np.uint64(0)
-            h = np.uint64(0)
-            for e in range(8):
-                at = ((np.uint64(line[pb + np.uint64(e)]) << shift)
-                      + np.uint64(np.int64(ids[pb + np.uint64(e)]) + 1))
-                x |= pixel_low[at] << np.uint64(7 - e)
-                h |= np.uint64(pixel_high[at]) << np.uint64(7 - e)
+            x, h = _pixel_group(ids, pb, line, pb, shift, pixel_low, pixel_high)
             low[gu] = x
             high[gu] = np.uint8(h)
 
