@@ -234,11 +234,12 @@ def rasterise(xi, yi, tri, tri_face, side, plane, rank, ids, zbuf, row_lo, row_h
     out. The largest key wins; on equal keys the larger id, as the reference's two
     np.maximum.at passes decide.
 
-    Per triangle, first every row's span (one exact floor per edge and row, `_floor_div_near`,
-    no branch, so LLVM does several rows at once), then the spans' samples, each span walked in
-    whole chunks of four samples, the lanes beyond the span writing back what they read (ids
-    and zbuf hold the 65536 pixels and at least PAD more, never read), so there is no scalar
-    remainder loop. zbuf is only meaningful where ids >= 0 (it is never cleared); `depth_at`
+    The previous frame's rows cleared first (`_clear_rows`); then per triangle its corners and
+    rows (`_triangle_rows`), every row's span (`_row_spans`: one exact floor per edge and row,
+    `_floor_div_near`, no branch, so LLVM does several rows at once), then the spans' samples
+    (`_sample_spans`), all inlined (inline="always"), each span walked in whole chunks of four
+    samples, the lanes beyond the span writing back what they read (ids and zbuf hold the
+    65536 pixels and at least PAD more, never read), so there is no scalar remainder loop. zbuf is only meaningful where ids >= 0 (it is never cleared); `depth_at`
     reads it as EMPTY elsewhere, as the reference's buffer holds it.
 
     row_lo, row_hi (256,) int64: on entry the columns (0-based, inclusive) of each row the
@@ -248,101 +249,133 @@ def rasterise(xi, yi, tri, tri_face, side, plane, rank, ids, zbuf, row_lo, row_h
     """
     span_lo = np.empty(SIZE + 8, dtype=np.int64)
     span_hi = np.empty(SIZE + 8, dtype=np.int64)
-    S = np.int64(SUBPIXEL)
+    _clear_rows(ids, row_lo, row_hi)
+    for t in range(tri.shape[0]):
+        g = tri_face[t]
+        if side[g] == 0:
+            continue
+        x0, y0, x1, y1, x2, y2, row0, row1 = _triangle_rows(xi, yi, tri, t)
+        if row0 > row1:
+            continue
+        _row_spans(x0, y0, x1, y1, x2, y2, row0, row1, span_lo, span_hi)
+        _sample_spans(g, plane, rank, row0, row1, span_lo, span_hi, ids, zbuf, row_lo, row_hi)
+
+
+@njit(cache=True, nogil=True, error_model="numpy", inline="always")
+def _clear_rows(ids, row_lo, row_hi):
+    """rasterise's start: ids back to -1 in the row spans the previous frame drew in, and the
+    spans emptied (lo > hi) for this frame's triangles to widen."""
     for r in range(SIZE):
         for i in range(np.uint64(r * SIZE + row_lo[r]), np.uint64(r * SIZE + row_hi[r] + 1)):
             ids[i] = -1
         row_lo[r] = SIZE
         row_hi[r] = -1
-    for t in range(tri.shape[0]):
-        g = tri_face[t]
-        if side[g] == 0:
+
+
+@njit(cache=True, nogil=True, error_model="numpy", inline="always")
+def _triangle_rows(xi, yi, tri, t):
+    """Triangle t's snapped corners, clockwise on the screen (x0, y0, x1, y1, x2, y2), and the
+    rows (1-based, inclusive) whose pixel centres it may cover, row0 > row1 when none (also
+    for zero snapped area)."""
+    v0, v1, v2 = tri[t, 0], tri[t, 1], tri[t, 2]
+    x0, x1, x2 = xi[v0], xi[v1], xi[v2]
+    y0, y1, y2 = yi[v0], yi[v1], yi[v2]
+    area2 = (x1 - x0) * (y2 - y0) - (x2 - x0) * (y1 - y0)
+    if area2 == 0:
+        return x0, y0, x1, y1, x2, y2, np.int64(1), np.int64(0)
+    if area2 < 0:  # counter-clockwise
+        x1, x2 = x2, x1
+        y1, y2 = y2, y1
+    ymin = min(y0, min(y1, y2))
+    ymax = max(y0, max(y1, y2))
+    row0 = -((-ymin) >> np.int64(8))  # ceil(ymin / 256): SUBPIXEL is 2^8
+    row1 = ymax >> np.int64(8)
+    row0 = max(row0, np.int64(1))
+    row1 = min(row1, np.int64(SIZE))
+    return x0, y0, x1, y1, x2, y2, row0, row1
+
+
+@njit(cache=True, nogil=True, error_model="numpy", inline="always")
+def _row_spans(x0, y0, x1, y1, x2, y2, row0, row1, span_lo, span_hi):
+    """Each row's span of a clockwise triangle, span_lo[r]..span_hi[r] (1-based columns, empty
+    when lo > hi), rows row0..row1: raster.row_spans' exact bounds, one `_floor_div_near` per
+    edge and row and no branch, so LLVM does several rows at once."""
+    S = np.int64(SUBPIXEL)
+    # the edges a -> b: 0 -> 1, 1 -> 2, 2 -> 0; per edge c(Y) = c0 + k Y, the bound's
+    # numerator sign * c + u and divisor m (see raster.row_spans)
+    dx0 = x1 - x0
+    dy0 = y1 - y0
+    dx1 = x2 - x1
+    dy1 = y2 - y1
+    dx2 = x0 - x2
+    dy2 = y0 - y2
+    t0 = np.int64((dy0 < 0) | ((dy0 == 0) & (dx0 < 0)))
+    t1 = np.int64((dy1 < 0) | ((dy1 == 0) & (dx1 < 0)))
+    t2 = np.int64((dy2 < 0) | ((dy2 == 0) & (dx2 < 0)))
+    c00 = dy0 * x0 - dx0 * y0
+    c01 = dy1 * x1 - dx1 * y1
+    c02 = dy2 * x2 - dx2 * y2
+    k0 = S * dx0
+    k1 = S * dx1
+    k2 = S * dx2
+    m0 = S * abs(dy0) if dy0 != 0 else S
+    m1 = S * abs(dy1) if dy1 != 0 else S
+    m2 = S * abs(dy2) if dy2 != 0 else S
+    for r in range(row0, row1 + 1):
+        lo = np.int64(1)
+        hi = np.int64(SIZE)
+        c = c00 + k0 * r
+        q = _floor_div_near(c + t0 - 1 if dy0 > 0 else -c - t0, m0)
+        hi = min(hi, q) if dy0 > 0 else hi
+        lo = max(lo, q + 1) if dy0 < 0 else lo
+        lo = SIZE + 1 if (dy0 == 0) & (c + t0 <= 0) else lo
+        c = c01 + k1 * r
+        q = _floor_div_near(c + t1 - 1 if dy1 > 0 else -c - t1, m1)
+        hi = min(hi, q) if dy1 > 0 else hi
+        lo = max(lo, q + 1) if dy1 < 0 else lo
+        lo = SIZE + 1 if (dy1 == 0) & (c + t1 <= 0) else lo
+        c = c02 + k2 * r
+        q = _floor_div_near(c + t2 - 1 if dy2 > 0 else -c - t2, m2)
+        hi = min(hi, q) if dy2 > 0 else hi
+        lo = max(lo, q + 1) if dy2 < 0 else lo
+        lo = SIZE + 1 if (dy2 == 0) & (c + t2 <= 0) else lo
+        span_lo[r] = min(max(lo, np.int64(1)), np.int64(SIZE + 1))
+        span_hi[r] = min(max(hi, np.int64(0)), np.int64(SIZE))
+
+
+@njit(cache=True, nogil=True, error_model="numpy", inline="always")
+def _sample_spans(g, plane, rank, row0, row1, span_lo, span_hi, ids, zbuf, row_lo, row_hi):
+    """Face g's samples in the spans of rows row0..row1 (`_row_spans`) into ids and zbuf where
+    its key wins, and row_lo, row_hi widened to them: each span in whole chunks of four
+    samples, the lanes beyond it writing back what they read (no scalar remainder loop)."""
+    ak = plane[g, 0] << np.int64(RANK_BITS)
+    bp = plane[g, 1]
+    cp = plane[g, 2]
+    rk = rank[g]
+    sid = np.int32(g)
+    for r in range(row0, row1 + 1):
+        col0 = span_lo[r]
+        col1 = span_hi[r]
+        if col0 > col1:
             continue
-        v0, v1, v2 = tri[t, 0], tri[t, 1], tri[t, 2]
-        x0, x1, x2 = xi[v0], xi[v1], xi[v2]
-        y0, y1, y2 = yi[v0], yi[v1], yi[v2]
-        area2 = (x1 - x0) * (y2 - y0) - (x2 - x0) * (y1 - y0)
-        if area2 == 0:
-            continue
-        if area2 < 0:  # counter-clockwise
-            x1, x2 = x2, x1
-            y1, y2 = y2, y1
-        ymin = min(y0, min(y1, y2))
-        ymax = max(y0, max(y1, y2))
-        row0 = -((-ymin) >> np.int64(8))  # ceil(ymin / 256): SUBPIXEL is 2^8
-        row1 = ymax >> np.int64(8)
-        row0 = max(row0, np.int64(1))
-        row1 = min(row1, np.int64(SIZE))
-        if row0 > row1:
-            continue
-        # the edges a -> b: 0 -> 1, 1 -> 2, 2 -> 0; per edge c(Y) = c0 + k Y, the bound's
-        # numerator sign * c + u and divisor m (see raster.row_spans)
-        dx0 = x1 - x0
-        dy0 = y1 - y0
-        dx1 = x2 - x1
-        dy1 = y2 - y1
-        dx2 = x0 - x2
-        dy2 = y0 - y2
-        t0 = np.int64((dy0 < 0) | ((dy0 == 0) & (dx0 < 0)))
-        t1 = np.int64((dy1 < 0) | ((dy1 == 0) & (dx1 < 0)))
-        t2 = np.int64((dy2 < 0) | ((dy2 == 0) & (dx2 < 0)))
-        c00 = dy0 * x0 - dx0 * y0
-        c01 = dy1 * x1 - dx1 * y1
-        c02 = dy2 * x2 - dx2 * y2
-        k0 = S * dx0
-        k1 = S * dx1
-        k2 = S * dx2
-        m0 = S * abs(dy0) if dy0 != 0 else S
-        m1 = S * abs(dy1) if dy1 != 0 else S
-        m2 = S * abs(dy2) if dy2 != 0 else S
-        for r in range(row0, row1 + 1):
-            lo = np.int64(1)
-            hi = np.int64(SIZE)
-            c = c00 + k0 * r
-            q = _floor_div_near(c + t0 - 1 if dy0 > 0 else -c - t0, m0)
-            hi = min(hi, q) if dy0 > 0 else hi
-            lo = max(lo, q + 1) if dy0 < 0 else lo
-            lo = SIZE + 1 if (dy0 == 0) & (c + t0 <= 0) else lo
-            c = c01 + k1 * r
-            q = _floor_div_near(c + t1 - 1 if dy1 > 0 else -c - t1, m1)
-            hi = min(hi, q) if dy1 > 0 else hi
-            lo = max(lo, q + 1) if dy1 < 0 else lo
-            lo = SIZE + 1 if (dy1 == 0) & (c + t1 <= 0) else lo
-            c = c02 + k2 * r
-            q = _floor_div_near(c + t2 - 1 if dy2 > 0 else -c - t2, m2)
-            hi = min(hi, q) if dy2 > 0 else hi
-            lo = max(lo, q + 1) if dy2 < 0 else lo
-            lo = SIZE + 1 if (dy2 == 0) & (c + t2 <= 0) else lo
-            span_lo[r] = min(max(lo, np.int64(1)), np.int64(SIZE + 1))
-            span_hi[r] = min(max(hi, np.int64(0)), np.int64(SIZE))
-        ak = plane[g, 0] << np.int64(RANK_BITS)
-        bp = plane[g, 1]
-        cp = plane[g, 2]
-        rk = rank[g]
-        sid = np.int32(g)
-        for r in range(row0, row1 + 1):
-            col0 = span_lo[r]
-            col1 = span_hi[r]
-            if col0 > col1:
-                continue
-            if col0 - 1 < row_lo[r - 1]:
-                row_lo[r - 1] = col0 - 1
-            if col1 - 1 > row_hi[r - 1]:
-                row_hi[r - 1] = col1 - 1
-            rowkey = ((bp * r + cp) << np.int64(RANK_BITS)) + rk
-            base = np.uint64((r - 1) * SIZE - 1)
-            # whole chunks of four: lanes past col1 (at most three, into the padding or the
-            # next row) keep their pixel as it is
-            stop = col0 + ((col1 - col0 + 4) & ~np.int64(3))
-            for c in range(col0, stop):
-                key = rowkey + ak * c
-                pix = base + np.uint64(c)
-                ic = ids[pix]
-                zr = zbuf[pix]  # read whatever it holds: a select, not a masked load
-                zc = zr if ic >= 0 else EMPTY
-                take = (c <= col1) & ((key > zc) | ((key == zc) & (sid > ic)))
-                zbuf[pix] = key if take else zr
-                ids[pix] = sid if take else ic
+        if col0 - 1 < row_lo[r - 1]:
+            row_lo[r - 1] = col0 - 1
+        if col1 - 1 > row_hi[r - 1]:
+            row_hi[r - 1] = col1 - 1
+        rowkey = ((bp * r + cp) << np.int64(RANK_BITS)) + rk
+        base = np.uint64((r - 1) * SIZE - 1)
+        # whole chunks of four: lanes past col1 (at most three, into the padding or the
+        # next row) keep their pixel as it is
+        stop = col0 + ((col1 - col0 + 4) & ~np.int64(3))
+        for c in range(col0, stop):
+            key = rowkey + ak * c
+            pix = base + np.uint64(c)
+            ic = ids[pix]
+            zr = zbuf[pix]  # read whatever it holds: a select, not a masked load
+            zc = zr if ic >= 0 else EMPTY
+            take = (c <= col1) & ((key > zc) | ((key == zc) & (sid > ic)))
+            zbuf[pix] = key if take else zr
+            ids[pix] = sid if take else ic
 
 
 @njit(cache=True, nogil=True)
@@ -521,9 +554,13 @@ def classify_pairs(classes, face_count, keys, key_edge, coplanar, edge_a, edge_b
     the reference's test holds again: that pair is BAND (its edge at least
     sqrt(BAND_MIN_LENGTH2) long, so the 1e-3 is below 0.01 pixel along the edge).
 
-    Written out in one loop, no helper taking arrays: numba counted the references of a
-    helper's dozen array arguments at every call (~120 ns a pair, 21 us a frame at 128
-    triangles, against ~1 us without deciding).
+    The pair's run of keys is `_pair_run`, where its faces lie against the edge `_edge_sides`
+    (each face's extent across and along it, `_face_extent`), a band record `_band_record`,
+    all inlined (inline="always"); what the one-edge pair's class then is stays written out in
+    the loop. As calls, numba counted the references of a helper's dozen array arguments at
+    every call (~120 ns a pair, 21 us a frame at 128 triangles, against ~1 us without
+    deciding); inlined, one helper for the whole one-edge decision (its eleven arrays) still
+    cost about that (512 triangles: the outlines 110 -> 330 us a frame), these do not.
     """
     n = keys.shape[0]
     f1 = np.uint64(face_count + 1)
@@ -532,13 +569,7 @@ def classify_pairs(classes, face_count, keys, key_edge, coplanar, edge_a, edge_b
         if i > 0 and keys[i - 1] == keys[i]:
             continue  # a pair's first key stands for all of its keys
         value = TEST_EACH
-        want = keys[i]
-        j = i
-        flat = 0
-        while j < n and keys[j] == want:
-            if coplanar[key_edge[j]]:
-                flat += 1
-            j += 1
+        j, flat = _pair_run(keys, key_edge, coplanar, i, n)
         if flat == 0:
             value = OUTLINE
         elif j - i == 1:
@@ -555,36 +586,9 @@ def classify_pairs(classes, face_count, keys, key_edge, coplanar, edge_a, edge_b
                     and abs(X[v]) < PAIR_COORD_LIMIT and abs(Y[v]) < PAIR_COORD_LIMIT
                     and length2 > 1e-6):
                 tol = PAIR_TOL * math.sqrt(length2)  # PAIR_TOL screen units, times |V - U|
-                # each face's vertices W: side = (V - U) x (W - U), along = (V - U) . (W - U),
-                # both |V - U| times the distance they stand for
-                coords = True  # every vertex of both faces below PAIR_COORD_LIMIT
-                within = True  # ... and projecting within [U, V]
-                sa0 = sb0 = np.inf
-                sa1 = sb1 = -np.inf
-                for side_of in range(2):
-                    g = edge_a[e] if side_of == 0 else edge_b[e]
-                    s0 = np.inf
-                    s1 = -np.inf
-                    a0 = np.inf
-                    a1 = -np.inf
-                    for k in range(face_vstart[g], face_vstart[g + 1]):
-                        w = face_verts[k]
-                        wx = X[w]
-                        wy = Y[w]
-                        coords = (coords and abs(wx) < PAIR_COORD_LIMIT
-                                  and abs(wy) < PAIR_COORD_LIMIT)
-                        side = vx * (wy - uy) - vy * (wx - ux)
-                        along = vx * (wx - ux) + vy * (wy - uy)
-                        s0 = min(s0, side)
-                        s1 = max(s1, side)
-                        a0 = min(a0, along)
-                        a1 = max(a1, along)
-                    within = within and a0 >= -tol and a1 <= length2 + tol
-                    if side_of == 0:
-                        sa0, sa1 = s0, s1
-                    else:
-                        sb0, sb1 = s0, s1
-                if coords and ((sa0 >= -tol and sb1 <= tol) or (sa1 <= tol and sb0 >= -tol)):
+                apart, within = _edge_sides(e, edge_a, edge_b, face_vstart, face_verts, X, Y, ux,
+                                            uy, vx, vy, length2, tol)
+                if apart:
                     if not edge_creased[e]:
                         flat_value = HIDDEN
                     else:
@@ -593,20 +597,103 @@ def classify_pairs(classes, face_count, keys, key_edge, coplanar, edge_a, edge_b
                         value = flat_value
                     elif length2 >= BAND_MIN_LENGTH2 and bands < BANDS:
                         value = BAND + bands
-                        slack = 0.5 * math.sqrt(length2)  # half a pixel, times |V - U|
-                        band[bands, 0] = ux
-                        band[bands, 1] = uy
-                        band[bands, 2] = vx
-                        band[bands, 3] = vy
-                        band[bands, 4] = -slack
-                        band[bands, 5] = length2 + slack
-                        band_value[bands] = flat_value
+                        _band_record(band, band_value, bands, ux, uy, vx, vy, length2, flat_value)
                         bands += 1
         # the pair's two faces, off its first edge (not keys[i] // f and % f: two divisions)
         a = np.uint64(edge_a[key_edge[i]] + 1)
         b = np.uint64(edge_b[key_edge[i]] + 1)
         classes[a * f1 + b] = value
         classes[b * f1 + a] = value
+
+
+@njit(cache=True, nogil=True, inline="always")
+def _pair_run(keys, key_edge, coplanar, i, n):
+    """(j, flat): the pair of keys[i] has keys i..j - 1 (its edges), flat of them coplanar."""
+    want = keys[i]
+    j = i
+    flat = 0
+    while j < n and keys[j] == want:
+        if coplanar[key_edge[j]]:
+            flat += 1
+        j += 1
+    return j, flat
+
+
+@njit(cache=True, nogil=True, inline="always")
+def _edge_sides(e, edge_a, edge_b, face_vstart, face_verts, X, Y, ux, uy, vx, vy, length2, tol):
+    """(apart, within) of edge e = UV, V - U = (vx, vy), and its two faces (see
+    classify_pairs): apart when every vertex of both is below PAIR_COORD_LIMIT and the faces
+    lie on the two sides of line UV (within tol), within when every vertex also projects
+    within [U, V] (`_face_extent`)."""
+    # each face's vertices W: side = (V - U) x (W - U), along = (V - U) . (W - U),
+    # both |V - U| times the distance they stand for
+    coords = True  # every vertex of both faces below PAIR_COORD_LIMIT
+    within = True  # ... and projecting within [U, V]
+    sa0 = sb0 = np.inf
+    sa1 = sb1 = -np.inf
+    for side_of in range(2):
+        g = edge_a[e] if side_of == 0 else edge_b[e]
+        inside, s0, s1, a0, a1 = _face_extent(g, face_vstart, face_verts, X, Y, ux, uy, vx, vy)
+        coords = coords and inside
+        within = within and a0 >= -tol and a1 <= length2 + tol
+        if side_of == 0:
+            sa0, sa1 = s0, s1
+        else:
+            sb0, sb1 = s0, s1
+    apart = coords and ((sa0 >= -tol and sb1 <= tol) or (sa1 <= tol and sb0 >= -tol))
+    return apart, within
+
+
+@njit(cache=True, nogil=True, inline="always")
+def _face_extent(g, face_vstart, face_verts, X, Y, ux, uy, vx, vy):
+    """(coords, side min, side max, along min, along max) of face g's vertices W against the
+    edge U, U + (vx, vy) (see classify_pairs): coords whether every W is below
+    PAIR_COORD_LIMIT; side = (V - U) x (W - U), along = (V - U) . (W - U)."""
+    coords = True
+    s0 = np.inf
+    s1 = -np.inf
+    a0 = np.inf
+    a1 = -np.inf
+    for k in range(face_vstart[g], face_vstart[g + 1]):
+        w = face_verts[k]
+        wx = X[w]
+        wy = Y[w]
+        coords = coords and abs(wx) < PAIR_COORD_LIMIT and abs(wy) < PAIR_COORD_LIMIT
+        side = vx * (wy - uy) - vy * (wx - ux)
+        along = vx * (wx - ux) + vy * (wy - uy)
+        s0 = min(s0, side)
+        s1 = max(s1, side)
+        a0 = min(a0, along)
+        a1 = max(a1, along)
+    return coords, s0, s1, a0, a1
+
+
+@njit(cache=True, nogil=True, inline="always")
+def _band_record(band, band_value, k, ux, uy, vx, vy, length2, flat_value):
+    """Band record k (see classify_pairs): U, V - U, the bounds of (M - U) . (V - U) half a
+    pixel past the edge's ends, and the class flat_value of the boundaries within them."""
+    slack = 0.5 * math.sqrt(length2)  # half a pixel, times |V - U|
+    band[k, 0] = ux
+    band[k, 1] = uy
+    band[k, 2] = vx
+    band[k, 3] = vy
+    band[k, 4] = -slack
+    band[k, 5] = length2 + slack
+    band_value[k] = flat_value
+
+
+@njit(cache=True, nogil=True, inline="always")
+def _boundary_columns(row_lo, row_hi, r, half):
+    """(lo, hi): the columns (0-based, inclusive) whose boundaries may differ within row r
+    (half 0: with the pixel to the right) or between rows r and r + 1 (half 1), from
+    rasterise's row spans (ids is -1 beyond them); lo > hi when there are none."""
+    if half == 0:
+        lo = row_lo[r] - 1 if row_lo[r] > 0 else 0
+        hi = row_hi[r]
+    else:
+        lo = min(row_lo[r], row_lo[r + 1])
+        hi = max(row_hi[r], row_hi[r + 1])
+    return lo, hi
 
 
 @njit(cache=True, nogil=True)
@@ -636,12 +723,7 @@ def outlines(ids, zbuf, face_count, slot_key, slot_start, bits, keys, key_edge, 
         rows = SIZE if half == 0 else SIZE - 1
         for r in range(rows):
             base = r * SIZE
-            if half == 0:
-                lo = row_lo[r] - 1 if row_lo[r] > 0 else 0
-                hi = row_hi[r]
-            else:
-                lo = min(row_lo[r], row_lo[r + 1])
-                hi = max(row_hi[r], row_hi[r + 1])
+            lo, hi = _boundary_columns(row_lo, row_hi, r, half)
             if lo > hi:
                 continue
             w0 = lo // 8
@@ -714,182 +796,192 @@ def outline_compose(ids, zbuf, face_count, dense, classes, keys, key_edge, copla
     it leaves, and a TEST_EACH pair's, are tested one by one (`_flat_edge`). Both kinds are
     visited after a row's others, from a list, so the common visit has no branch.
     A group not of one face is drawn from `pixel_tables` (one load a pixel and plane set).
+
+    Row by row: its boundaries listed (`_row_boundaries`), the common ones marked
+    (`_mark_common`), then the rare ones (`_mark_rare`), then the row composed
+    (`_compose_row`); all inlined (inline="always"), so a row costs no call.
     """
     f = face_count
     band = np.empty((BANDS, 6))
     band_value = np.empty(BANDS, dtype=np.uint8)
     classify_pairs(classes, f, keys, key_edge, coplanar, edge_a, edge_b, edge_v, edge_creased,
                    face_vstart, face_verts, X, Y, band, band_value)
-    n = table.shape[0]
-    uniform_low = np.empty(n, dtype=np.uint64)
-    uniform_high = np.empty(n, dtype=np.uint8)
-    spread_table(table, uniform_low, uniform_high)
-    background = np.int64(2 * f)
-    bg_low = uniform_low[background]
-    bg_high = uniform_high[background]
-    shift = np.uint64(_bit_length(f + 1))
-    pixel_low = np.empty(4 << shift, dtype=np.uint64)
-    pixel_high = np.empty(4 << shift, dtype=np.uint8)
-    pixel_tables(uniform_low, uniform_high, f, shift, pixel_low, pixel_high)
+    uniform_low, uniform_high, shift, pixel_low, pixel_high = _group_tables(table, f)
     # the boundary flags within row r, eight columns a byte (bit k: column 8 j + k and the next)
     inner = np.zeros(SIZE // 8, dtype=np.uint8)
     lines = np.zeros(2 * SIZE, dtype=np.uint8)  # the marks of rows r (cur) and r + 1 (nxt)
     lw = lines.view(np.uint64)
     pos = np.empty(2 * SIZE + 8, dtype=np.uint8)  # the columns of a row's flags set
     rares = np.empty(2 * SIZE, dtype=np.uint16)  # ... where in pos the BAND, TEST_EACH ones
-    positions = _POSITIONS
-    marks_of = _MARKS_OF
-    on_p_of = _ON_P
     glist = np.empty(SIZE // 8, dtype=np.uint64)  # the groups of a row not of one face
     f1 = np.uint64(f + 1)
-    groups = SIZE // 8
     for r in range(SIZE):
         cur = np.uint64((r & 1) * SIZE)
         nxt = np.uint64(SIZE) - cur
         base = np.uint64(r * SIZE)
-        # the boundaries within row r (half 0), then those between rows r and r + 1 (half 1):
-        # their flags, and the columns of the flags set listed without a branch on any flag (a
-        # test per word of flags was a mispredicted branch at about every boundary), half 0's
-        # first (n0 of them), then all visited in one loop (fewer short loops a row)
-        n = np.uint64(0)
-        n0 = np.uint64(0)
-        for half in range(2):
-            if half == 0:
-                if row_lo[r] > row_hi[r]:
-                    continue
-                lo = row_lo[r] - 1 if row_lo[r] > 0 else 0
-                hi = row_hi[r]
-            else:
-                if r == SIZE - 1:
-                    continue
-                lo = min(row_lo[r], row_lo[r + 1])
-                hi = max(row_hi[r], row_hi[r + 1])
-                if lo > hi:
-                    continue
-            w0 = lo // 8
-            w1 = hi // 8
-            step = np.uint64(1 if half == 0 else SIZE)
-            for wj in range(np.uint64(w0), np.uint64(w1 + 1)):
-                # eight columns' flags as 8 bits (pixel 255 has no right neighbour), their
-                # columns as bytes from a table, all 8 stored at once (the bytes past the
-                # count are overwritten or never read)
-                a = base + np.uint64(8) * wj
-                bits = _differ8(ids, a, a + step)
-                bits &= np.uint64(0x7F) if (half == 0) & (wj == SIZE // 8 - 1) else _BYTE
-                if half == 0:
-                    inner[wj] = np.uint8(bits)
-                _store8(pos, n, positions[bits] + _ONES * (np.uint64(8) * wj))
-                n += _popcount(bits)
-            if half == 0:
-                n0 = n
-        # the visits: no branch, the rarer pairs' (BAND, TEST_EACH) listed (rares) for later.
-        # Half 0: q = p + 1, its mark byte cur + c + 1; half 1: q = p + SIZE, mark byte nxt + c.
-        lq0 = cur + np.uint64(1)
-        lq_step = nxt - lq0  # unsigned: wraps, and so does lq0 + lq_step
-        rare = np.uint64(0)
-        for i in range(n):
-            cu = np.uint64(pos[i])
-            h = np.uint64(i >= n0)
-            p = base + cu
-            q = p + np.uint64(1) + h * np.uint64(SIZE - 1)
-            lq = lq0 + h * lq_step
-            ip = np.int64(ids[p])
-            iq = np.int64(ids[q])
-            # both depth keys read whatever they hold, then the background's EMPTY
-            # selected: no branches
-            zp = zbuf[p]
-            zq = zbuf[q]
-            zp = zp if ip >= 0 else EMPTY
-            zq = zq if iq >= 0 else EMPTY
-            nearer = np.uint64((zp > zq) | ((zp == zq) & (ip > iq)))  # p carries it
-            # one byte per ordered pair, the background included: OUTLINE unless
-            # the pair has an edge (see classify_pairs)
-            slot = np.uint64(ip + 1) * f1 + np.uint64(iq + 1)
-            found = classes[slot]
-            rares[rare] = np.uint16(i)
-            rare += np.uint64(found >= TEST_EACH)
-            # OUTLINE -> bit 1, HIDDEN -> nothing, CREASE_LINE / _RISING -> bit 2,
-            # TEST_EACH and BAND + k -> nothing yet: a table, not selects (LLVM made
-            # them a branch, mispredicted at about every BAND boundary)
-            bits = np.uint64(marks_of[found])
-            crease = bits >> np.uint64(1)
-            # a crease line in one plane keeps to the left of its edge (outline_masks):
-            # on the side outline.crease_side says (a table by class and half)
-            rising = np.uint64(on_p_of[np.uint64(found) + h * np.uint64(256)])
-            on_p = (crease & rising) | ((crease ^ np.uint64(1)) & nearer)
-            lines[lq + cu - on_p * (lq - cur)] |= np.uint8(bits)
-        for k in range(rare):
-            i = np.uint64(rares[k])
-            cu = np.uint64(pos[i])
-            c = np.int64(cu)
-            half0 = i < n0
-            p = base + cu
-            q = p + (np.uint64(1) if half0 else np.uint64(SIZE))
-            lq = cur + np.uint64(1) if half0 else nxt
-            ip = np.int64(ids[p])
-            iq = np.int64(ids[q])
-            zp = zbuf[p]
-            zq = zbuf[q]
-            # both are faces here (a pair with an edge)
-            mark = cur + cu if (zp > zq) | ((zp == zq) & (ip > iq)) else lq + cu
-            found = np.int64(classes[np.uint64(ip + 1) * f1 + np.uint64(iq + 1)])
-            mid_x = c + 1.5 if half0 else c + 1.0
-            mid_y = r + 1.0 if half0 else r + 1.5
-            if found >= BAND:
-                found = _band_class(band, band_value, np.uint64(found - BAND), mid_x, mid_y)
-            if found == TEST_EACH:
-                start = np.int64(dense[np.uint64(ip * np.int64(f) + iq)])
-                want = min(ip, iq) * np.int64(f) + max(ip, iq)
-                found = _flat_edge(start, want, mid_x, mid_y, keys, key_edge, coplanar,
-                                   edge_v, edge_creased, X, Y)
-            crease_mark = cur + cu if on_p_of[found + (0 if half0 else 256)] else lq + cu
-            mark = crease_mark if found & 2 else mark
-            lines[mark] |= np.uint8(found == OUTLINE) | np.uint8(found & 2)
+        n, n0 = _row_boundaries(ids, row_lo, row_hi, r, base, inner, pos)
+        rare = _mark_common(ids, zbuf, classes, f1, base, cur, nxt, n, n0, pos, rares, lines)
+        _mark_rare(ids, zbuf, f, classes, f1, r, base, cur, nxt, n0, pos, rares, rare, band,
+                   band_value, dense, keys, key_edge, coplanar, edge_v, edge_creased, X, Y,
+                   lines)
         # row r's marks are final: compose it
-        if row_lo[r] <= row_hi[r]:
-            g0 = row_lo[r] // 8
-            g1 = row_hi[r] // 8
-        else:
-            g0 = groups
-            g1 = groups - 1
-        for g in range(np.uint64(r * groups), np.uint64(r * groups + g0)):
-            low[g] = bg_low
-            high[g] = bg_high
-        for g in range(np.uint64(r * groups + g1 + 1), np.uint64((r + 1) * groups)):
-            low[g] = bg_low
-            high[g] = bg_high
-        lrow = cur // np.uint64(8)
-        bg = np.uint64(background)
-        rowg = np.uint64(r * groups)
-        # every group as if of one face, the others listed (no branch on which: that was a
-        # mispredicted branch at about every group with a boundary), then drawn pixel by pixel
-        m = np.uint64(0)
-        for j in range(np.uint64(g0), np.uint64(g1 + 1)):
-            gu = rowg + j
-            k = ids[np.uint64(8) * gu]
-            index = np.uint64(k) if k >= 0 else bg
-            low[gu] = uniform_low[index]
-            high[gu] = uniform_high[index]
-            glist[m] = j
-            # no mark, and no boundary inside the group (all eight ids equal): one face
-            m += np.uint64((lw[lrow + j] | np.uint64(inner[j] & np.uint8(0x7F))) != 0)
-        for i in range(m):
-            j = glist[i]
-            gu = rowg + j
-            pb = np.uint64(8) * gu
-            lb = cur + np.uint64(8) * j
-            x = np.uint64(0)
-            h = np.uint64(0)
-            for e in range(8):
-                # a pixel's planes, already spread to bit 0 of each byte, by its mark and id
-                at = ((np.uint64(lines[lb + np.uint64(e)]) << shift)
-                      + np.uint64(np.int64(ids[pb + np.uint64(e)]) + 1))
-                x |= pixel_low[at] << np.uint64(7 - e)
-                h |= np.uint64(pixel_high[at]) << np.uint64(7 - e)
-            low[gu] = x
-            high[gu] = np.uint8(h)
-        for j in range(np.uint64(g0), np.uint64(g1 + 1)):
-            lw[lrow + j] = 0  # row r's bytes become row r + 2's
+        _compose_row(ids, f, r, row_lo, row_hi, cur, inner, lines, lw, glist, uniform_low,
+                     uniform_high, shift, pixel_low, pixel_high, low, high)
+
+
+@njit(cache=True, nogil=True, inline="always")
+def _row_boundaries(ids, row_lo, row_hi, r, base, inner, pos):
+    """(n, n0): the boundaries within row r (half 0), then those between rows r and r + 1
+    (half 1), as the columns of their flags in pos[:n], half 0's first (n0 of them); row r's
+    own flags in inner, eight columns a byte (bit k: column 8 j + k and the next).
+
+    The columns of the flags set are listed without a branch on any flag (a test per word of
+    flags was a mispredicted branch at about every boundary), to be visited in one loop
+    (fewer short loops a row)."""
+    n = np.uint64(0)
+    n0 = np.uint64(0)
+    for half in range(2):
+        if (half == 0) & (row_lo[r] > row_hi[r]) | (half == 1) & (r == SIZE - 1):
+            continue
+        lo, hi = _boundary_columns(row_lo, row_hi, r, half)
+        if lo > hi:
+            continue
+        w0 = lo // 8
+        w1 = hi // 8
+        step = np.uint64(1 if half == 0 else SIZE)
+        for wj in range(np.uint64(w0), np.uint64(w1 + 1)):
+            # eight columns' flags as 8 bits (pixel 255 has no right neighbour), their
+            # columns as bytes from a table, all 8 stored at once (the bytes past the
+            # count are overwritten or never read)
+            a = base + np.uint64(8) * wj
+            bits = _differ8(ids, a, a + step)
+            bits &= np.uint64(0x7F) if (half == 0) & (wj == SIZE // 8 - 1) else _BYTE
+            if half == 0:
+                inner[wj] = np.uint8(bits)
+            _store8(pos, n, _POSITIONS[bits] + _ONES * (np.uint64(8) * wj))
+            n += _popcount(bits)
+        if half == 0:
+            n0 = n
+    return n, n0
+
+
+@njit(cache=True, nogil=True, inline="always")
+def _mark_common(ids, zbuf, classes, f1, base, cur, nxt, n, n0, pos, rares, lines):
+    """The marks of row r's boundaries pos[:n] (`_row_boundaries`) whose class decides them,
+    into lines, with no branch; returns how many are left, the rarer pairs' (BAND,
+    TEST_EACH), their indices in pos listed in rares for `_mark_rare`.
+
+    Half 0: q = p + 1, its mark byte cur + c + 1; half 1: q = p + SIZE, mark byte nxt + c."""
+    lq0 = cur + np.uint64(1)
+    lq_step = nxt - lq0  # unsigned: wraps, and so does lq0 + lq_step
+    rare = np.uint64(0)
+    for i in range(n):
+        cu = np.uint64(pos[i])
+        h = np.uint64(i >= n0)
+        p = base + cu
+        q = p + np.uint64(1) + h * np.uint64(SIZE - 1)
+        lq = lq0 + h * lq_step
+        ip = np.int64(ids[p])
+        iq = np.int64(ids[q])
+        # both depth keys read whatever they hold, then the background's EMPTY
+        # selected: no branches
+        zp = zbuf[p]
+        zq = zbuf[q]
+        zp = zp if ip >= 0 else EMPTY
+        zq = zq if iq >= 0 else EMPTY
+        nearer = np.uint64((zp > zq) | ((zp == zq) & (ip > iq)))  # p carries it
+        # one byte per ordered pair, the background included: OUTLINE unless
+        # the pair has an edge (see classify_pairs)
+        slot = np.uint64(ip + 1) * f1 + np.uint64(iq + 1)
+        found = classes[slot]
+        rares[rare] = np.uint16(i)
+        rare += np.uint64(found >= TEST_EACH)
+        # OUTLINE -> bit 1, HIDDEN -> nothing, CREASE_LINE / _RISING -> bit 2,
+        # TEST_EACH and BAND + k -> nothing yet: a table, not selects (LLVM made
+        # them a branch, mispredicted at about every BAND boundary)
+        bits = np.uint64(_MARKS_OF[found])
+        crease = bits >> np.uint64(1)
+        # a crease line in one plane keeps to the left of its edge (outline_masks):
+        # on the side outline.crease_side says (a table by class and half)
+        rising = np.uint64(_ON_P[np.uint64(found) + h * np.uint64(256)])
+        on_p = (crease & rising) | ((crease ^ np.uint64(1)) & nearer)
+        lines[lq + cu - on_p * (lq - cur)] |= np.uint8(bits)
+    return rare
+
+
+@njit(cache=True, nogil=True, inline="always")
+def _mark_rare(ids, zbuf, f, classes, f1, r, base, cur, nxt, n0, pos, rares, rare, band,
+               band_value, dense, keys, key_edge, coplanar, edge_v, edge_creased, X, Y, lines):
+    """The marks of the boundaries `_mark_common` left (rares[:rare]), into lines: a BAND
+    pair's from its band record (`_band_class`), those it leaves and a TEST_EACH pair's
+    tested one by one (`_flat_edge`)."""
+    for k in range(rare):
+        i = np.uint64(rares[k])
+        cu = np.uint64(pos[i])
+        c = np.int64(cu)
+        half0 = i < n0
+        p = base + cu
+        q = p + (np.uint64(1) if half0 else np.uint64(SIZE))
+        lq = cur + np.uint64(1) if half0 else nxt
+        ip = np.int64(ids[p])
+        iq = np.int64(ids[q])
+        zp = zbuf[p]
+        zq = zbuf[q]
+        # both are faces here (a pair with an edge)
+        mark = cur + cu if (zp > zq) | ((zp == zq) & (ip > iq)) else lq + cu
+        found = np.int64(classes[np.uint64(ip + 1) * f1 + np.uint64(iq + 1)])
+        mid_x = c + 1.5 if half0 else c + 1.0
+        mid_y = r + 1.0 if half0 else r + 1.5
+        if found >= BAND:
+            found = _band_class(band, band_value, np.uint64(found - BAND), mid_x, mid_y)
+        if found == TEST_EACH:
+            start = np.int64(dense[np.uint64(ip * np.int64(f) + iq)])
+            want = min(ip, iq) * np.int64(f) + max(ip, iq)
+            found = _flat_edge(start, want, mid_x, mid_y, keys, key_edge, coplanar,
+                               edge_v, edge_creased, X, Y)
+        crease_mark = cur + cu if _ON_P[found + (0 if half0 else 256)] else lq + cu
+        mark = crease_mark if found & 2 else mark
+        lines[mark] |= np.uint8(found == OUTLINE) | np.uint8(found & 2)
+
+
+@njit(cache=True, nogil=True, inline="always")
+def _compose_row(ids, f, r, row_lo, row_hi, cur, inner, lines, lw, glist, uniform_low,
+                 uniform_high, shift, pixel_low, pixel_high, low, high):
+    """Row r into the planes low, high once its marks (lines[cur:cur + SIZE]) are final, as
+    `compose` draws it: the background outside the row's span, every group as if of one
+    face, those with a mark or a boundary inside listed (glist) and drawn pixel by pixel
+    from `pixel_tables`; then the row's marks cleared (its bytes become row r + 2's). lw:
+    lines as uint64 words."""
+    groups = SIZE // 8
+    background = np.int64(2 * f)
+    bg_low = uniform_low[background]
+    bg_high = uniform_high[background]
+    g0, g1 = _row_groups(row_lo, row_hi, r, low, high, bg_low, bg_high)
+    lrow = cur // np.uint64(8)
+    bg = np.uint64(background)
+    rowg = np.uint64(r * groups)
+    # every group as if of one face, the others listed (no branch on which: that was a
+    # mispredicted branch at about every group with a boundary), then drawn pixel by pixel
+    m = np.uint64(0)
+    for j in range(np.uint64(g0), np.uint64(g1 + 1)):
+        gu = rowg + j
+        k = ids[np.uint64(8) * gu]
+        index = np.uint64(k) if k >= 0 else bg
+        low[gu] = uniform_low[index]
+        high[gu] = uniform_high[index]
+        glist[m] = j
+        # no mark, and no boundary inside the group (all eight ids equal): one face
+        m += np.uint64((lw[lrow + j] | np.uint64(inner[j] & np.uint8(0x7F))) != 0)
+    for i in range(m):
+        j = glist[i]
+        gu = rowg + j
+        pb = np.uint64(8) * gu
+        lb = cur + np.uint64(8) * j
+        x, h = _pixel_group(ids, pb, lines, lb, shift, pixel_low, pixel_high)
+        low[gu] = x
+        high[gu] = np.uint8(h)
+    for j in range(np.uint64(g0), np.uint64(g1 + 1)):
+        lw[lrow + j] = 0  # row r's bytes become row r + 2's
 
 
 @njit(cache=True, nogil=True, inline="always")
@@ -1016,6 +1108,57 @@ def clear_lines(line, row_lo, row_hi):
                 line[i] = 0
 
 
+@njit(cache=True, nogil=True, inline="always")
+def _group_tables(table, face_count):
+    """(uniform_low, uniform_high, shift, pixel_low, pixel_high): the colour table spread to
+    whole groups of one code (`spread_table`) and to single pixels by mark and id
+    (`pixel_tables`, ids + 1 below bit shift), as compose and outline_compose draw from."""
+    n = table.shape[0]
+    uniform_low = np.empty(n, dtype=np.uint64)
+    uniform_high = np.empty(n, dtype=np.uint8)
+    spread_table(table, uniform_low, uniform_high)
+    shift = np.uint64(_bit_length(face_count + 1))
+    pixel_low = np.empty(4 << shift, dtype=np.uint64)
+    pixel_high = np.empty(4 << shift, dtype=np.uint8)
+    pixel_tables(uniform_low, uniform_high, face_count, shift, pixel_low, pixel_high)
+    return uniform_low, uniform_high, shift, pixel_low, pixel_high
+
+
+@njit(cache=True, nogil=True, inline="always")
+def _row_groups(row_lo, row_hi, r, low, high, bg_low, bg_high):
+    """(g0, g1): the groups of eight (within row r) that row r's span reaches (see rasterise;
+    g0 > g1 for an empty row); the row's other groups set to the background's planes."""
+    groups = SIZE // 8
+    if row_lo[r] <= row_hi[r]:
+        g0 = row_lo[r] // 8
+        g1 = row_hi[r] // 8
+    else:
+        g0 = groups
+        g1 = groups - 1
+    for g in range(np.uint64(r * groups), np.uint64(r * groups + g0)):
+        low[g] = bg_low
+        high[g] = bg_high
+    for g in range(np.uint64(r * groups + g1 + 1), np.uint64((r + 1) * groups)):
+        low[g] = bg_low
+        high[g] = bg_high
+    return g0, g1
+
+
+@njit(cache=True, nogil=True, inline="always")
+def _pixel_group(ids, pb, line, lb, shift, pixel_low, pixel_high):
+    """(low, high) planes of the eight pixels of ids[pb:pb + 8] with the marks of
+    line[lb:lb + 8], pixel by pixel from `pixel_tables`: each pixel's planes, already spread
+    to bit 0 of each byte, by its mark and id."""
+    x = np.uint64(0)
+    h = np.uint64(0)
+    for e in range(8):
+        at = ((np.uint64(line[lb + np.uint64(e)]) << shift)
+              + np.uint64(np.int64(ids[pb + np.uint64(e)]) + 1))
+        x |= pixel_low[at] << np.uint64(7 - e)
+        h |= np.uint64(pixel_high[at]) << np.uint64(7 - e)
+    return x, h
+
+
 @njit(cache=True, nogil=True)
 def compose(ids, line, table, face_count, low, high, row_lo, row_hi):
     """Per pixel colour from the face id and the line marks, packed into the planes.
@@ -1027,33 +1170,15 @@ def compose(ids, line, table, face_count, low, high, row_lo, row_hi):
     others are drawn pixel by pixel from `pixel_tables`; groups beyond a row's span
     (row_lo..row_hi, see rasterise) are background without a look.
     """
-    n = table.shape[0]
-    uniform_low = np.empty(n, dtype=np.uint64)
-    uniform_high = np.empty(n, dtype=np.uint8)
-    spread_table(table, uniform_low, uniform_high)
+    uniform_low, uniform_high, shift, pixel_low, pixel_high = _group_tables(table, face_count)
     background = np.int64(2 * face_count)
     iw = ids.view(np.uint64)
     lw = line.view(np.uint64)
     bg_low = uniform_low[background]
     bg_high = uniform_high[background]
-    shift = np.uint64(_bit_length(face_count + 1))
-    pixel_low = np.empty(4 << shift, dtype=np.uint64)
-    pixel_high = np.empty(4 << shift, dtype=np.uint8)
-    pixel_tables(uniform_low, uniform_high, face_count, shift, pixel_low, pixel_high)
     groups = SIZE // 8
     for r in range(SIZE):
-        if row_lo[r] <= row_hi[r]:
-            g0 = row_lo[r] // 8
-            g1 = row_hi[r] // 8
-        else:
-            g0 = groups
-            g1 = groups - 1
-        for g in range(np.uint64(r * groups), np.uint64(r * groups + g0)):
-            low[g] = bg_low
-            high[g] = bg_high
-        for g in range(np.uint64(r * groups + g1 + 1), np.uint64((r + 1) * groups)):
-            low[g] = bg_low
-            high[g] = bg_high
+        g0, g1 = _row_groups(row_lo, row_hi, r, low, high, bg_low, bg_high)
         _compose_groups(ids, line, low, high, iw, lw, uniform_low, uniform_high, pixel_low,
                         pixel_high, shift, background, np.uint64(r * groups + g0),
                         np.uint64(r * groups + g1 + 1))
@@ -1078,13 +1203,7 @@ def _compose_groups(ids, line, low, high, iw, lw, uniform_low, uniform_high, pix
         else:
             # pixel by pixel, as _mixed_group does it (see pixel_tables)
             pb = np.uint64(8) * gu
-            x = np.uint64(0)
-            h = np.uint64(0)
-            for e in range(8):
-                at = ((np.uint64(line[pb + np.uint64(e)]) << shift)
-                      + np.uint64(np.int64(ids[pb + np.uint64(e)]) + 1))
-                x |= pixel_low[at] << np.uint64(7 - e)
-                h |= np.uint64(pixel_high[at]) << np.uint64(7 - e)
+            x, h = _pixel_group(ids, pb, line, pb, shift, pixel_low, pixel_high)
             low[gu] = x
             high[gu] = np.uint8(h)
 
