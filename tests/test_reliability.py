@@ -214,6 +214,7 @@ def test_interrupted_export_leaves_no_half_file_and_says_what_was_written(tmp_pa
         return real(store, path, *a, **k)
 
     monkeypatch.setattr(images, "write_png", flaky)
+    monkeypatch.setattr(images, "encoding_threads", lambda: 1)  # one writer: the 4th call is frame 4
     with pytest.raises(CommandError, match=r"export interrupted: 3 of 9 frames written"):
         it.run_line(f"export {tmp_path / 'frames'} png")
     files = sorted(p.name for p in (tmp_path / "frames").iterdir())

@@ -19,7 +19,10 @@ has fewer frames but plays exactly the same.
 
 from __future__ import annotations
 
+import os
+from collections import deque
 from collections.abc import Callable, Iterable, Sequence
+from concurrent.futures import ThreadPoolExecutor
 from pathlib import Path
 
 import numpy as np
@@ -105,6 +108,40 @@ def write_png(store: FrameStore, path, scale: int = 1, *, overwrite: bool = Fals
     return path
 
 
+def encoding_threads() -> int:
+    """Threads that encode frames beside the one drawing them: one for each core this process
+    may use (at least 1, at most 8)."""
+    try:
+        cores = len(os.sched_getaffinity(0))
+    except (AttributeError, OSError):
+        cores = os.cpu_count() or 1
+    return max(1, min(8, cores))
+
+
+def in_order(work: Callable, items: Iterable, threads: int | None = None):
+    """work(item) for each item on a pool of threads, the results yielded in the items' order;
+    at most twice as many items in flight as threads, so memory does not grow with their number.
+    On any exception (Ctrl-C included) the items already handed on are finished (a few frames'
+    encoding) and no more are taken, so no thread is left writing once this returns and what
+    was written is every item up to the interruption. One thread: all of it on the caller's."""
+    threads = threads or encoding_threads()
+    if threads == 1:
+        for item in items:
+            yield work(item)
+        return
+    pool = ThreadPoolExecutor(max_workers=threads, thread_name_prefix="origami-encode")
+    pending: deque = deque()
+    try:
+        for item in items:
+            pending.append(pool.submit(work, item))
+            if len(pending) >= 2 * threads:
+                yield pending.popleft().result()
+        while pending:
+            yield pending.popleft().result()
+    finally:
+        pool.shutdown(wait=True)
+
+
 def sequence_names(count: int, prefix: str = "frame") -> list[str]:
     """prefix_0001.png ... : at least 4 digits, more if needed, so names sort in frame order."""
     digits = max(4, len(str(count)))
@@ -134,17 +171,33 @@ def write_png_sequence(frames: Iterable[FrameStore], directory, prefix: str = "f
         refuse_existing(path, overwrite)
     folder.mkdir(parents=True, exist_ok=True)
     written: list[Path] = []
-    try:
-        for frame, path in zip(frames, paths):
+
+    def checked():
+        for frame in frames:
             if not isinstance(frame, FrameStore):
                 raise TypeError(f"frames must be FrameStore objects, got {type(frame).__name__}")
-            write_png(frame, path, scale, overwrite=overwrite)
+            yield frame
+
+    # Frames are drawn here, in order, while other threads encode and write the ones before
+    # (Pillow's encoder lets go of the GIL): both cores busy, memory bounded by the few frames
+    # in flight, files named in frame order whatever finishes first.
+    finished: set[Path] = set()  # by whichever thread wrote them (set.add is atomic)
+
+    def write(job) -> Path:
+        written_path = write_png(job[0], job[1], scale, overwrite=overwrite)
+        finished.add(written_path)
+        return written_path
+
+    try:
+        for path in in_order(write, zip(checked(), paths)):
             written.append(path)
             _report(progress, len(written), len(paths))
     except KeyboardInterrupt as interrupt:
+        # in_order has waited for the frames already being written: each is whole.
+        done = [path for path in paths if path in finished]
         raise ExportInterrupted(
-            f"export interrupted: {len(written)} of {len(paths)} frames written to {folder}",
-            written=written,
+            f"export interrupted: {len(done)} of {len(paths)} frames written to {folder}",
+            written=done,
         ) from interrupt
     return written
 

@@ -228,6 +228,7 @@ def test_png_sequence_interrupted_reports_the_finished_files(tmp_path, monkeypat
         return real_save(self, fp, *args, **kwargs)
 
     monkeypatch.setattr(Image.Image, "save", save)
+    monkeypatch.setattr(export, "encoding_threads", lambda: 1)  # one writer: the 3rd save is frame 3
     frames = folding_frames(5)
     with pytest.raises(ExportInterrupted) as caught:
         write_png_sequence(frames, tmp_path)
@@ -382,3 +383,33 @@ def test_animations_are_written_one_frame_at_a_time(tmp_path, writer, suffix):
     pixels, durations, _ = read_frames(writer(frames(), tmp_path / f"a.{suffix}", delay_ms=20, count=40))
     assert most <= 2
     assert sum(durations) == 40 * 20 and len(pixels) == 27  # b, a a, b, a a, ...: 14 b + 13 runs of a
+
+
+
+def test_png_sequence_ctrl_c_while_drawing_keeps_the_frames_before_whole(tmp_path):
+    """Ctrl-C reaches the thread drawing the frames (the encoding threads never see it): the
+    frames handed on before it are all written whole, in order, and nothing after them."""
+    frames = folding_frames(6)
+
+    def drawn():
+        for i, frame in enumerate(frames):
+            if i == 4:
+                raise KeyboardInterrupt  # Ctrl-C while frame 5 is being drawn
+            yield frame
+
+    with pytest.raises(ExportInterrupted, match="4 of 6 frames written") as caught:
+        write_png_sequence(drawn(), tmp_path, count=6)
+    names = [f"frame_000{k}.png" for k in range(1, 5)]
+    assert [p.name for p in caught.value.written] == names and sorted(os.listdir(tmp_path)) == names
+    for frame, path in zip(frames, caught.value.written):
+        assert np.array_equal(np.asarray(Image.open(path).convert("RGB")), frame.to_rgb24())
+
+
+def test_frames_are_written_in_order_by_several_threads(tmp_path):
+    """With more encoding threads than one, every file still holds its own frame."""
+    frames = folding_frames(9)
+    paths = export.write_png_sequence(iter(frames), tmp_path, count=9)
+    assert [p.name for p in paths] == [f"frame_000{k}.png" for k in range(1, 10)]
+    for frame, path in zip(frames, paths):
+        assert np.array_equal(np.asarray(Image.open(path).convert("RGB")), frame.to_rgb24())
+    assert list(export.in_order(lambda x: x * x, range(50), threads=3)) == [x * x for x in range(50)]
