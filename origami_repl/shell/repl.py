@@ -11,7 +11,9 @@ from __future__ import annotations
 import contextlib
 import os
 import shutil
+import signal
 import sys
+import threading
 from collections.abc import Mapping
 from datetime import datetime
 from pathlib import Path
@@ -217,6 +219,11 @@ def _run(shell: Shell, interp: Interpreter, notes: list, interactive: bool, stat
     shell.size = size
     if input is None:
         shell.quiet = lambda: _no_echo(sys.stdin)
+    if input is None and threading.current_thread() is threading.main_thread() \
+            and signal.getsignal(signal.SIGINT) == signal.SIG_IGN:
+        # Started by something that ignores SIGINT (a background job of a script, which the
+        # shell starts so): at a terminal Ctrl-C must still stop `play` and a slow fold.
+        signal.signal(signal.SIGINT, signal.default_int_handler)
     if warm_up is None:
         warm_up = input is None and output is None  # a real terminal, not a test's pipes
     if warm_up:

@@ -19,12 +19,12 @@ UPPER_HALF = "\u2580"
 def spawn(state):
     children = []
 
-    def start(*args):
+    def start(*args, preexec_fn=None):
         env = {k: v for k, v in os.environ.items() if k not in ("NO_COLOR", "COLORTERM")}
         env.update(ORIGAMI_REPL_STATE=str(state), TERM="xterm-256color")
         child = pexpect.spawn(sys.executable, ["-m", "origami_repl", *args], env=env, encoding="utf-8",
                               # Ctrl-C may cut a half-block character in two mid-play.
-                              codec_errors="replace", dimensions=(40, 100),
+                              codec_errors="replace", dimensions=(40, 100), preexec_fn=preexec_fn,
                               timeout=120)  # a guard against a hang, not a measure of speed
         children.append(child)
         child.expect_exact(PROMPT)
@@ -59,11 +59,18 @@ def test_tab_completes_a_command(spawn):
     child.expect_exact("step 1 frame 9/9: diag A C")
 
 
-def test_ctrl_c_stops_play_and_the_prompt_comes_back(spawn):
+def _ignoring_sigint():
+    signal.signal(signal.SIGINT, signal.SIG_IGN)
+
+
+@pytest.mark.parametrize("started", ["plainly", "ignoring SIGINT"])
+def test_ctrl_c_stops_play_and_the_prompt_comes_back(spawn, started):
     """Ctrl-C mid-play stops it at the frame it reached. The play cannot end first whatever the
     machine's load: each frame's colour picture is kilobytes, so once the test stops reading
-    the terminal, the REPL's next writes block (the pty's buffer is full) until Ctrl-C."""
-    child = spawn()
+    the terminal, the REPL's next writes block (the pty's buffer is full) until Ctrl-C. Also
+    when the REPL was started with SIGINT ignored, as a script's background job (`nohup cmd &`)
+    starts its children: at a terminal, Ctrl-C is still the person's."""
+    child = spawn(preexec_fn=_ignoring_sigint if started == "ignoring SIGINT" else None)
     child.sendline("frames 400")
     child.expect_exact(PROMPT)
     child.sendline("diag A C")
