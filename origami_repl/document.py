@@ -33,7 +33,9 @@ class Settings:
     """How the animation is timed and drawn. Colours are 3-bit RGB triples (0..7 each)."""
 
     frames: int = DEFAULT_FRAMES
-    view: float = 0.0
+    view: float = 0.0  # tilt about the screen's x axis, degrees (applied last)
+    rotate: float = 0.0  # turn in the paper's plane, about the viewer's axis z (applied first)
+    turn: float = 0.0  # turn about the vertical axis y (between the two)
     interp: str = CONDITIONAL
     front: tuple[int, int, int] = (7, 1, 2)
     back: tuple[int, int, int] = (7, 7, 7)

@@ -96,7 +96,8 @@ def palette_of(doc: Document) -> Palette:
 
 
 def view_of(doc: Document) -> View:
-    """The view: rotation about the sheet's centre line, or a fit of the whole animation (also
+    """The view: the document's turns (`rotate`, `turn`) and tilt (`view`) about the sheet's
+    centre, at the sheet's own framing, or a fit of the whole animation (also
     what `fit follow` falls back to where one view must serve every frame, e.g. the check).
     Computed once per document (documents never change), since a fit evaluates every frame."""
     cached = doc.__dict__.get("_view")
@@ -119,10 +120,12 @@ def _step_clouds(doc: Document) -> list[np.ndarray]:
 
 def _compute_view(doc: Document) -> View:
     pivot = _pivot(doc)
-    if not doc.settings.fit:
-        return View(theta_deg=doc.settings.view, pivot=pivot)
+    s = doc.settings
+    if not s.fit:
+        return View(theta_deg=s.view, pivot=pivot, rotate_deg=s.rotate, turn_deg=s.turn)
     clouds = _step_clouds(doc) or [doc.sheet.positions]
-    return fit_view(np.concatenate(clouds, axis=1)[None], doc.settings.view, pivot)
+    return fit_view(np.concatenate(clouds, axis=1)[None], s.view, pivot, rotate_deg=s.rotate,
+                    turn_deg=s.turn)
 
 
 def _follow_keys(doc: Document) -> list[View]:
@@ -132,8 +135,10 @@ def _follow_keys(doc: Document) -> list[View]:
     if cached is None:
         clouds = _step_clouds(doc)
         pivot = _pivot(doc)
+        s = doc.settings
         cached = [fit_view(np.concatenate(clouds[max(k - 1, 0):k + 1], axis=1)[None],
-                           doc.settings.view, pivot) for k in range(len(clouds) + 1)]
+                           s.view, pivot, rotate_deg=s.rotate, turn_deg=s.turn)
+                  for k in range(len(clouds) + 1)]
         doc.__dict__["_follow_keys"] = cached
     return cached
 
@@ -149,7 +154,8 @@ def _glide(a: View, b: View, t: float) -> View:
         return b
     scale = a.scale + w * (b.scale - a.scale)
     centre = tuple(ca + w * (cb - ca) for ca, cb in zip(a.centre, b.centre))
-    return View(theta_deg=a.theta_deg, pivot=a.pivot, scale=scale, centre=centre)
+    return View(theta_deg=a.theta_deg, pivot=a.pivot, scale=scale, centre=centre,
+                rotate_deg=a.rotate_deg, turn_deg=a.turn_deg)
 
 
 def _follows(doc: Document) -> bool:

@@ -129,8 +129,10 @@ def project(positions, view, tri, tri_face, face_count, face_area, face_vstart, 
     """projection.project_faces and the layer ranks of render._visible_faces, the same
     expressions in the same order (no FMA contraction without fastmath: the same bits).
 
-    view (18,): R_x(theta) row-major (9), the pivot (3), scale, centre X, centre Y,
-    BRIGHTNESS_NUDGE, COPLANAR, FACE_EDGE_ON (fast._packed_view). Out: p (3, n) view space;
+    view (18,): the view's rotation R = R_x(theta) R_y(turn) R_z(rotate), row-major (9, as
+    projection.view_rotation composes it: the reference multiplies by the same nine floats),
+    the pivot (3), scale, centre X, centre Y, BRIGHTNESS_NUDGE, COPLANAR, FACE_EDGE_ON
+    (fast._packed_view). Out: p (3, n) view space;
     X, Y (n,) the snapped screen coordinates as floats, xi, yi (n,) as int64; fc, normals
     (f, 3); side, brightness (f,) int64; plane (f, 3) int64; rank (f,) int64.
     """

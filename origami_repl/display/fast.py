@@ -241,12 +241,12 @@ _consts = None
 
 def _constants():
     """The reference's constants (imported late: render and projection import this module):
-    BRIGHTNESS_NUDGE, COPLANAR, FACE_EDGE_ON, rotation_x."""
+    BRIGHTNESS_NUDGE, COPLANAR, FACE_EDGE_ON, view_rotation."""
     global _consts
     if _consts is None:
-        from origami_repl.display.projection import rotation_x
+        from origami_repl.display.projection import view_rotation
 
-        _consts = (BRIGHTNESS_NUDGE, COPLANAR, FACE_EDGE_ON, rotation_x)
+        _consts = (BRIGHTNESS_NUDGE, COPLANAR, FACE_EDGE_ON, view_rotation)
     return _consts
 
 
@@ -266,13 +266,15 @@ _packed_views: dict = {}
 
 
 def _packed_view(view) -> np.ndarray:
-    """_jit.project's view argument: R_x(theta) (9, row-major), the pivot (3), scale, centre X,
-    centre Y, then the reference's BRIGHTNESS_NUDGE, COPLANAR and FACE_EDGE_ON: 18 float64."""
-    key = (view.theta_deg, view.pivot, view.scale, view.centre)
+    """_jit.project's view argument: the view's rotation R = R_x(theta) R_y(turn) R_z(rotate)
+    (9, row-major, projection.view_rotation: the nine floats the reference multiplies by), the
+    pivot (3), scale, centre X, centre Y, then the reference's BRIGHTNESS_NUDGE, COPLANAR and
+    FACE_EDGE_ON: 18 float64."""
+    key = (view.theta_deg, view.rotate_deg, view.turn_deg, view.pivot, view.scale, view.centre)
     got = _packed_views.get(key)
     if got is None:
-        nudge, coplanar, edge_on, rotation_x = _constants()
-        got = np.concatenate([rotation_x(view.theta_deg).reshape(9), np.asarray(view.pivot),
+        nudge, coplanar, edge_on, view_rotation = _constants()
+        got = np.concatenate([view_rotation(view).reshape(9), np.asarray(view.pivot),
                               [view.scale, view.centre[0], view.centre[1], nudge, coplanar,
                                edge_on]])
         got = np.ascontiguousarray(got, dtype=np.float64)

@@ -1,11 +1,26 @@
 """Projection onto the screen and what it tells about each face (paper sections 5.2 - 5.5).
 
 The screen is the X-Y plane, 1 <= X, Y <= 256, seen orthographically from Z = +infinity. A view
-first rotates the model about the x axis (eq. k, A* = R_x(theta) A) around a pivot, then scales
-model units to screen units and moves the pivot to a screen point:
+turns the model around a pivot, then scales model units to screen units and moves the pivot to a
+screen point. The paper's eq. k, A* = R_x(theta) A (the tilt about the screen's x axis), is
+extended by two turns applied before it, in this order:
 
-    p' = R_x(theta) (p - pivot);   X = scale p'x + centre X;   Y = scale p'y + centre Y;
+    R = R_x(theta) R_y(turn) R_z(rotate)
+    p' = R (p - pivot);   X = scale p'x + centre X;   Y = scale p'y + centre Y;
     depth = scale p'z   (larger = nearer the viewer)
+
+so, read right to left: first `rotate` turns the model as it lies about the viewer's axis z (in
+the plane of the flat sheet: a square shown as a diamond, a cup upright), then `turn` turns it
+about the vertical axis y (a model seen from its side: `turn 90` shows the flat sheet edge-on),
+then the tilt `view` about the screen's x axis, last as before, so `view` still tilts about the
+screen's x axis whatever the turns. The vertical axis of `turn` is the screen's before the tilt:
+at view 0 it is the screen's own, and the model's vertical (after `rotate`) stays vertical on
+the screen under both `turn` and `view`. With both turns 0, R is R_x(theta) itself (the same
+floats), so frames are those of the tilt alone bit for bit.
+
+R is composed once per view, in Python, by `view_rotation` (each entry written out, no BLAS);
+the reference (`_rotate`) and the kernels (_jit.project, fed R by fast._packed_view) then apply
+the same nine numbers with the same expression, so they agree bit for bit by construction.
 
 Face quantities are vectorised over faces; `project_faces` computes them all in one pass for
 the renderer, and the small functions below read single quantities out of it.
@@ -30,12 +45,16 @@ MAX_SCALE = 1e150
 
 @dataclass(frozen=True)
 class View:
-    """How the model is put on the screen. theta_deg rotates about the x axis (eq. k)."""
+    """How the model is put on the screen. theta_deg tilts about the screen's x axis (eq. k),
+    after turn_deg about the vertical axis y, after rotate_deg about the viewer's axis z (the
+    module's docstring: R = R_x(theta) R_y(turn) R_z(rotate))."""
 
     theta_deg: float = 0.0
     pivot: tuple[float, float, float] = (0.0, 0.0, 0.0)
     scale: float = 1.0  # screen units per model unit
     centre: tuple[float, float] = (SCREEN_CENTRE, SCREEN_CENTRE)  # where the pivot lands
+    rotate_deg: float = 0.0  # about z, applied first: the turn in the paper's own plane
+    turn_deg: float = 0.0  # about y, applied second: the model seen from its side
 
     def __post_init__(self) -> None:
         pivot = tuple(float(v) for v in self.pivot)
@@ -47,9 +66,11 @@ class View:
         if self.scale > MAX_SCALE:  # the area shading squares it: past ~1e154 that overflows
             raise ValueError(f"a view's scale must be at most {MAX_SCALE:g} screen units a model unit, "
                              f"got {self.scale!r}")
-        if not np.isfinite([self.theta_deg, *pivot, *centre]).all():
-            raise ValueError("a view's angle, pivot and centre must be finite numbers")
+        if not np.isfinite([self.theta_deg, self.rotate_deg, self.turn_deg, *pivot, *centre]).all():
+            raise ValueError("a view's angles, pivot and centre must be finite numbers")
         object.__setattr__(self, "theta_deg", float(self.theta_deg))
+        object.__setattr__(self, "rotate_deg", float(self.rotate_deg))
+        object.__setattr__(self, "turn_deg", float(self.turn_deg))
         object.__setattr__(self, "scale", float(self.scale))
         object.__setattr__(self, "pivot", pivot)
         object.__setattr__(self, "centre", centre)
@@ -60,6 +81,41 @@ def rotation_x(theta_deg: float) -> np.ndarray:
     t = np.radians(theta_deg)
     c, s = np.cos(t), np.sin(t)
     return np.array([[1.0, 0.0, 0.0], [0.0, c, -s], [0.0, s, c]])
+
+
+def rotation_y(turn_deg: float) -> np.ndarray:
+    """(3, 3) R_y(turn): x' = x cos + z sin, z' = -x sin + z cos (right-handed about +y, up
+    the screen: turn > 0 takes the model's right-hand side away from the viewer)."""
+    t = np.radians(turn_deg)
+    c, s = np.cos(t), np.sin(t)
+    return np.array([[c, 0.0, s], [0.0, 1.0, 0.0], [-s, 0.0, c]])
+
+
+def rotation_z(rotate_deg: float) -> np.ndarray:
+    """(3, 3) R_z(rotate): x' = x cos - y sin, y' = x sin + y cos (counter-clockwise on the
+    screen, whose Y grows upward)."""
+    t = np.radians(rotate_deg)
+    c, s = np.cos(t), np.sin(t)
+    return np.array([[c, -s, 0.0], [s, c, 0.0], [0.0, 0.0, 1.0]])
+
+
+def _product(a: np.ndarray, b: np.ndarray) -> np.ndarray:
+    """(3, 3) a b, each entry a[i, 0] b[0, j] + a[i, 1] b[1, j] + a[i, 2] b[2, j] left to right
+    (no BLAS: the same floats on any machine)."""
+    return np.array([[a[i, 0] * b[0, j] + a[i, 1] * b[1, j] + a[i, 2] * b[2, j] for j in range(3)]
+                     for i in range(3)])
+
+
+def view_rotation(view: View) -> np.ndarray:
+    """(3, 3) R = R_x(theta) R_y(turn) R_z(rotate), the view's whole turn (the module's
+    docstring). A turn of 0 is left out of the product rather than multiplied in as the
+    identity, so with both turns 0 this is R_x(theta) itself, float for float."""
+    r = rotation_x(view.theta_deg)
+    if view.turn_deg != 0.0:
+        r = _product(r, rotation_y(view.turn_deg))
+    if view.rotate_deg != 0.0:
+        r = _product(r, rotation_z(view.rotate_deg))
+    return r
 
 
 def _check_positions(positions: np.ndarray) -> np.ndarray:
@@ -80,10 +136,11 @@ def _rotate(rotation: np.ndarray, d: np.ndarray) -> np.ndarray:
 
 
 def view_space(positions: np.ndarray, view: View) -> np.ndarray:
-    """(3, n) p' = R_x(theta)(p - pivot), still in model units (section 5.2)."""
+    """(3, n) p' = R (p - pivot), R = R_x(theta) R_y(turn) R_z(rotate), still in model units
+    (section 5.2)."""
     positions = _check_positions(positions)
     pivot = np.asarray(view.pivot)
-    return _rotate(rotation_x(view.theta_deg), positions - pivot[:, None])
+    return _rotate(view_rotation(view), positions - pivot[:, None])
 
 
 def project(positions: np.ndarray, view: View) -> tuple[np.ndarray, np.ndarray, np.ndarray]:
@@ -111,8 +168,9 @@ def snap(v: np.ndarray) -> np.ndarray:
     return np.floor(v * SUBPIXEL + 0.5).astype(np.int64)
 
 
-def fit_view(position_frames: np.ndarray, theta_deg: float, pivot, margin: float = 8) -> View:
-    """The view at this angle and pivot that keeps every frame inside 1..256 with `margin`.
+def fit_view(position_frames: np.ndarray, theta_deg: float, pivot, margin: float = 8,
+             rotate_deg: float = 0.0, turn_deg: float = 0.0) -> View:
+    """The view at these angles and pivot that keeps every frame inside 1..256 with `margin`.
 
     position_frames is (F, 3, n) (a single (3, n) frame is accepted). The model's bounding box
     over all frames is centred on the screen, so the pivot lands wherever that puts it.
@@ -125,8 +183,9 @@ def fit_view(position_frames: np.ndarray, theta_deg: float, pivot, margin: float
     span = SIZE - 1 - 2 * margin
     if span <= 0:
         raise ValueError(f"margin {margin!r} leaves no room on a {SIZE}-pixel screen")
+    turned = View(theta_deg=theta_deg, pivot=tuple(pivot), rotate_deg=rotate_deg, turn_deg=turn_deg)
     d = frames - np.asarray(pivot, dtype=float)[None, :, None]
-    rotated = np.moveaxis(_rotate(rotation_x(theta_deg), np.moveaxis(d, 1, 0)), 0, 1)
+    rotated = np.moveaxis(_rotate(view_rotation(turned), np.moveaxis(d, 1, 0)), 0, 1)
     if not np.isfinite(rotated).all():
         raise ValueError("positions must be finite numbers")
     low = rotated[:, :2].min(axis=(0, 2))
@@ -137,7 +196,8 @@ def fit_view(position_frames: np.ndarray, theta_deg: float, pivot, margin: float
     scale = float(np.min(span / extent[wide])) if wide.any() else 1.0
     middle = (low + high) / 2
     centre = (SCREEN_CENTRE - scale * middle[0], SCREEN_CENTRE - scale * middle[1])
-    return View(theta_deg=theta_deg, pivot=tuple(pivot), scale=scale, centre=centre)
+    return View(theta_deg=theta_deg, pivot=tuple(pivot), scale=scale, centre=centre,
+                rotate_deg=rotate_deg, turn_deg=turn_deg)
 
 
 @dataclass(frozen=True, eq=False)

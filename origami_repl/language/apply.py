@@ -157,6 +157,14 @@ def view(doc: d.Document, cmd: c.View, line: str) -> d.Document:
     return _set(doc, line, view=float(cmd.theta))
 
 
+def rotate(doc: d.Document, cmd: c.Rotate, line: str) -> d.Document:
+    return _set(doc, line, rotate=float(cmd.degrees))
+
+
+def turn(doc: d.Document, cmd: c.Turn, line: str) -> d.Document:
+    return _set(doc, line, turn=float(cmd.degrees))
+
+
 def interp(doc: d.Document, cmd: c.Interp, line: str) -> d.Document:
     return _set(doc, line, interp=cmd.mode)
 
@@ -232,6 +240,8 @@ def _code(colour) -> str:
 SETTING_WORDS = {
     "frames": lambda s: f"frames: {s.frames} images a step, from the next step on",
     "view": lambda s: f"view: tilted {s.view:g} degrees about the screen's x axis, for the whole animation",
+    "rotate": lambda s: f"rotate: turned {s.rotate:g} degrees in the paper's plane, for the whole animation",
+    "turn": lambda s: f"turn: turned {s.turn:g} degrees about the vertical axis, for the whole animation",
     "interp": lambda s: f"interp: {s.interp}, for the whole animation",
     "colors": lambda s: f"colors: front {_code(s.front)}, back {_code(s.back)}, background {_code(s.background)}",
     "preview": lambda s: f"preview: {_onoff(s.preview)}",

@@ -336,6 +336,38 @@ SPECS: tuple[CommandSpec, ...] = (
         effect=apply.view, says=apply.setting_said("view"), shows=True,
     ),
     CommandSpec(
+        "rotate",
+        "Turn the model in the paper's own plane.",
+        "Turns the model about the viewer's axis by DEG degrees (counter-clockwise), from -180 "
+        "to 180, before the other turns: a square is shown as a diamond, a cup upright. A view, "
+        "not a fold: the steps and the FOLD export do not change.\nExample: rotate 45",
+        "rotate 45",
+        c.Rotate,
+        (
+            Number(
+                "degrees", "DEG", noun="the rotate angle", lo=-180, hi=180, unit="degrees",
+                doc="turn in the paper's plane",
+            ),
+        ),
+        effect=apply.rotate, says=apply.setting_said("rotate"), shows=True,
+    ),
+    CommandSpec(
+        "turn",
+        "Turn the model about the vertical axis.",
+        "Turns the model about the vertical axis by DEG degrees, from -180 to 180, after "
+        "`rotate` and before the `view` tilt: turn 90 shows the model from its side. A view, "
+        "not a fold: the steps and the FOLD export do not change.\nExample: turn 30",
+        "turn 30",
+        c.Turn,
+        (
+            Number(
+                "degrees", "DEG", noun="the turn angle", lo=-180, hi=180, unit="degrees",
+                doc="turn about the vertical axis",
+            ),
+        ),
+        effect=apply.turn, says=apply.setting_said("turn"), shows=True,
+    ),
+    CommandSpec(
         "interp",
         "Choose how in-between frames are made.",
         "conditional keeps the paper unstretched between key frames (the paper's conditional "

@@ -220,6 +220,16 @@ class View(Command):
 
 
 @dataclass(frozen=True)
+class Rotate(Command):
+    degrees: Fraction  # the turn in the paper's own plane, about the viewer's axis
+
+
+@dataclass(frozen=True)
+class Turn(Command):
+    degrees: Fraction  # the turn about the vertical axis
+
+
+@dataclass(frozen=True)
 class Interp(Command):
     mode: str  # 'conditional' | 'linear'
 
