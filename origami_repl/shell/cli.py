@@ -192,6 +192,10 @@ def main(ctx: click.Context, resume: str | None, list_autosaves: bool) -> None:
 @click.option("--out", "-o", type=click.Path(), help="File (or folder, for png) to write; default SESSION's name + .gif here.")
 @click.option("--format", "fmt", type=click.Choice(FORMATS), help="Export format (default: from --out, else gif).")
 @click.option("--view", type=_Degrees(-180, 180), metavar="THETA", help="View angle in degrees, overriding the session's.")
+@click.option("--rotate", type=_Degrees(-180, 180), metavar="DEG",
+              help="Turn in the paper's plane in degrees (as `rotate`), overriding the session's.")
+@click.option("--turn", type=_Degrees(-180, 180), metavar="DEG",
+              help="Turn about the vertical axis in degrees (as `turn`), overriding the session's.")
 @click.option("--frames", type=click.IntRange(FRAMES_MIN, FRAMES_MAX), metavar="N", help="Frames per step, overriding the session's.")
 @click.option("--fit", type=click.Choice(("on", "off", "follow")),
               help="Framing, overriding the session's: on fits the whole animation, follow lets the camera follow each step.")
@@ -200,7 +204,7 @@ def main(ctx: click.Context, resume: str | None, list_autosaves: bool) -> None:
 @click.option("--hold", type=click.IntRange(0, DELAY_MAX), metavar="MS",
               help="Extra milliseconds on each key frame: the flat sheet and every step's end (gif, apng).")
 @click.option("--force", is_flag=True, help="Overwrite an existing output.")
-def replay(session, out, fmt, view, frames, fit, scale, delay, hold, force):
+def replay(session, out, fmt, view, rotate, turn, frames, fit, scale, delay, hold, force):
     """Replay SESSION (default: a bundled example) and export its animation."""
     from ..exporting import export
 
@@ -215,7 +219,8 @@ def replay(session, out, fmt, view, frames, fit, scale, delay, hold, force):
         if fmt not in STREAM_FORMATS:
             raise click.BadParameter("- writes to standard output with --format text or --format fold only",
                                      param_hint="--out")
-        doc, _ = _loaded(_note_first_compile(draws=fmt != "fold"), session, frames=frames, view=view, fit=_FIT.get(fit))
+        doc, _ = _loaded(_note_first_compile(draws=fmt != "fold"), session, frames=frames, view=view,
+                         rotate=rotate, turn=turn, fit=_FIT.get(fit))
         export_to_stream(doc, fmt, sys.stdout)
         return
     if out is None:
@@ -230,7 +235,8 @@ def replay(session, out, fmt, view, frames, fit, scale, delay, hold, force):
     except OrigamiError as e:
         _export_failed(e)
     drawing = _note_first_compile(draws=fmt != "fold")
-    doc, path = _loaded(drawing, session, frames=frames, view=view, fit=_FIT.get(fit))
+    doc, path = _loaded(drawing, session, frames=frames, view=view, rotate=rotate, turn=turn,
+                        fit=_FIT.get(fit))
     try:
         if fmt == "fold":
             written = export(doc, out, fmt, overwrite=force)

@@ -44,9 +44,10 @@ def default_session() -> Iterator[Path]:
 
 
 def load_session(path: Path, name: str | None = None, *, frames: int | None = None,
-                 view: float | None = None, fit: bool | str | None = None) -> Document:
+                 view: float | None = None, fit: bool | str | None = None,
+                 rotate: float | None = None, turn: float | None = None) -> Document:
     """The document a session file builds; `name` is how errors name the file (default: path).
-    frames/view/fit override the session's own settings (fit as the `fit` command sets it:
+    frames/view/rotate/turn/fit override the session's own settings (fit as the `fit` command sets it:
     True, False or "follow"). Raises SessionFileError or OrigamiError."""
     name = str(path) if name is None else name
     data = read_session_file(path, name)
@@ -54,6 +55,10 @@ def load_session(path: Path, name: str | None = None, *, frames: int | None = No
     doc = Interpreter(base_dir=Path(path).parent, frames=frames).load_text(data, name)
     if view is not None:
         doc = doc.with_(settings=replace(doc.settings, view=float(view)))
+    if rotate is not None:
+        doc = doc.with_(settings=replace(doc.settings, rotate=float(rotate)))
+    if turn is not None:
+        doc = doc.with_(settings=replace(doc.settings, turn=float(turn)))
     if fit is not None:
         doc = doc.with_(settings=replace(doc.settings, fit=fit))
     return doc

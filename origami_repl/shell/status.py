@@ -1,8 +1,8 @@
 """The REPL's bottom toolbar as plain text: where the model is, and what to type next.
 
-Left: steps, frames, view angle, in-betweening mode and the isometry error of the last step
-(its frames' largest relative change of a distance within a face, paper section 4.1): the
-number that tells at a glance whether the last fold stretched the paper. Right: the usage of
+Left: steps, frames, view angle (and the rotate and turn angles, when not 0), in-betweening
+mode and the isometry error of the last step (its frames' largest relative change of a distance
+within a face, paper section 4.1): the number that tells at a glance whether the last fold stretched the paper. Right: the usage of
 the command being typed, or how to get help and leave.
 """
 
@@ -39,7 +39,13 @@ class Status:
         err = self.isometry_error(doc)
         iso = "-" if err is None else f"{err:.1e}"
         return (f"{steps} step{'' if steps == 1 else 's'} · {doc.frame_count} frame{'' if doc.frame_count == 1 else 's'}"
-                f" · view {s.view:g}° · {s.interp} · isometry {iso}")
+                f" · view {s.view:g}°{_turns(s)} · {s.interp} · isometry {iso}")
+
+
+def _turns(s) -> str:
+    """The view's turns beside its tilt, where they are not 0."""
+    out = f" rotate {s.rotate:g}°" if s.rotate else ""
+    return out + (f" turn {s.turn:g}°" if s.turn else "")
 
 
 def hint_for(text_before_cursor: str) -> str:

@@ -35,6 +35,8 @@ USAGES = {
     "unfold": "unfold STEP",
     "frames": "frames N",
     "view": "view THETA",
+    "rotate": "rotate DEG",
+    "turn": "turn DEG",
     "interp": "interp conditional|linear",
     "colors": "colors FRONT BACK [BACKGROUND]",
     "preview": "preview on|off",
@@ -91,7 +93,7 @@ def test_every_command_class_belongs_to_one_spec():
         for _, cls in inspect.getmembers(commands, inspect.isclass)
         if issubclass(cls, Command) and cls is not Command and cls.__module__ == commands.__name__
     ]
-    assert len(classes) == 36  # 32 commands; point has five forms
+    assert len(classes) == 38  # 34 commands; point has five forms
     for cls in classes:
         assert cls in spec_of(cls).classes
     assert sum(len(s.classes) for s in COMMANDS.values()) == len(classes)
