@@ -10,6 +10,8 @@ from pathlib import Path
 
 import pytest
 
+from origami_repl.shell.first_run import NOTE
+
 SESSION = str(Path(__file__).resolve().parents[2] / "sessions" / "fig4_parallel.ori")
 
 
@@ -25,9 +27,10 @@ def _run(args, *, stdin: bytes = b"", env=None, stdout=subprocess.PIPE, tmp_path
 def test_a_full_disk_behind_stdout_is_one_line(args, stdin, tmp_path):
     with open("/dev/full", "wb") as full:
         done = _run(args, stdin=stdin, stdout=full, tmp_path=tmp_path)
-    said = done.stderr.decode()
+    # A first run on a new installation says first that it compiles the kernels: not an error.
+    said = [line for line in done.stderr.decode().splitlines() if line != NOTE]
     assert done.returncode == 1
-    assert said.strip().splitlines() == ["origami-repl: cannot go on: No space left on device"]
+    assert said == ["origami-repl: cannot go on: No space left on device"]
 
 
 def test_an_ascii_locale_shows_other_letters_escaped(tmp_path):
