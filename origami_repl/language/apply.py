@@ -15,6 +15,7 @@ from .. import document as d
 from ..display.palette import parse_colour
 from ..errors import FoldError, LimitError, NameTakenError, StepNotFound, ValueRefusal
 from ..paper.collapse import collapse, crease_edges_on
+from ..paper.construct import CREASE_ENDS, fold_crease, point_crossing
 from ..paper.compound import CompoundSpec, Drive, compound_fold
 from ..paper.folds import FoldSpec, basic_fold, turn_over
 from ..paper.points import lookup, point_bisect, point_cross, point_mid, point_on, point_square
@@ -85,6 +86,7 @@ _PLACE = {
     c.PointCross: lambda doc, cmd: point_cross(doc.sheet, doc.points, cmd.name, *cmd.first, *cmd.second),
     c.PointBisect: lambda doc, cmd: point_bisect(doc.sheet, doc.points, cmd.name, cmd.first, cmd.vertex, cmd.last, cmd.line),
     c.PointSquare: lambda doc, cmd: point_square(doc.sheet, doc.points, cmd.name, cmd.to, cmd.through, cmd.line),
+    c.PointFold: lambda doc, cmd: point_crossing(doc.sheet, doc.points, cmd.name, cmd.construction, cmd.line),
 }
 
 
@@ -102,6 +104,19 @@ def diag(doc: d.Document, cmd: c.Diag, line: str) -> d.Document:
 def parallel(doc: d.Document, cmd: c.Parallel, line: str) -> d.Document:
     spec = fold_spec("parallel", *cmd.segment, cmd.options)
     return add_step(doc, basic_fold(doc.sheet, doc.points, spec, doc.settings.frames, cmd.to_text()), line)
+
+
+def fold(doc: d.Document, cmd: c.Fold, line: str) -> d.Document:
+    """A basic fold along a crease stated by a construction (issue 16): the crease is worked
+    on the flat sheet and folded as `parallel` through two points on it, the side of the point
+    that lands moving (unless `move P` or `flap P` says otherwise)."""
+    points, mover = fold_crease(doc.sheet, doc.points, cmd.construction)
+    spec = fold_spec("parallel", *CREASE_ENDS, cmd.options)
+    if spec.move is None and mover is not None and not (spec.flap and spec.flap_point):
+        from dataclasses import replace
+
+        spec = replace(spec, move=mover)
+    return add_step(doc, basic_fold(doc.sheet, points, spec, doc.settings.frames, cmd.to_text()), line)
 
 
 def flip(doc: d.Document, cmd: c.Flip, line: str) -> d.Document:

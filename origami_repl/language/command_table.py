@@ -11,6 +11,7 @@ from __future__ import annotations
 from . import actions, apply
 from . import commands as c
 from .compound_syntax import CollapseBody, CompoundBody
+from .construction_syntax import ConstructionBody
 from .grammar import (
     Bare,
     Branch,
@@ -68,6 +69,23 @@ _FOLD_OPTIONS = Options(
     metavar="FOLDOPTS",
 )
 
+# The construction phrase of `fold` and `point NAME fold` (issue 16): the Huzita-Justin operations.
+CONSTRUCTION_HELP = (
+    "A CONSTRUCTION states a crease as a book does (the Huzita-Justin operations): "
+    "`through P Q` the crease through two points; `P onto Q` P folded onto Q; "
+    "`line SEG onto SEG` one line folded onto another (an edge onto an edge or a diagonal; "
+    "crossing lines have two such creases, the bisector inside the angle the segments make is 1, "
+    "the other 2); `through P square to SEG` through P at right angles to SEG; "
+    "`P onto SEG through Q` P onto the line SEG with the crease through Q (0, 1 or 2 creases, "
+    "numbered by where P lands along SEG from its first point); `P onto SEG and Q onto SEG` two "
+    "points onto two lines at once (0 to 3 creases, numbered likewise); `P onto SEG square to SEG` "
+    "P onto the first line with the crease at right angles to the second. Where there are several "
+    "creases, `choose N` takes the N-th and `near P` the one passing nearest P; without either, "
+    "the only one that crosses the paper (for a point: crosses its line on the paper) is taken, "
+    "else the creases are listed. Constructions are worked on the flat sheet: they are refused "
+    "where the paper is folded between the points named."
+)
+
 SPECS: tuple[CommandSpec, ...] = (
     CommandSpec(
         "new",
@@ -92,9 +110,12 @@ SPECS: tuple[CommandSpec, ...] = (
         "the bisector of the angle P-V-Q (its corner at V) crosses PQ, or the line through SEG "
         "with `cross SEG`: the end of the crease that folds side VP onto side VQ (a kite fold); "
         "`square SEG through P` is the foot of the line through P at right angles to SEG, or "
-        "with `cross SEG` where that line crosses another.\n"
+        "with `cross SEG` where that line crosses another; `fold CONSTRUCTION cross SEG` is where "
+        "the crease of a construction crosses the line through SEG (see `help fold`).\n"
         "Examples: point E on AB 1/2    point F mid C D    point G cross AC BD    point P bisect E B O    "
-        "point Z square BO through O cross BU",
+        "point Z square BO through O cross BU    point M fold B onto DA and F onto GH cross DA "
+        "(Messer's cube root of 2: M divides DA as cbrt 2 : 1, with F a third up BC and GH the upper "
+        "third line)    point K fold line AB onto AC cross BC (a kite base's crease end)",
         "point E on AB 1/2",
         None,
         (
@@ -155,6 +176,16 @@ SPECS: tuple[CommandSpec, ...] = (
                         ),
                         "point Z square BO through O cross BU",
                     ),
+                    "fold": Form(
+                        c.PointFold,
+                        (
+                            ConstructionBody(),
+                            Word("cross"),
+                            Segment("line", needs="two points on the line the crease crosses",
+                                    doc="the line whose crossing with the crease is named"),
+                        ),
+                        "point X fold B onto DA and F onto GH cross DA",
+                    ),
                 }
             ),
         ),
@@ -170,6 +201,23 @@ SPECS: tuple[CommandSpec, ...] = (
         c.Diag,
         (Pair("pair", doc="the point to move, then the point it lands on"), _FOLD_OPTIONS),
         effect=apply.diag, shows=True,
+    ),
+    CommandSpec(
+        "fold",
+        "Fold along a crease stated by a construction: a point onto a line through a point, two points onto two lines, ...",
+        CONSTRUCTION_HELP + " The side holding the point that lands moves (for `line` the first "
+        "line's side); options as for diag: valley|mountain, an ANGLE in degrees, move P, "
+        "all|flap [P], unfold.\n"
+        "Examples: fold line AB onto AC unfold (a kite base's first crease)    "
+        "fold line BC onto AD (a book fold, edge to edge)    "
+        "fold B onto EF through A (the 60-degree fold: B onto the centre line EF, the crease through A)    "
+        "fold through E square to AB    "
+        "fold B onto DA and F onto GH unfold (Messer's cube root of 2)    "
+        "fold D onto BC square to AB choose 1",
+        "fold A onto BC through D",
+        c.Fold,
+        (ConstructionBody(), _FOLD_OPTIONS),
+        effect=apply.fold, shows=True,
     ),
     CommandSpec(
         "parallel",

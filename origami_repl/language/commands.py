@@ -108,6 +108,42 @@ class PointBisect(Command):
 
 
 @dataclass(frozen=True)
+class Construction:
+    """A crease stated by a single-fold construction (a Huzita-Justin operation), as typed.
+
+    op: 'O1' `through P Q`; 'O2' `P onto Q`; 'O3' `line SEG onto SEG`; 'O4' `through P square
+    to SEG`; 'O5' `P onto SEG through Q`; 'O6' `P onto SEG and Q onto SEG`; 'O7' `P onto SEG
+    square to SEG`. p1, p2: the points in the order typed; l1, l2: the lines likewise.
+    choose: which solution (1-based) or None; near: pick the crease passing nearest this point.
+    """
+
+    op: str
+    p1: str | None = None
+    p2: str | None = None
+    l1: Names | None = None
+    l2: Names | None = None
+    choose: int | None = None
+    near: str | None = None
+
+
+@dataclass(frozen=True)
+class PointFold(Command):
+    """Where the crease of a construction crosses the line `line` (issue 16)."""
+
+    name: str
+    construction: Construction
+    line: Names
+
+
+@dataclass(frozen=True)
+class Fold(Command):
+    """A basic fold whose crease is stated by a construction (issue 16)."""
+
+    construction: Construction
+    options: FoldOptions = FoldOptions()
+
+
+@dataclass(frozen=True)
 class PointSquare(Command):
     """On the line through `through` square to `to`: where it crosses `line`, or (no `line`)
     where it meets `to` itself, the foot of the perpendicular."""
