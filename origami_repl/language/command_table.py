@@ -110,12 +110,14 @@ SPECS: tuple[CommandSpec, ...] = (
         "the bisector of the angle P-V-Q (its corner at V) crosses PQ, or the line through SEG "
         "with `cross SEG`: the end of the crease that folds side VP onto side VQ (a kite fold); "
         "`square SEG through P` is the foot of the line through P at right angles to SEG, or "
-        "with `cross SEG` where that line crosses another; `fold CONSTRUCTION cross SEG` is where "
-        "the crease of a construction crosses the line through SEG (see `help fold`).\n"
+        "with `cross SEG` where that line crosses another; `fold CONSTRUCTION` is where the "
+        "construction's first point lands, or with `cross SEG` where its crease crosses the line "
+        "through SEG (see `help fold`): `point M fold B onto DA and F onto GH` is where Messer's construction "
+        "lands corner B, dividing DA as cbrt 2 : 1 (F a third up BC, GH the upper third line); "
+        "`point K fold line AB onto AC cross BC` is the end of a kite base's crease on BC.\n"
         "Examples: point E on AB 1/2    point F mid C D    point G cross AC BD    point P bisect E B O    "
-        "point Z square BO through O cross BU    point M fold B onto DA and F onto GH cross DA "
-        "(Messer's cube root of 2: M divides DA as cbrt 2 : 1, with F a third up BC and GH the upper "
-        "third line)    point K fold line AB onto AC cross BC (a kite base's crease end)",
+        "point Z square BO through O cross BU    point M fold B onto DA and F onto GH    "
+        "point K fold line AB onto AC cross BC",
         "point E on AB 1/2",
         None,
         (
@@ -180,11 +182,18 @@ SPECS: tuple[CommandSpec, ...] = (
                         c.PointFold,
                         (
                             ConstructionBody(),
-                            Word("cross"),
-                            Segment("line", needs="two points on the line the crease crosses",
-                                    doc="the line whose crossing with the crease is named"),
+                            Options(
+                                Keyed(
+                                    "cross",
+                                    Segment("line", needs="two points on the line the crease crosses"),
+                                    example="cross A B",
+                                    doc="where the crease crosses the line through SEG (default: where "
+                                        "the construction's first point lands)",
+                                ),
+                                noun="fold point option",
+                            ),
                         ),
-                        "point X fold B onto DA and F onto GH cross DA",
+                        "point M fold B onto DA and F onto GH",
                     ),
                 }
             ),
@@ -203,23 +212,6 @@ SPECS: tuple[CommandSpec, ...] = (
         effect=apply.diag, shows=True,
     ),
     CommandSpec(
-        "fold",
-        "Fold along a crease stated by a construction: a point onto a line through a point, two points onto two lines, ...",
-        CONSTRUCTION_HELP + " The side holding the point that lands moves (for `line` the first "
-        "line's side); options as for diag: valley|mountain, an ANGLE in degrees, move P, "
-        "all|flap [P], unfold.\n"
-        "Examples: fold line AB onto AC unfold (a kite base's first crease)    "
-        "fold line BC onto AD (a book fold, edge to edge)    "
-        "fold B onto EF through A (the 60-degree fold: B onto the centre line EF, the crease through A)    "
-        "fold through E square to AB    "
-        "fold B onto DA and F onto GH unfold (Messer's cube root of 2)    "
-        "fold D onto BC square to AB choose 1",
-        "fold A onto BC through D",
-        c.Fold,
-        (ConstructionBody(), _FOLD_OPTIONS),
-        effect=apply.fold, shows=True,
-    ),
-    CommandSpec(
         "parallel",
         "Fold along the crease through two points (the paper's parallel fold).",
         "Folds the paper along the line through the two points of SEG. Options, in any order: "
@@ -229,6 +221,26 @@ SPECS: tuple[CommandSpec, ...] = (
         c.Parallel,
         (Segment("segment", doc="two points on the crease"), _FOLD_OPTIONS),
         effect=apply.parallel, shows=True,
+    ),
+    CommandSpec(
+        "fold",
+        "Fold along a crease stated by a construction: a point onto a line through a point, two points onto two lines, ...",
+        CONSTRUCTION_HELP + " The side holding the point that lands moves (for `line` the first "
+        "line's side); options as for diag: valley|mountain, an ANGLE in degrees, move P, "
+        "all|flap [P], unfold.\n"
+        "From real models: a kite base's first crease folds edge AB onto the diagonal AC "
+        "(`fold line AB onto AC unfold`); a book fold lays edge BC on AD (`fold line BC onto AD`); "
+        "the 60-degree fold of hexagons and equilateral triangles puts corner B on the centre line "
+        "EF with the crease through A (`fold B onto EF through A`); Peter Messer's cube root of 2 "
+        "puts corner B on edge DA and F, a third up BC, on the upper third line GH (`fold B onto DA "
+        "and F onto GH`), B landing where it divides DA as cbrt 2 : 1.\n"
+        "Examples: fold line AB onto AC unfold    fold line BC onto AD    fold B onto EF through A    "
+        "fold through E square to AB    fold B onto DA and F onto GH unfold    "
+        "fold D onto BC square to AB choose 1",
+        "fold A onto BC through D",
+        c.Fold,
+        (ConstructionBody(), _FOLD_OPTIONS),
+        effect=apply.fold, shows=True,
     ),
     CommandSpec(
         "compound",

@@ -128,11 +128,12 @@ class Construction:
 
 @dataclass(frozen=True)
 class PointFold(Command):
-    """Where the crease of a construction crosses the line `line` (issue 16)."""
+    """Where the crease of a construction crosses the line `line`, or without one where the
+    construction's first point lands (issue 16)."""
 
     name: str
     construction: Construction
-    line: Names
+    line: Names | None = None
 
 
 @dataclass(frozen=True)

@@ -119,6 +119,8 @@ class ConstructionBody(Element):
             if not names or len(names) > 2:
                 raise error_at(target, f"expected the point or line it lands on, got {quote(target.text)}")
             after = cur.tokens[cur.pos + 1] if cur.pos + 1 < len(cur.tokens) else None
+            if after is None and len(names) == 1:
+                cur.offer(Expectation("point", hint="P"))  # a second point would make it a line
             if len(names) == 1 and not (after is not None and _is_name(cur, after)):
                 cur.take("point")
                 con = Construction("O2", p1=p1, p2=names[0])

@@ -180,8 +180,11 @@ def pick(points: Mapping[str, PaperPoint], con, found: list[Crease2D], fits, wha
                     "or 'near P'", subject=con.p1 or con.l1[0])
 
 
-def point_crossing(sheet: Sheet, points: Mapping[str, PaperPoint], name: str, con, line) -> PaperPoint:
-    """Where the construction's crease crosses the line through `line` (two named points)."""
+def point_crossing(sheet: Sheet, points: Mapping[str, PaperPoint], name: str, con, line=None) -> PaperPoint:
+    """Where the construction's crease crosses the line through `line` (two named points), or
+    without `line` where the construction's first point lands."""
+    if line is None:
+        return _landing(sheet, points, name, con)
     target = _line(points, line, "")
     tol = sheet.eps
 
@@ -207,6 +210,23 @@ def point_crossing(sheet: Sheet, points: Mapping[str, PaperPoint], name: str, co
     return PaperPoint(float(x[0]), float(x[1]))
 
 
+def _landing(sheet: Sheet, points, name: str, con) -> PaperPoint:
+    if con.op in ("O1", "O4"):
+        raise FoldError(f"{describe(con)} lands no point; name the line its crease crosses with 'cross SEG'",
+                        subject=con.p1)
+    found = solutions(points, con)
+    c = pick(points, con, found, lambda c: bool(faces_holding(sheet, c.lands)),
+             f", {sum(bool(faces_holding(sheet, c.lands)) for c in found)} landing on the paper")
+    named = [(n, lookup(points, n)) for n in dict.fromkeys(_names(con))]
+    check_as_flat(sheet, named, f"the crease of {describe(con)}")
+    x = c.lands
+    if not faces_holding(sheet, x):
+        who = con.p1 if con.op != "O3" else f"line {_seg(con.l1)}"
+        raise FoldError(f"{who} lands off the paper, at ({x[0]:.4g}, {x[1]:.4g}); point {name} would not "
+                        "lie on the paper", subject=con.p1 or con.l1[0])
+    return PaperPoint(float(x[0]), float(x[1]))
+
+
 def fold_crease(sheet: Sheet, points: Mapping[str, PaperPoint], con) -> tuple[dict, str | None]:
     """The points (the model's, with the crease's two ends as CREASE_ENDS) and the name of a
     point on the side that moves, for a `parallel` fold along the construction's crease."""
@@ -214,10 +234,11 @@ def fold_crease(sheet: Sheet, points: Mapping[str, PaperPoint], con) -> tuple[di
     tol = sheet.eps
 
     def crosses_paper(c):
-        return clip_to_polygon(c, outline, tol) is not None
+        return clip_to_polygon(c, outline, tol) is not None and (c.lands is None or bool(faces_holding(sheet, c.lands)))
 
     found = solutions(points, con)
-    c = pick(points, con, found, crosses_paper, f", {sum(map(crosses_paper, found))} crossing the paper")
+    c = pick(points, con, found, crosses_paper, f", {sum(map(crosses_paper, found))} crossing the paper "
+             "with the point landing on it")
     ends = clip_to_polygon(c, outline, tol)
     if ends is None:
         raise FoldError(f"the crease of {describe(con)} misses the paper", subject=con.p1 or con.l1[0])

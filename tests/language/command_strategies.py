@@ -10,8 +10,9 @@ from fractions import Fraction
 
 from hypothesis import strategies as st
 
-from origami_repl.language import COMMANDS, CreaseClause, DriveClause, FoldOptions, TypedNumber
+from origami_repl.language import COMMANDS, Construction, CreaseClause, DriveClause, FoldOptions, TypedNumber
 from origami_repl.language.compound_syntax import CollapseBody, CompoundBody
+from origami_repl.language.construction_syntax import ConstructionBody
 from origami_repl.language.grammar import (
     Bare,
     Branch,
@@ -118,6 +119,8 @@ def values_for(el) -> st.SearchStrategy:
         return st.lists(point_names, min_size=4, max_size=4, unique=True).map(lambda c: {el.field: tuple(c)})
     if isinstance(el, CompoundBody):
         return _compound_values()
+    if isinstance(el, ConstructionBody):
+        return _construction_values().map(lambda c: {el.field: c})
     if isinstance(el, CollapseBody):
         clause = st.builds(CreaseClause, st.tuples(point_names, point_names), st.sampled_from([None, "valley", "mountain"]))
         return st.tuples(st.lists(clause, max_size=4).map(tuple), st.none() | point_names).map(
@@ -128,6 +131,25 @@ def values_for(el) -> st.SearchStrategy:
             [values_for(form.seq).map(lambda d, c=form.cls: {**d, "__class__": c}) for form in el.forms.values()]
         )
     raise TypeError(f"no strategy for grammar element {type(el).__name__}")
+
+
+def _construction_values() -> st.SearchStrategy:
+    seg = st.tuples(point_names, point_names)
+    shapes = {
+        "O1": dict(p1=point_names, p2=point_names),
+        "O2": dict(p1=point_names, p2=point_names),
+        "O3": dict(l1=seg, l2=seg),
+        "O4": dict(p1=point_names, l1=seg),
+        "O5": dict(p1=point_names, l1=seg, p2=point_names),
+        "O6": dict(p1=point_names, l1=seg, p2=point_names, l2=seg),
+        "O7": dict(p1=point_names, l1=seg, l2=seg),
+    }
+    picks = st.one_of(st.just({}), st.integers(1, 9).map(lambda n: {"choose": n}),
+                      point_names.map(lambda n: {"near": n}))
+    return st.one_of([
+        st.tuples(st.fixed_dictionaries(fields), picks).map(lambda t, op=op: Construction(op, **t[0], **t[1]))
+        for op, fields in shapes.items()
+    ])
 
 
 def _compound_values() -> st.SearchStrategy:

@@ -22,9 +22,10 @@ from origami_repl.language.tokens import is_point_name, lex
 
 USAGES = {
     "new": "new [SIZE] [corners P Q R S]",
-    "point": "point NAME on SEG T\npoint NAME mid PAIR\npoint NAME cross SEG SEG\npoint NAME bisect P V Q [cross SEG]\npoint NAME square SEG through P [cross SEG]",
+    "point": "point NAME on SEG T\npoint NAME mid PAIR\npoint NAME cross SEG SEG\npoint NAME bisect P V Q [cross SEG]\npoint NAME square SEG through P [cross SEG]\npoint NAME fold CONSTRUCTION [cross SEG]",
     "diag": "diag PAIR [FOLDOPTS]",
     "parallel": "parallel SEG [FOLDOPTS]",
+    "fold": "fold CONSTRUCTION [FOLDOPTS]",
     "compound": "compound POINTS by diag|parallel PQ [valley|mountain] [ANGLE] [and ...] [solve POINTS [onto POINTS]]",
     "collapse": "collapse [SEG [valley|mountain]]... [fix P]",
     "reverse": "reverse inside|outside SEG",
@@ -91,7 +92,7 @@ def test_every_command_class_belongs_to_one_spec():
         for _, cls in inspect.getmembers(commands, inspect.isclass)
         if issubclass(cls, Command) and cls is not Command and cls.__module__ == commands.__name__
     ]
-    assert len(classes) == 36  # 32 commands; point has five forms
+    assert len(classes) == 38  # 33 commands; point has six forms
     for cls in classes:
         assert cls in spec_of(cls).classes
     assert sum(len(s.classes) for s in COMMANDS.values()) == len(classes)
