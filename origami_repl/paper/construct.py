@@ -234,7 +234,8 @@ def fold_crease(sheet: Sheet, points: Mapping[str, PaperPoint], con) -> tuple[di
     tol = sheet.eps
 
     def crosses_paper(c):
-        return clip_to_polygon(c, outline, tol) is not None and (c.lands is None or bool(faces_holding(sheet, c.lands)))
+        lands = c.lands if con.op in ("O2", "O5", "O6", "O7") else None
+        return clip_to_polygon(c, outline, tol) is not None and (lands is None or bool(faces_holding(sheet, lands)))
 
     found = solutions(points, con)
     c = pick(points, con, found, crosses_paper, f", {sum(map(crosses_paper, found))} crossing the paper "
