@@ -121,6 +121,9 @@ class ConstructionBody(Element):
             after = cur.tokens[cur.pos + 1] if cur.pos + 1 < len(cur.tokens) else None
             if after is None and len(names) == 1:
                 cur.offer(Expectation("point", hint="P"))  # a second point would make it a line
+            if len(names) == 1 and after is not None and after.text in _AFTER_LINE:
+                raise error_at(target, f"'{after.text}' follows a line: after 'onto' name the line by two points, "
+                                       f"like '{names[0]}B' or '{names[0]} B'")
             if len(names) == 1 and not (after is not None and _is_name(cur, after)):
                 cur.take("point")
                 con = Construction("O2", p1=p1, p2=names[0])

@@ -148,7 +148,13 @@ def _why_none(con) -> str:
 
 def _where(points, con, c: Crease2D) -> str:
     """Where crease c lands the first point, as a fraction along its line: for a choice list."""
-    if c.lands is None or con.l1 is None or con.op == "O3":
+    if con.op == "O3":
+        # Where the first line's named point farther from the crease lands, along the second line.
+        n = max(con.l1, key=lambda n: c.distance(lookup(points, n).uv))
+        a, b = (lookup(points, m).uv for m in con.l2)
+        t = float(np.dot(c.reflect(lookup(points, n).uv) - a, b - a) / np.dot(b - a, b - a))
+        return f"{n} lands {t:.4g} of the way from {con.l2[0]} to {con.l2[1]}"
+    if c.lands is None or con.l1 is None:
         return f"through ({c.point[0]:.4g}, {c.point[1]:.4g})"
     a, b = (lookup(points, n).uv for n in con.l1)
     t = float(np.dot(c.lands - a, b - a) / np.dot(b - a, b - a))
@@ -238,8 +244,8 @@ def fold_crease(sheet: Sheet, points: Mapping[str, PaperPoint], con) -> tuple[di
         return clip_to_polygon(c, outline, tol) is not None and (lands is None or bool(faces_holding(sheet, lands)))
 
     found = solutions(points, con)
-    c = pick(points, con, found, crosses_paper, f", {sum(map(crosses_paper, found))} crossing the paper "
-             "with the point landing on it")
+    landing = f" with {con.p1} landing on it" if con.op in ("O2", "O5", "O6", "O7") else ""
+    c = pick(points, con, found, crosses_paper, f", {sum(map(crosses_paper, found))} crossing the paper{landing}")
     ends = clip_to_polygon(c, outline, tol)
     if ends is None:
         raise FoldError(f"the crease of {describe(con)} misses the paper", subject=con.p1 or con.l1[0])
