@@ -31,7 +31,7 @@ TABLE = [
     ("diag A C valley ", ["move", "all", "flap", "unfold"]),
     ("interp ", ["conditional", "linear"]),
     ("preview o", ["on", "off"]),
-    ("point E ", ["on", "mid", "cross", "bisect", "square"]),
+    ("point E ", ["on", "mid", "cross", "bisect", "square", "fold"]),
     ("export out.gif ", ["gif", "png", "apng", "fold", "text", "scale", "delay", "hold", "loop", "force"]),  # its format first
     # points: only those that exist, in name order
     ("diag ", ["A", "B", "C", "D", "E", "E1", "F"]),
