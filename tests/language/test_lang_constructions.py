@@ -182,3 +182,31 @@ def test_it_prints_back_and_undoes():
     assert o.steps == 1
     o.run("undo")
     assert o.steps == 0
+
+
+def test_a_construction_beside_a_fold_still_works():
+    """Paper folded elsewhere (a corner turned over) leaves the points named lying as on the
+    flat sheet: the construction holds; one naming the moved corner is refused."""
+    o = _model("point P on BC 3/4", "point Q on DC 3/4", "parallel PQ")  # corner C turned over
+    o.run("point M fold line AB onto AD cross BD")
+    m = o.document.points["M"]
+    assert np.allclose([m.u, m.v], [100, 100], atol=TOL)
+    o.run("fold B onto AD square to AB")  # the book fold, across the turned corner's layers too
+    assert _off_line(o, "B", "AD") <= TOL
+    with pytest.raises(CommandError, match="folded between"):
+        _model("point P on BC 3/4", "point Q on DC 3/4", "parallel PQ").run("fold A onto C")
+
+
+def test_o6_three_creases_in_order_along_the_line():
+    # p1 = (0, 60) onto AB and p2 = (70, 0) onto DA: three creases, numbered by where the
+    # first point lands along AB from A.
+    o = _model("point P on AD 3/10", "point Q on AB 7/20")
+    with pytest.raises(CommandError, match=r"has 3 creases") as info:
+        o.run("point X fold P onto AB and Q onto AD")
+    import re
+
+    ts = [float(t) for t in re.findall(r"P lands (\S+) of the way from A to B", str(info.value))]
+    assert len(ts) == 3 and ts == sorted(ts) and len(set(np.round(ts, 6))) == 3
+    o.run("point X fold P onto AB and Q onto AD choose 3")
+    x = o.document.points["X"]
+    assert abs(x.v) <= TOL and abs(x.u / SIZE - ts[2]) <= 1e-3
