@@ -81,7 +81,8 @@ CONSTRUCTION_HELP = (
     "points onto two lines at once (0 to 3 creases, numbered likewise); `P onto SEG square to SEG` "
     "P onto the first line with the crease at right angles to the second. Where there are several "
     "creases, `choose N` takes the N-th and `near P` the one passing nearest P; without either, "
-    "the only one that crosses the paper (for a point: crosses its line on the paper) is taken, "
+    "the only one that crosses the paper with its point landing on it (for `point`: whose point "
+    "lands on the paper, or with `cross SEG` that crosses SEG on the paper) is taken, "
     "else the creases are listed. Constructions are worked on the flat sheet: they are refused "
     "where the paper is folded between the points named."
 )
