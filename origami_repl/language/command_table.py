@@ -11,6 +11,7 @@ from __future__ import annotations
 from . import actions, apply
 from . import commands as c
 from .compound_syntax import CollapseBody, CompoundBody
+from .construction_syntax import ConstructionBody
 from .grammar import (
     Bare,
     Branch,
@@ -68,6 +69,24 @@ _FOLD_OPTIONS = Options(
     metavar="FOLDOPTS",
 )
 
+# The construction phrase of `fold` and `point NAME fold` (issue 16): the Huzita-Justin operations.
+CONSTRUCTION_HELP = (
+    "A CONSTRUCTION states a crease as a book does (the Huzita-Justin operations): "
+    "`through P Q` the crease through two points; `P onto Q` P folded onto Q; "
+    "`line SEG onto SEG` one line folded onto another (an edge onto an edge or a diagonal; "
+    "crossing lines have two such creases, the bisector inside the angle the segments make is 1, "
+    "the other 2); `through P square to SEG` through P at right angles to SEG; "
+    "`P onto SEG through Q` P onto the line SEG with the crease through Q (0, 1 or 2 creases, "
+    "numbered by where P lands along SEG from its first point); `P onto SEG and Q onto SEG` two "
+    "points onto two lines at once (0 to 3 creases, numbered likewise); `P onto SEG square to SEG` "
+    "P onto the first line with the crease at right angles to the second. Where there are several "
+    "creases, `choose N` takes the N-th and `near P` the one passing nearest P; without either, "
+    "the only one that crosses the paper with its point landing on it (for `point`: whose point "
+    "lands on the paper, or with `cross SEG` that crosses SEG on the paper) is taken, "
+    "else the creases are listed. Constructions are worked on the flat sheet: they are refused "
+    "where the paper is folded between the points named."
+)
+
 SPECS: tuple[CommandSpec, ...] = (
     CommandSpec(
         "new",
@@ -92,9 +111,14 @@ SPECS: tuple[CommandSpec, ...] = (
         "the bisector of the angle P-V-Q (its corner at V) crosses PQ, or the line through SEG "
         "with `cross SEG`: the end of the crease that folds side VP onto side VQ (a kite fold); "
         "`square SEG through P` is the foot of the line through P at right angles to SEG, or "
-        "with `cross SEG` where that line crosses another.\n"
+        "with `cross SEG` where that line crosses another; `fold CONSTRUCTION` is where the "
+        "construction's first point lands, or with `cross SEG` where its crease crosses the line "
+        "through SEG (see `help fold`): `point M fold B onto DA and F onto GH` is where Messer's construction "
+        "lands corner B, dividing DA as cbrt 2 : 1 (F a third up BC, GH the upper third line); "
+        "`point K fold line AB onto AC cross BC` is the end of a kite base's crease on BC.\n"
         "Examples: point E on AB 1/2    point F mid C D    point G cross AC BD    point P bisect E B O    "
-        "point Z square BO through O cross BU",
+        "point Z square BO through O cross BU    point M fold B onto DA and F onto GH    "
+        "point K fold line AB onto AC cross BC",
         "point E on AB 1/2",
         None,
         (
@@ -155,6 +179,23 @@ SPECS: tuple[CommandSpec, ...] = (
                         ),
                         "point Z square BO through O cross BU",
                     ),
+                    "fold": Form(
+                        c.PointFold,
+                        (
+                            ConstructionBody(),
+                            Options(
+                                Keyed(
+                                    "cross",
+                                    Segment("line", needs="two points on the line the crease crosses"),
+                                    example="cross A B",
+                                    doc="where the crease crosses the line through SEG (default: where "
+                                        "the construction's first point lands)",
+                                ),
+                                noun="fold point option",
+                            ),
+                        ),
+                        "point M fold B onto DA and F onto GH",
+                    ),
                 }
             ),
         ),
@@ -181,6 +222,26 @@ SPECS: tuple[CommandSpec, ...] = (
         c.Parallel,
         (Segment("segment", doc="two points on the crease"), _FOLD_OPTIONS),
         effect=apply.parallel, shows=True,
+    ),
+    CommandSpec(
+        "fold",
+        "Fold along a crease stated by a construction: a point onto a line through a point, two points onto two lines, ...",
+        CONSTRUCTION_HELP + " The side holding the point that lands moves (for `line` the first "
+        "line's side); options as for diag: valley|mountain, an ANGLE in degrees, move P, "
+        "all|flap [P], unfold.\n"
+        "From real models: a kite base's first crease folds edge AB onto the diagonal AC "
+        "(`fold line AB onto AC unfold`); a book fold lays edge BC on AD (`fold line BC onto AD`); "
+        "the 60-degree fold of hexagons and equilateral triangles puts corner B on the centre line "
+        "EF with the crease through A (`fold B onto EF through A`); Peter Messer's cube root of 2 "
+        "puts corner B on edge DA and F, a third up BC, on the upper third line GH (`fold B onto DA "
+        "and F onto GH`), B landing where it divides DA as cbrt 2 : 1.\n"
+        "Examples: fold line AB onto AC unfold    fold line BC onto AD    fold B onto EF through A    "
+        "fold through E square to AB    fold B onto DA and F onto GH unfold    "
+        "fold D onto BC square to AB choose 1",
+        "fold A onto BC through D",
+        c.Fold,
+        (ConstructionBody(), _FOLD_OPTIONS),
+        effect=apply.fold, shows=True,
     ),
     CommandSpec(
         "compound",
