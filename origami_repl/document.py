@@ -14,8 +14,9 @@ from types import MappingProxyType
 from typing import Mapping
 
 from .paper.motion import CONDITIONAL
-from .paper.points import PaperPoint, corner_points
-from .paper.sheet import Sheet, new_square
+from .paper.points import PaperPoint
+from .paper.shapes import Paper, corner_names, paper_of
+from .paper.sheet import Sheet, new_sheet
 from .paper.motion import Step
 
 DEFAULT_SIZE = 200.0
@@ -85,6 +86,8 @@ class Document:
     steps: tuple[Step, ...] = ()
     settings: Settings = field(default_factory=Settings)
     log: LineLog = field(default_factory=LineLog)
+    # What the fresh sheet was, in words ('200 x 200 square', 'regular hexagon 200 across ...').
+    paper_words: str = "200 x 200 square"
 
     def __post_init__(self):
         if not isinstance(self.points, MappingProxyType):
@@ -106,9 +109,19 @@ class Document:
         size: float = DEFAULT_SIZE,
         settings: Settings | None = None,
         lines: tuple[str, ...] = (),
-        corners: tuple[str, str, str, str] = ("A", "B", "C", "D"),
+        corners: tuple[str, ...] | None = None,
+        paper: Paper | None = None,
     ) -> "Document":
-        return cls(new_square(size), corner_points(size, corners), (), settings or Settings(), LineLog.of(lines))
+        """A fresh sheet: `paper` (paper/shapes.py; default a square of side `size`) with its
+        corners named `corners` counter-clockwise from the lower left (default A B C D ...)."""
+        paper = paper or paper_of(None, size)
+        n = paper.corners.shape[0]
+        names = tuple(corners) if corners else corner_names(n)
+        if len(names) != n:
+            raise ValueError(f"a sheet with {n} corners needs {n} corner names, got {len(names)}")
+        points = {name: PaperPoint(float(u), float(v)) for name, (u, v) in zip(names, paper.corners)}
+        return cls(new_sheet(paper.corners, paper.size), points, (), settings or Settings(), LineLog.of(lines),
+                   paper.words)
 
     def with_(self, **changes) -> "Document":
         return replace(self, **changes)

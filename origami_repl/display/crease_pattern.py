@@ -43,15 +43,14 @@ def render_crease_pattern(paper: np.ndarray, size: float, edges, background=(1, 
     """The crease pattern of a sheet of side `size`.
 
     paper: (n, 2) flat-sheet vertex coordinates; edges: iterable of (i, j, kind) with kind
-    'B' (boundary), 'V' or 'M'. The square is scaled to fill the screen less a margin; lines
-    are `width` pixels wide.
+    'B' (boundary), 'V' or 'M'. The sheet's square frame [0, size]^2 is scaled to fill the
+    screen less a margin and the paper (the convex outline of its vertices: the sheet is
+    convex) filled white; lines are `width` pixels wide.
     """
     scale = (SIZE - 2 * MARGIN) / size
     levels = np.zeros((SIZE, SIZE, 3), dtype=np.uint8)
     levels[:] = background
-    lo = MARGIN
-    hi = SIZE - MARGIN
-    levels[lo:hi, lo:hi] = PAPER_COLOUR
+    levels[_inside(np.asarray(paper, dtype=float) * scale + MARGIN)] = PAPER_COLOUR
     colour = {"V": VALLEY_COLOUR, "M": MOUNTAIN_COLOUR, "B": BOUNDARY_COLOUR}
     # Creases first, the boundary last so it stays unbroken.
     for kind in ("V", "M", "B"):
@@ -72,6 +71,39 @@ def render_crease_pattern(paper: np.ndarray, size: float, edges, background=(1, 
             for dy in range(width):
                 levels[np.clip(y0 + dy, 0, SIZE - 1), np.clip(x0 + dx, 0, SIZE - 1)] = colour[kind]
     return FrameStore.from_levels(levels)
+
+
+def _hull(pts: np.ndarray) -> np.ndarray:
+    """The convex hull of 2-D points, counter-clockwise (monotone chain)."""
+    order = sorted(set(map(tuple, pts.tolist())))
+    if len(order) < 3:
+        return np.array(order, dtype=float).reshape(-1, 2)
+
+    def half(points):
+        out: list[tuple[float, float]] = []
+        for p in points:
+            while len(out) >= 2 and ((out[-1][0] - out[-2][0]) * (p[1] - out[-2][1])
+                                     - (out[-1][1] - out[-2][1]) * (p[0] - out[-2][0])) <= 0:
+                out.pop()
+            out.append(p)
+        return out
+
+    lower, upper = half(order), half(order[::-1])
+    return np.array(lower[:-1] + upper[:-1], dtype=float)
+
+
+def _inside(screen: np.ndarray) -> np.ndarray:
+    """(SIZE, SIZE) bool: the pixels whose centres lie in the convex hull of the screen points
+    (x = column, y = row), its border included."""
+    hull = _hull(screen)
+    centres = np.arange(SIZE) + 0.5
+    x, y = np.meshgrid(centres, centres)
+    keep = np.ones((SIZE, SIZE), dtype=bool)
+    if hull.shape[0] < 3:
+        return keep & False
+    for a, b in zip(hull, np.roll(hull, -1, axis=0)):
+        keep &= (b[0] - a[0]) * (y - a[1]) - (b[1] - a[1]) * (x - a[0]) >= -1e-9
+    return keep
 
 
 def sheet_crease_edges(sheet) -> list[tuple[int, int, str]]:

@@ -74,8 +74,11 @@ def apply(doc: d.Document, cmd: c.Command, line: str) -> d.Document:
 
 # ---- each command's effect, named in its CommandSpec (command_table.py) ----------------------
 def new_sheet(doc: d.Document, cmd: c.New, line: str) -> d.Document:
-    size = d.DEFAULT_SIZE if cmd.size is None else float(cmd.size)
-    return d.Document.new(size, doc.settings, doc.log.append(line), corners=cmd.corners or ("A", "B", "C", "D"))
+    from ..paper.shapes import paper_of
+
+    paper = paper_of(cmd.shape, None if cmd.size is None else float(cmd.size),
+                     None if cmd.height is None else float(cmd.height))
+    return d.Document.new(paper.size, doc.settings, doc.log.append(line), corners=cmd.corners, paper=paper)
 
 
 # How each form of `point` places its point (one command, five forms).

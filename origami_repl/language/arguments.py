@@ -439,10 +439,12 @@ class Topic(Element):
 
 
 class Corners(Element):
-    """`corners P Q R S`: names for the sheet's corners, counter-clockwise from (0, 0)."""
+    """`corners P Q R ...`: names for the sheet's corners, counter-clockwise from the lower left,
+    exactly as many as the sheet has (the shape parsed before it says how many)."""
 
-    metavar = "corners P Q R S"
-    doc = "names for the corners, counter-clockwise from the lower left (default A B C D)"
+    metavar = "corners P Q R ..."
+    doc = ("names for the corners, counter-clockwise from the lower left, one a corner "
+           "(default A B C D ...)")
 
     def __init__(self, field: str = "corners"):
         self.field = field
@@ -460,18 +462,144 @@ class Corners(Element):
         return Expectation("keyword", ("corners",), hint=self.metavar)
 
     def parse(self, cur):
-        cur.take("keyword")
-        names = []
-        while len(names) < 4:
-            tok = cur.require(Expectation("point", hint="P"), "four corner names, e.g. 'corners A I G E'")
+        from ..paper.shapes import corner_count, corner_names
+
+        shape = cur.values.get("shape")
+        count = corner_count(shape)
+        what = f"a {shape or 'square'}" if shape in (None, "square", "triangle", "pentagon", "hexagon", "octagon") \
+            else "a rectangle"
+        needs = f"{count} corner names ({what} has {count} corners)"
+        cur.who[-1] = (cur.who[-1][0], f"new {shape or 'square'} corners {' '.join(corner_names(count))}"
+                       if shape != "rectangle" else f"new 297 210 corners {' '.join(corner_names(count))}")
+        first = cur.take("keyword")
+        names: list[str] = []
+        tok = first
+        while len(names) < count or not cur.at_end():
+            tok = cur.require(Expectation("point", hint="P"), needs)
             got = split_names(tok.text) if tok.text not in cur.reserved else None
-            if not got or len(names) + len(got) > 4:
-                raise error_at(tok, f"expected four corner names, e.g. 'corners A I G E', got {quote(tok.text)}")
+            if not got:
+                raise error_at(tok, f"expected a corner name, like A or E1, got {quote(tok.text)}")
+            if len(names) + len(got) > count:
+                raise error_at(tok, f"{what} has {count} corners, so 'corners' takes {count} names, "
+                                    f"got more: {' '.join(names + got)}")
             cur.take("pair" if len(got) > 1 else "point")
             names.extend(got)
-        if len(set(names)) != 4:
-            raise error_at(tok, f"the four corners need four different names, got {' '.join(names)}")
+        if len(set(names)) != count:
+            raise error_at(tok, f"the {count} corners need {count} different names, got {' '.join(names)}")
         cur.values[self.field] = tuple(names)
 
     def render(self, obj, reserved):
         return ["corners", *getattr(obj, self.field)]
+
+
+class SheetShape(Element):
+    """What `new` makes: nothing or SIZE (a square), W H (a rectangle), `rectangle W H`, a named
+    paper or a W:H ratio with an optional longer side, or a regular polygon with an optional
+    size across. Fields: shape (None for the plain square), size, height (rectangles)."""
+
+    def __init__(self, *, lo):
+        from ..paper.shapes import PAPERS, POLYGONS
+
+        self.lo = lo
+        self.papers = tuple(PAPERS)
+        self.polygons = tuple(POLYGONS)
+        self.size = Number("size", "SIZE", noun="the sheet size", lo=lo,
+                           doc="the square's side; a named paper's or ratio's longer side; a polygon's "
+                               "larger width or height (default 200)")
+        self.width = Number("size", "W", noun="the sheet's width", lo=lo, doc="a rectangle's width")
+        self.height = Number("height", "H", noun="the sheet's height", lo=lo, doc="a rectangle's height")
+        self.metavar = "SIZE"
+
+    @property
+    def choices(self) -> tuple[str, ...]:
+        return ("rectangle", *self.papers, *self.polygons)
+
+    def fields(self):
+        return ("shape", "size", "height")
+
+    def words(self):
+        # A4 could be a point name, so it is not reserved; the words are.
+        return {w for w in self.choices if w != "A4"}
+
+    def expectation(self):
+        return Expectation("keyword", self.choices, also=("number",), hint="SIZE|W H|PAPER|POLYGON")
+
+    def usages(self):
+        return [(None, "[SIZE]"), (None, "W H"), (None, "rectangle W H"),
+                (None, "PAPER [SIZE]"), (None, "POLYGON [SIZE]")]
+
+    def usage(self):
+        return "[SIZE] | W H | rectangle W H | PAPER [SIZE] | POLYGON [SIZE]"
+
+    def details(self):
+        return [
+            ("SIZE", self.size.doc + "; " + self.size.range_text()),
+            ("W H", "a rectangle's width and height; " + self.size.range_text() + " each"),
+            ("PAPER", "A4 (1:sqrt 2, upright), letter (8.5 x 11, upright), dollar (a bill, lying "
+                      "long), or a ratio W:H such as 1:2 or 1:3"),
+            ("POLYGON", "a regular triangle, square, pentagon, hexagon or octagon, bottom side flat"),
+        ]
+
+    def _optional_size(self, cur):
+        if cur.at_end():
+            cur.offer(self.size.expectation())
+        elif self.size.accepts(cur.peek(), cur):
+            self.size.parse(cur)
+
+    def _check_aspect(self, cur, tok, width, height):
+        from ..paper.shapes import aspect_error
+
+        message = aspect_error(float(width), float(height))
+        if message:
+            raise error_at(tok, message)
+
+    def parse(self, cur):
+        from ..paper.shapes import parse_ratio
+
+        cur.values.update(shape=None, size=None, height=None)
+        if cur.at_end():
+            cur.offer(self.expectation())
+            return
+        tok = cur.peek()
+        if tok.text == "corners":
+            return
+        word = "A4" if tok.text.lower() == "a4" else tok.text
+        ratio = parse_ratio(tok.text)
+        if ratio is not None:
+            self._check_aspect(cur, tok, *ratio)
+            cur.values["shape"] = tok.text
+            cur.take("keyword")
+            self._optional_size(cur)
+        elif looks_numeric(tok.text):
+            self.width.parse(cur)
+            if not cur.at_end() and self.height.accepts(cur.peek(), cur):
+                htok = cur.peek()
+                self.height.parse(cur)
+                self._check_aspect(cur, htok, cur.values["size"], cur.values["height"])
+                cur.values["shape"] = "rectangle"
+            elif cur.at_end():
+                cur.offer(self.height.expectation())
+        elif word == "rectangle":
+            cur.take("keyword")
+            self.width.parse(cur)
+            cur.who[-1] = (cur.who[-1][0], "new rectangle 297 210")
+            htok = cur.require(self.height.expectation(), "the sheet's width and height")
+            self.height.parse(cur)
+            self._check_aspect(cur, htok, cur.values["size"], cur.values["height"])
+            cur.values["shape"] = "rectangle"
+        elif word in self.choices:
+            cur.values["shape"] = word
+            cur.take("keyword")
+            self._optional_size(cur)
+        else:
+            raise error_at(tok, f"expected a size, W H, a paper ({or_list(self.papers + ('W:H',))}) or a polygon "
+                                f"({or_list(self.polygons)}), got {quote(tok.text)}"
+                                + did_you_mean(tok.text, self.choices))
+
+    def render(self, obj, reserved):
+        shape, size, height = obj.shape, obj.size, obj.height
+        if shape is None:
+            return [] if size is None else [format_number(size)]
+        if shape == "rectangle":
+            return [format_number(size), format_number(height)]
+        return [shape] + ([] if size is None else [format_number(size)])

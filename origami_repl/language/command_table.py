@@ -29,6 +29,7 @@ from .grammar import (
     Point,
     Pair,
     Segment,
+    SheetShape,
     StepFrame,
     Topic,
     Word,
@@ -71,14 +72,20 @@ _FOLD_OPTIONS = Options(
 SPECS: tuple[CommandSpec, ...] = (
     CommandSpec(
         "new",
-        "Start again with a fresh square sheet ABCD.",
-        "Starts a new model: a flat square sheet with corners A B C D, front side up. SIZE is "
-        "the side length; leave it out for the default. `corners P Q R S` names the corners "
-        "counter-clockwise from the lower left instead.\nExamples: new 200    new 200 corners A I G E",
+        "Start again with a fresh sheet: a square ABCD, a rectangle, a named paper or a regular polygon.",
+        "Starts a new model on a flat sheet, front side up, its corners named A B C D ... "
+        "counter-clockwise from the lower left. `new SIZE` is a square of that side (leave it "
+        "out for the default, 200); `new W H` or `new rectangle W H` a rectangle W wide and H "
+        "high; `new A4`, `new letter` (both upright), `new dollar` (a bill, lying long) or a "
+        "ratio `new 1:2` that rectangle with its longer side SIZE; `new triangle`, `square`, "
+        "`pentagon`, `hexagon` or `octagon` that regular polygon, bottom side flat, SIZE its "
+        "larger width or height. `corners P Q R ...` names the corners instead, one name a corner.\n"
+        "Examples: new 200    new 297 210    new A4    new 1:3 150    new hexagon corners A B C D E F    "
+        "new 200 corners A I G E",
         "new 200",
         c.New,
         (
-            Optional(Number("size", "SIZE", noun="the sheet size", lo=MIN_SHEET, doc="side length of the square")),
+            SheetShape(lo=MIN_SHEET),
             Optional(Corners()),
         ),
         effect=apply.new_sheet, shows=True,

@@ -71,8 +71,10 @@ class FoldOptions:
 
 @dataclass(frozen=True)
 class New(Command):
-    size: Fraction | None = None
-    corners: tuple[str, str, str, str] | None = None  # names counter-clockwise from (0, 0)
+    size: Fraction | None = None  # the side, the longer side, or the width (paper/shapes.py)
+    corners: tuple[str, ...] | None = None  # names counter-clockwise from the lower left
+    shape: str | None = None  # None: the square; 'rectangle', 'A4', '1:2', 'hexagon', ...
+    height: Fraction | None = None  # a rectangle's height
 
 
 @dataclass(frozen=True)

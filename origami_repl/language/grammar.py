@@ -12,7 +12,7 @@ table entry built from these pieces; a new kind of argument is one new Element s
     Options(Choice, Flag, Keyed, Bare)   options in any order
 """
 
-from .arguments import Colour, Corners, Integer, Keyword, Number, Pair, Path, Point, Segment, StepFrame, Topic, Word
+from .arguments import Colour, Corners, Integer, Keyword, Number, Pair, Path, Point, Segment, SheetShape, StepFrame, Topic, Word
 from .combinators import Branch, Form, Optional, Seq
 from .cursor import KINDS, Complete, Cursor, Element, Expectation, error_at, merge
 from .options import Bare, Choice, Flag, Keyed, Opt, Options
@@ -20,5 +20,5 @@ from .options import Bare, Choice, Flag, Keyed, Opt, Options
 __all__ = [
     "KINDS", "Bare", "Branch", "Choice", "Colour", "Complete", "Corners", "Cursor", "Element", "Expectation",
     "Flag", "Form", "Integer", "Keyed", "Keyword", "Number", "Opt", "Optional", "Options", "Pair",
-    "Path", "Point", "Segment", "Seq", "StepFrame", "Topic", "Word", "error_at", "merge",
+    "Path", "Point", "Segment", "Seq", "SheetShape", "StepFrame", "Topic", "Word", "error_at", "merge",
 ]

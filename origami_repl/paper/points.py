@@ -22,7 +22,7 @@ from .tolerances import ON_LINE
 
 @dataclass(frozen=True)
 class PaperPoint:
-    """A point of the paper, by its place (u, v) on the flat square."""
+    """A point of the paper, by its place (u, v) on the flat sheet."""
 
     u: float
     v: float

@@ -41,8 +41,10 @@ def edge_key(i: int, j: int) -> tuple[int, int]:
 class Sheet:
     """One state of the paper.
 
-    size:       side of the square, model units.
-    paper:      (n, 2) float, each vertex's place on the flat square (never changes).
+    size:       side of the square frame [0, size]^2 the flat sheet sits centred in: its longer
+                extent (a square's side), model units. Tolerances scale with it (eps), the
+                crease pattern draws that frame, the default view turns about its centre.
+    paper:      (n, 2) float, each vertex's place on the flat sheet (never changes).
     positions:  (3, n) float, the paper's position matrix A = [a_1 ... a_n] in this state.
     faces:      convex vertex cycles, counter-clockwise on the flat sheet seen from the front.
     layer:      (f,) float, each face's stacking offset along its own front normal; where faces
@@ -359,8 +361,15 @@ def _dots(x: np.ndarray, y: np.ndarray) -> np.ndarray:
     return vec.dot(x, y)
 
 
+def new_sheet(corners, size: float) -> Sheet:
+    """A fresh flat convex sheet, front up: one face whose vertices 0..n-1 are `corners` (n, 2),
+    counter-clockwise, lying in the frame [0, size]^2 (see paper/shapes.py)."""
+    paper = np.asarray(corners, dtype=float).reshape(-1, 2)
+    n = paper.shape[0]
+    positions = np.vstack([paper.T, np.zeros((1, n))])
+    return Sheet(size=float(size), paper=paper, positions=positions, faces=(tuple(range(n)),), layer=np.zeros(1))
+
+
 def new_square(size: float = 200.0) -> Sheet:
     """A fresh flat square ABCD of side `size`, front up: A=(0,0), B=(s,0), C=(s,s), D=(0,s)."""
-    paper = np.array([[0.0, 0.0], [size, 0.0], [size, size], [0.0, size]])
-    positions = np.vstack([paper.T, np.zeros((1, 4))])
-    return Sheet(size=float(size), paper=paper, positions=positions, faces=((0, 1, 2, 3),), layer=np.zeros(1))
+    return new_sheet([[0.0, 0.0], [size, 0.0], [size, size], [0.0, size]], size)

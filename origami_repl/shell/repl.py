@@ -38,10 +38,9 @@ def describe(doc: Document) -> str:
     """One line about the current sheet, for the welcome and for resume."""
     names = sorted(doc.points, key=name_order)
     shown = " ".join(names[:16]) + (" …" if len(names) > 16 else "")
-    size = f"{doc.sheet.size:g}"
     steps = len(doc.steps)
     progress = f"{counted(steps, 'step')}, {counted(doc.frame_count, 'frame')}" if steps else "no steps yet"
-    return f"sheet: {size} x {size} square, points {shown}; {progress}"
+    return f"sheet: {doc.paper_words}, points {shown}; {progress}"
 
 
 def welcome(doc: Document) -> str:
