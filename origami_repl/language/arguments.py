@@ -571,7 +571,7 @@ class SheetShape(Element):
             cur.take("keyword")
             self._optional_size(cur)
         elif looks_numeric(tok.text):
-            self.width.parse(cur)
+            self.size.parse(cur)  # a square's side, or a rectangle's width when H follows
             if not cur.at_end() and self.height.accepts(cur.peek(), cur):
                 htok = cur.peek()
                 self.height.parse(cur)

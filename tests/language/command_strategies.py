@@ -29,11 +29,13 @@ from origami_repl.language.grammar import (
     Path,
     Point,
     Seq,
+    SheetShape,
     StepFrame,
     Topic,
     Word,
 )
 from origami_repl.language.numeric import in_range
+from origami_repl.paper.shapes import PAPERS, POLYGONS, aspect_error, corner_count
 
 point_names = st.from_regex(r"[A-Za-z][0-9]{0,3}", fullmatch=True)
 
@@ -84,7 +86,10 @@ def _none_for(fields):
 def values_for(el) -> st.SearchStrategy:
     """A strategy of {field: value} dicts for one element (and '__class__' for a Branch)."""
     if isinstance(el, Seq):
-        return st.tuples(*(values_for(e) for e in el.elements)).map(lambda ds: {k: v for d in ds for k, v in d.items()})
+        merged = st.tuples(*(values_for(e) for e in el.elements)).map(lambda ds: {k: v for d in ds for k, v in d.items()})
+        return merged.flatmap(_fit_corners) if any(isinstance(e, SheetShape) for e in el.elements) else merged
+    if isinstance(el, SheetShape):
+        return _sheet_shapes(el)
     if isinstance(el, Pair):  # Segment too
         return st.tuples(point_names, point_names).map(lambda p: {el.field: p})
     if isinstance(el, Point):
@@ -128,6 +133,27 @@ def values_for(el) -> st.SearchStrategy:
             [values_for(form.seq).map(lambda d, c=form.cls: {**d, "__class__": c}) for form in el.forms.values()]
         )
     raise TypeError(f"no strategy for grammar element {type(el).__name__}")
+
+
+def _fit_corners(d: dict) -> st.SearchStrategy:
+    """`new`'s corner names, as many as its shape has corners."""
+    n = corner_count(d.get("shape"))
+    if d.get("corners") is None or len(d["corners"]) == n:
+        return st.just(d)
+    return st.lists(point_names, min_size=n, max_size=n, unique=True).map(lambda c: {**d, "corners": tuple(c)})
+
+
+def _sheet_shapes(el) -> st.SearchStrategy:
+    """`new`'s shapes: the square, W H, a named paper or ratio, a polygon, with or without a size."""
+    size = st.none() | _numbers(el.size)
+    named = st.sampled_from([*PAPERS, *POLYGONS, "1:2", "1:3", "2:3", "1.5:1"])
+    return st.one_of(
+        size.map(lambda v: {"shape": None, "size": v, "height": None}),
+        st.tuples(_numbers(el.width), _numbers(el.height))
+        .filter(lambda wh: aspect_error(float(wh[0]), float(wh[1])) is None)
+        .map(lambda wh: {"shape": "rectangle", "size": wh[0], "height": wh[1]}),
+        st.tuples(named, size).map(lambda t: {"shape": t[0], "size": t[1], "height": None}),
+    )
 
 
 def _compound_values() -> st.SearchStrategy:
