@@ -524,12 +524,9 @@ class SheetShape(Element):
     def expectation(self):
         return Expectation("keyword", self.choices, also=("number",), hint="SIZE|W H|PAPER|POLYGON")
 
-    def usages(self):
-        return [(None, "[SIZE]"), (None, "W H"), (None, "rectangle W H"),
-                (None, "PAPER [SIZE]"), (None, "POLYGON [SIZE]")]
-
     def usage(self):
-        return "[SIZE] | W H | rectangle W H | PAPER [SIZE] | POLYGON [SIZE]"
+        # One line: the forms all parse to New, and an error quotes the usage on one line.
+        return "[SIZE | W H | rectangle W H | PAPER [SIZE] | POLYGON [SIZE]]"
 
     def details(self):
         return [

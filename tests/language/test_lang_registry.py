@@ -21,8 +21,7 @@ from origami_repl.language.grammar import Cursor, Keyword, Options, Flag, Pair
 from origami_repl.language.tokens import is_point_name, lex
 
 USAGES = {
-    "new": "new [SIZE] [corners P Q R ...]\nnew W H [corners P Q R ...]\nnew rectangle W H [corners P Q R ...]\n"
-           "new PAPER [SIZE] [corners P Q R ...]\nnew POLYGON [SIZE] [corners P Q R ...]",
+    "new": "new [SIZE | W H | rectangle W H | PAPER [SIZE] | POLYGON [SIZE]] [corners P Q R ...]",
     "point": "point NAME on SEG T\npoint NAME mid PAIR\npoint NAME cross SEG SEG\npoint NAME bisect P V Q [cross SEG]\npoint NAME square SEG through P [cross SEG]",
     "diag": "diag PAIR [FOLDOPTS]",
     "parallel": "parallel SEG [FOLDOPTS]",

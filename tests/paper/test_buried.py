@@ -43,7 +43,10 @@ def test_buried_answers_as_every_overlapping_pair_does(session):
                     want = buried_every_pair(sheet, chosen, others, toward)
                     assert _lying_over(sheet, chosen, others, toward).any() == want, step.text
                     answers.add(want)
-    if any(len(s.start.faces) > 8 for s in doc.steps):
+    # Both answers come up where faces lie on each other at some step's start or end (a session
+    # of folds each unfolded again, hexagon_star, only ever has the flat sheet there).
+    stacked = any(np.any(sh.layer != 0) for s in doc.steps for sh in (s.start, s.end))
+    if any(len(s.start.faces) > 8 for s in doc.steps) and stacked:
         assert answers == {True, False}  # both answers were put to the test
 
 

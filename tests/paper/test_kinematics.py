@@ -89,7 +89,7 @@ def test_batched_positions_agree_with_turning_the_faces_one_by_one(monkeypatch, 
 
 
 SESSIONS = sorted(p.name for p in (ROOT / "sessions").glob("*.ori"))
-NO_TREE = {"dart.ori", "fig4_parallel.ori", "fig5_diagonal.ori", "fig6_squash.ori", "fig7_naive.ori",
+NO_TREE = {"dart.ori", "dart_a4.ori", "hexagon_star.ori", "fig4_parallel.ori", "fig5_diagonal.ori", "fig6_squash.ori", "fig7_naive.ori",
            "fish_base.ori", "kite_base.ori", "rabbit_ear.ori"}  # basic, compound and rabbit-ear folds only
 
 

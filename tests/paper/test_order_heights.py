@@ -15,7 +15,7 @@ from origami_repl.paper import collapse, compound, heights_jit, keyed, layers, v
 
 ROOT = Path(__file__).resolve().parents[2]
 # Sessions of basic folds only never call order_from_approach: nothing to compare there.
-BASIC_ONLY = {"dart", "fig4_parallel", "fig5_diagonal", "kite_base"}
+BASIC_ONLY = {"dart", "dart_a4", "fig4_parallel", "fig5_diagonal", "hexagon_star", "kite_base"}
 SESSIONS = [p for p in sorted((ROOT / "sessions").glob("*.ori")) if p.stem not in BASIC_ONLY]
 
 
