@@ -21,7 +21,7 @@ from origami_repl.language.grammar import Cursor, Keyword, Options, Flag, Pair
 from origami_repl.language.tokens import is_point_name, lex
 
 USAGES = {
-    "new": "new [SIZE] [corners P Q R S]",
+    "new": "new [SIZE | W H | rectangle W H | PAPER [SIZE] | POLYGON [SIZE]] [corners P Q R ...]",
     "point": "point NAME on SEG T\npoint NAME mid PAIR\npoint NAME cross SEG SEG\npoint NAME bisect P V Q [cross SEG]\npoint NAME square SEG through P [cross SEG]\npoint NAME fold CONSTRUCTION [cross SEG]",
     "diag": "diag PAIR [FOLDOPTS]",
     "parallel": "parallel SEG [FOLDOPTS]",
