@@ -565,7 +565,7 @@ class SheetShape(Element):
         if ratio is not None:
             self._check_aspect(cur, tok, *ratio)
             cur.values["shape"] = tok.text
-            cur.take("keyword")
+            cur.take("number")  # a ratio W:H is a number, as the expectation says (also: number)
             self._optional_size(cur)
         elif looks_numeric(tok.text):
             self.size.parse(cur)  # a square's side, or a rectangle's width when H follows
