@@ -38,32 +38,36 @@ def _written_text(paths: list[Path]) -> str:
     return f"wrote {len(paths)} files: {paths[0].name} .. {paths[-1].name} in {paths[0].parent}"
 
 
-def undo(it, cmd: c.Undo, line: str) -> Outcome:
-    n = cmd.times
-    if n > len(it.undo_stack):
-        said = "nothing to undo" if not it.undo_stack else f"only {_commands(len(it.undo_stack))} can be undone"
+# verb -> (its past, its participle), for what undo and redo say
+_HISTORY_WORDS = {"undo": ("undid", "undone"), "redo": ("redid", "redone")}
+
+
+def _step_history(it, n: int, source: list, target: list, verb: str) -> Outcome:
+    """Move `n` documents from one history stack to the other (undo: from the undo stack to
+    the redo stack; redo the other way), saying which commands moved."""
+    past, participle = _HISTORY_WORDS[verb]
+    if n > len(source):
+        said = f"nothing to {verb}" if not source else f"only {_commands(len(source))} can be {participle}"
         raise HistoryError(said, subject=str(n))
     was = it.document
     for _ in range(n):
-        it.redo_stack.append(it.document)
-        it.document = it.undo_stack.pop()
+        target.append(it.document)
+        it.document = source.pop()
     what = _taken_back(was, it.document)
-    return Outcome(changed=True, text=f"undid {_commands(n)}" + (f": {what}" if what else ""),
-                   show=resolve(it.document, None, None), command=cmd)
+    return Outcome(changed=True, text=f"{past} {_commands(n)}" + (f": {what}" if what else ""),
+                   show=resolve(it.document, None, None))
+
+
+def undo(it, cmd: c.Undo, line: str) -> Outcome:
+    outcome = _step_history(it, cmd.times, it.undo_stack, it.redo_stack, "undo")
+    outcome.command = cmd
+    return outcome
 
 
 def redo(it, cmd: c.Redo, line: str) -> Outcome:
-    n = cmd.times
-    if n > len(it.redo_stack):
-        said = "nothing to redo" if not it.redo_stack else f"only {_commands(len(it.redo_stack))} can be redone"
-        raise HistoryError(said, subject=str(n))
-    was = it.document
-    for _ in range(n):
-        it.undo_stack.append(it.document)
-        it.document = it.redo_stack.pop()
-    what = _taken_back(was, it.document)
-    return Outcome(changed=True, text=f"redid {_commands(n)}" + (f": {what}" if what else ""),
-                   show=resolve(it.document, None, None), command=cmd)
+    outcome = _step_history(it, cmd.times, it.redo_stack, it.undo_stack, "redo")
+    outcome.command = cmd
+    return outcome
 
 
 def show(it, cmd: c.Show, line: str) -> Outcome:
