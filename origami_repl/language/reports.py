@@ -32,7 +32,7 @@ def check_report(doc: Document) -> dict:
         f, p = divmod(k, err.shape[1]) if err.size else (0, 0)
         e = float(err.flat[k]) if err.size else 0.0
         names = vertex_names(step.start, doc.points)
-        pair = [names.get(int(v), f"v{int(v)}") for v in pairs[p]] if err.size else []
+        pair = [names.get(int(v), _where_on_sheet(step.start, int(v))) for v in pairs[p]] if err.size else []
         scene = scene_for(step.start, step.end.layer)
         over = [int((adjacent_overlap(scene, fr, view) < 0).sum()) for fr in frames]
         rows.append(
@@ -60,12 +60,20 @@ def check_report(doc: Document) -> dict:
     }
 
 
+def _where_on_sheet(sheet, vertex: int) -> str:
+    """A vertex no named point marks, by where it lies on the flat sheet: '(141.4, 58.58)'
+    (an internal number such as v7 would tell the person nothing)."""
+    u, v = sheet.paper[vertex]
+    return f"({u:.4g}, {v:.4g})"
+
+
 def check_text(report: dict) -> str:
-    lines = [f"{'step':>4}  {'frames':>6}  {'max rel err':>11}  {'pair':<7} {'overlaps':>8}  command"]
-    for r in report["per_step"]:
-        pair = "-".join(r["worst_pair"])
+    pairs = ["-".join(r["worst_pair"]) for r in report["per_step"]]
+    width = max([7, *map(len, pairs)])  # the column as wide as its widest pair
+    lines = [f"{'step':>4}  {'frames':>6}  {'max rel err':>11}  {'pair':<{width}} {'overlaps':>8}  command"]
+    for r, pair in zip(report["per_step"], pairs):
         lines.append(
-            f"{r['step']:>4}  {r['frames']:>6}  {r['max_edge_rel_err']:>11.2e}  {pair:<7} {max(r['overlaps'] or [0]):>8}  {r['command']}"
+            f"{r['step']:>4}  {r['frames']:>6}  {r['max_edge_rel_err']:>11.2e}  {pair:<{width}} {max(r['overlaps'] or [0]):>8}  {r['command']}"
         )
     pair = "-".join(report["worst_pair"] or [])
     lines.append(

@@ -59,3 +59,15 @@ def test_tab_offers_the_format_the_path_asks_for_first():
     assert completions_for(doc, "export anim.gif ")[0] == "gif"
     assert completions_for(doc, 'export "my anim.fold" ')[0] == "fold"
     assert completions_for(doc, "export frames ")[:2] == ["png", "gif"]
+
+
+def test_check_names_an_unnamed_vertex_by_where_it_lies():
+    """The check's worst pair names a vertex no point marks by its place on the flat sheet, not
+    by an internal number such as 'v7' (issue 20)."""
+    it = Interpreter()
+    it.run_line("new hexagon")
+    it.run_line("fold A onto D")
+    report = __import__("origami_repl.language.reports", fromlist=["check_report"]).check_report(it.document)
+    names = [n for row in report["per_step"] for n in row["worst_pair"]]
+    assert not any(re.fullmatch(r"v\d+", n) for n in names)
+    assert all(n in it.document.points or re.fullmatch(r"\(-?[\d.]+, -?[\d.]+\)", n) for n in names)
