@@ -80,6 +80,11 @@ def paper_outline(sheet: Sheet) -> np.ndarray:
     return np.array(lower[:-1] + upper[:-1])
 
 
+def _spoken(name: str) -> str:
+    """A point as a message names it: the crease's ends (no names of the person's) in words."""
+    return {CREASE_ENDS[0]: "the crease's first end", CREASE_ENDS[1]: "the crease's other end"}.get(name, name)
+
+
 def check_as_flat(sheet: Sheet, named: list[tuple[str, PaperPoint]], what: str) -> None:
     """Refuse unless the points lie now as they do on the flat sheet (every distance kept)."""
     xs = [position(sheet, p) for _, p in named]
@@ -89,7 +94,7 @@ def check_as_flat(sheet: Sheet, named: list[tuple[str, PaperPoint]], what: str) 
             flat = math.dist(named[i][1].uv, named[j][1].uv)
             now = float(vec.lnorm(xs[i] - xs[j]))
             if abs(flat - now) > tol:
-                a, b = named[i][0], named[j][0]
+                a, b = (_spoken(named[k][0]) for k in (i, j))
                 raise FoldError(
                     f"{what} is worked on the flat sheet, and the paper is folded between {a} and {b}: "
                     f"they lie {now:.4g} apart now, {flat:.4g} on the flat sheet; unfold it first, or name "

@@ -9,6 +9,7 @@ import pytest
 from origami_repl import Origami
 from origami_repl.errors import CommandError
 from origami_repl.language import parse_line, to_text
+from origami_repl.language.interpreter import Interpreter
 
 SIZE = 200.0
 TOL = 1e-9 * SIZE
@@ -210,3 +211,16 @@ def test_o6_three_creases_in_order_along_the_line():
     o.run("point X fold P onto AB and Q onto AD choose 3")
     x = o.document.points["X"]
     assert abs(x.v) <= TOL and abs(x.u / SIZE - ts[2]) <= 1e-3
+
+
+
+def test_a_refusal_never_names_an_internal_point():
+    """The crease's ends carry no name of the person's; a refusal speaks of them in words."""
+    from origami_repl.errors import OrigamiError
+
+    it = Interpreter()
+    it.run_line("new hexagon")
+    it.run_line("fold A onto D")
+    with pytest.raises(OrigamiError) as refused:
+        it.run_line("fold line AB onto AF")
+    assert "<" not in str(refused.value) and "the crease's" in str(refused.value)
