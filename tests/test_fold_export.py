@@ -522,8 +522,8 @@ def test_the_npm_packages_are_pinned_exactly():
     ("npm error code ECONNREFUSED\nnpm error syscall connect\n", "ECONNREFUSED"),
     ("npm ERR! code ENOTFOUND\nnpm ERR! errno ENOTFOUND\n", "ENOTFOUND"),
     ("npm error code EAI_AGAIN\n", "EAI_AGAIN"),
-    ("npm error network request to https://registry.npmjs.org/fold failed, reason: connect ETIMEDOUT 1.2.3.4:443", "ETIMEDOUT"),
-    ("npm error code E404\nnpm error 404 Not Found - GET https://registry.npmjs.org/fold - Not found\n", None),
+    ("npm error network request to https://the-registry.invalid/fold failed, reason: connect ETIMEDOUT 1.2.3.4:443", "ETIMEDOUT"),
+    ("npm error code E404\nnpm error 404 Not Found - GET https://the-registry.invalid/fold - Not found\n", None),
     ("npm error code EUSAGE\nnpm error `npm ci` can only install with an existing package-lock.json\n", None),
     ("npm error code EINTEGRITY\n", None),
 ])
