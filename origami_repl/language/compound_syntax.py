@@ -86,7 +86,7 @@ class CompoundBody(Element):
             pts = _points(cur, "the points that follow a fold", ("by",))
             _word(cur, ("by",), "'by' and a fold, e.g. 'B by diag B F'")
             kind = _word(cur, _KINDS, "'diag' or 'parallel'")
-            pair = _segment(cur, f"two points after '{kind}'")
+            pair = read_segment(cur, f"two points after '{kind}'")
             sense, angle = None, None
             while not cur.at_end():
                 nxt = cur.peek()
@@ -136,8 +136,10 @@ class CompoundBody(Element):
         return out
 
 
-def _segment(cur, needs: str) -> tuple[str, str]:
-    """Two point names, typed `EF` or `E F`."""
+def read_segment(cur, needs: str, *, second: str = "a second point", like: str = "",
+                 second_hint: str | None = None) -> tuple[str, str]:
+    """Two point names, typed `EF` or `E F` (compound, collapse and the constructions read them
+    alike). `second` names the second point in a message; `like` shows an example after `needs`."""
     tok = cur.require(Expectation("point", hint="SEG"), needs)
     names = split_names(tok.text) if tok.text not in cur.reserved else None
     if names and len(names) == 2:
@@ -145,13 +147,13 @@ def _segment(cur, needs: str) -> tuple[str, str]:
         return (names[0], names[1])
     if names and len(names) == 1:
         cur.take("point")
-        second = cur.require(Expectation("point"), "a second point")
-        more = split_names(second.text) if second.text not in cur.reserved else None
+        tok2 = cur.require(Expectation("point", hint=second_hint), second)
+        more = split_names(tok2.text) if tok2.text not in cur.reserved else None
         if not more or len(more) != 1:
-            raise error_at(second, f"expected a second point, got {quote(second.text)}")
+            raise error_at(tok2, f"expected {second}, got {quote(tok2.text)}")
         cur.take("point")
         return (names[0], more[0])
-    raise error_at(tok, f"expected {needs}, got {quote(tok.text)}")
+    raise error_at(tok, f"expected {needs}{like}, got {quote(tok.text)}")
 
 
 class CollapseBody(Element):
@@ -183,7 +185,7 @@ class CollapseBody(Element):
                 cur.take("point")
                 fix = got[0]
                 break
-            seg = _segment(cur, "a crease as two points on it, or 'fix P'")
+            seg = read_segment(cur, "a crease as two points on it, or 'fix P'")
             sense = None
             if not cur.at_end() and cur.peek().text in _SENSES:
                 sense = cur.take("keyword").text

@@ -17,6 +17,7 @@ cross SEG`.
 from __future__ import annotations
 
 from .commands import Construction
+from .compound_syntax import read_segment
 from .cursor import Element, Expectation, error_at
 from .messages import or_list, quote
 from .numeric import read_integer
@@ -41,16 +42,9 @@ def _is_name(cur, tok) -> bool:
 
 
 def _segment(cur, needs: str) -> tuple[str, str]:
-    """Two point names, typed `EF` or `E F`."""
-    tok = cur.require(Expectation("point", hint="SEG"), needs)
-    names = split_names(tok.text) if tok.text not in cur.reserved else None
-    if names and len(names) == 2:
-        cur.take("pair")
-        return (names[0], names[1])
-    if names and len(names) == 1:
-        cur.take("point")
-        return (names[0], _name(cur, "a second point of the line"))
-    raise error_at(tok, f"expected {needs}, like 'BC' or 'B C', got {quote(tok.text)}")
+    """Two point names, typed `EF` or `E F`: a line of a construction."""
+    return read_segment(cur, needs, second="a second point of the line", like=", like 'BC' or 'B C'",
+                        second_hint="P")
 
 
 def _word(cur, word: str, needs: str) -> None:
