@@ -9,6 +9,7 @@ batch commands start fast.
 from __future__ import annotations
 
 import contextlib
+import functools
 import json
 import os
 import shutil
@@ -117,8 +118,7 @@ class _Bounded(click.Group):
                                log_traceback, os_error_text)
 
         try:
-            with _signals_interrupt():
-                return super().invoke(ctx)
+            return super().invoke(ctx)
         except (click.exceptions.ClickException, click.exceptions.Exit, click.exceptions.Abort):
             raise  # click's own: usage errors and exits already say what they mean
         except KeyboardInterrupt:
@@ -133,6 +133,17 @@ class _Bounded(click.Group):
         except Exception as e:
             _say_error(internal_text(e, log_traceback(e, f"command line: {' '.join(sys.argv[1:])!r}")))
             ctx.exit(EXIT_INTERNAL)
+
+
+def _ended_by_signals(command):
+    """The command ends on SIGTERM and SIGHUP as on Ctrl-C (_signals_interrupt). Only for the
+    commands that write files: the REPL keeps the signals' own meaning (a `kill` ends it, its
+    autosave already on disk), where a Ctrl-C would only cancel the line being typed."""
+    @functools.wraps(command)
+    def run(*args, **kwargs):
+        with _signals_interrupt():
+            return command(*args, **kwargs)
+    return run
 
 
 @contextlib.contextmanager
@@ -204,12 +215,11 @@ def main(ctx: click.Context, resume: str | None, list_autosaves: bool) -> None:
 @click.option("--hold", type=click.IntRange(0, DELAY_MAX), metavar="MS",
               help="Extra milliseconds on each key frame: the flat sheet and every step's end (gif, apng).")
 @click.option("--force", is_flag=True, help="Overwrite an existing output.")
+@_ended_by_signals
 def replay(session, out, fmt, view, rotate, turn, frames, fit, scale, delay, hold, force):
     """Replay SESSION (default: a bundled example) and export its animation."""
-    from ..exporting import export
-
     from ..atomic import refuse_existing
-    from ..exporting import STREAM_FORMATS, export_to_stream, format_for
+    from ..exporting import STREAM_FORMATS, export, export_to_stream, format_for
     from .boundary import EXIT_INTERRUPTED
     from .session_files import DEFAULT_SESSION
 

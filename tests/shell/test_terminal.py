@@ -107,3 +107,17 @@ def test_kill_9_loses_nothing(spawn, state):
     again.sendline("steps")
     again.expect_exact("2 steps, 17 frames")
     assert "diag A C" in again.before and "flip" in again.before
+
+
+def test_sigterm_ends_the_repl(spawn, state):
+    """`kill` ends a REPL (only exports turn SIGTERM into an interruption); what was typed is
+    autosaved already and its session counts as cut off, for --resume."""
+    child = spawn()
+    child.sendline("diag A C")
+    child.expect_exact("step 1 frame 9/9: diag A C")
+    child.kill(signal.SIGTERM)
+    child.expect(pexpect.EOF)
+    child.close()
+    assert child.signalstatus == signal.SIGTERM or child.exitstatus == 128 + signal.SIGTERM
+    (saved,) = autosaves(state / "sessions")
+    assert saved.read_text() == "diag A C\n"
